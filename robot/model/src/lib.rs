@@ -1,0 +1,4 @@
+//! # hylo-robot-model
+//!
+//! URDF to kinematic tree.
+#![warn(missing_docs)]

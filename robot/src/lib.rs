@@ -1,0 +1,4 @@
+//! # hylo-robot
+//!
+//! Robot models and their kinematics.
+#![warn(missing_docs)]

@@ -1,0 +1,32 @@
+//! The `hylo` command-line tool: one module per subcommand.
+
+pub mod gait;
+pub mod inspect;
+
+use clap::{Parser, Subcommand};
+
+/// `hylo`: hybrid locomotion for wheeled-legged robots.
+#[derive(Debug, Parser)]
+#[command(name = "hylo", version, about)]
+pub struct Cli {
+    /// What to do.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Print a robot model: DoF, joints and limits, mass, CoM and frames (neutral pose or given angles).
+    Inspect(inspect::InspectArgs),
+    /// Render the extended gait graph (paper Fig. 2) of a scenario to SVG or PNG.
+    Gait(gait::GaitArgs),
+}
+
+/// Runs the parsed command line and returns the process exit status.
+pub fn run(cli: Cli) -> i32 {
+    match cli.command {
+        Command::Inspect(args) => inspect::run(&args),
+        Command::Gait(args) => gait::run(&args),
+    }
+}

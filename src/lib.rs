@@ -1,0 +1,13 @@
+//! # hylo
+//!
+//! Hybrid locomotion for wheeled-legged robots: the command-line front end and the umbrella over the
+//! core crates. The core ([`solver`], [`robot`], [`dynamics`], [`locomotion`]) builds on its own for
+//! embedded targets; the front ends here (CLI, plots, and later the simulation) sit on top of it.
+#![warn(missing_docs)]
+
+pub use hylo_dynamics as dynamics;
+pub use hylo_locomotion as locomotion;
+pub use hylo_robot as robot;
+pub use hylo_solver as solver;
+
+pub mod cli;
