@@ -18,11 +18,13 @@ pub mod contact_plan;
 pub mod jerk_model;
 pub mod prediction;
 pub mod support_polygon;
+pub mod terrain;
 pub mod zmp;
 
 pub use contact_plan::ContactPlan;
 pub use jerk_model::{AxisState, JerkModel};
 pub use prediction::Prediction;
+pub use terrain::{Obstacle, Prism, Terrain, TerrainError, WheelCylinder};
 pub use support_polygon::{HalfPlane, SupportKind, SupportPolygon, ZmpConstraintError, ZmpRow};
 pub use zmp::{CartTable, CartTableK, STANDARD_GRAVITY};
 
