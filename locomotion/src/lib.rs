@@ -4,3 +4,5 @@
 //! (paper Sec. II-A), CoM trajectory optimisation (Sec. II-B) and whole-body control (Sec. III), tied
 //! together by the allocation-free control tick.
 #![warn(missing_docs)]
+
+pub mod com_mpc;

@@ -1,0 +1,210 @@
+//! Settings of the CoM MPC.
+
+use hylo_dynamics::CartTable;
+
+/// Which CoM state the MPC starts its horizon from.
+///
+/// The MPC needs the full state $(C, \dot C, \ddot C)$ of each axis (paper Eq. 12). A robot measures
+/// the CoM position and velocity only through its state estimator (noisy, and jittering with every
+/// encoder and IMU sample), and its acceleration hardly at all. Re-planning from the measurement every
+/// tick feeds that noise straight into the reference handed to the whole-body IK; re-planning from the
+/// previous plan's own prediction at the current time keeps the reference smooth and consistent from
+/// tick to tick, which is the common practice for kinematically (position-) controlled robots such as
+/// Pholus, whose IK tracks the reference closely.
+#[derive(Copy, Clone, Debug, Default, PartialEq, Eq)]
+pub enum StateFeedback {
+    /// Start from the previous plan's prediction at the tick's time; fall back to the measured state
+    /// on the first tick, after [`ComMpcWorkspace::reset`](super::ComMpcWorkspace::reset), when the
+    /// previous plan does not cover the tick's time, or when the measured state has drifted from the
+    /// prediction by more than the reset thresholds (a push, a slip). The default.
+    #[default]
+    PreviousPlan,
+    /// Start from the measured (estimated) state every tick: closed-loop, at the price of the
+    /// estimator's noise in the reference.
+    Measured,
+}
+
+/// Settings of [`ComMpcModel`](super::ComMpcModel). All are setup-only: a change builds a new model
+/// and workspace.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ComMpcSettings {
+    /// Knot interval $dt$ (s). Default 0.1 s (paper Sec. II-B).
+    pub dt: f64,
+    /// Horizon length (s); the number of knot intervals is $N$ = `round(horizon / dt)`. Default 1.6 s.
+    pub horizon: f64,
+    /// Number of legs $n$ (paper Eq. 1), the largest number of contacts of a support polygon.
+    /// Default 4.
+    pub n_legs: usize,
+    /// Jerk weight $\alpha$ of paper Eq. 13 (per (m/s³)²). Default 1e-6.
+    pub jerk_weight: f64,
+    /// ZMP tracking weight $\beta$ of paper Eq. 13 (per m²). Default 1.
+    pub zmp_weight: f64,
+    /// Whether the ZMP is also held inside the shrunk support polygon at every knot as a hard
+    /// constraint (paper Sec. II-B: needed for trotting and bounding). When the hard problem is
+    /// infeasible the MPC falls back to the soft problem and says so in the report. Default true.
+    pub hard_constraints: bool,
+    /// Whether a leg counts for the support polygon of knot `k` (hard constraint and ZMP
+    /// reference) only if it supports at the knots `k - 1`, `k` and `k + 1`. The knots sample the
+    /// contacts every $dt$; a foot that lifts between two knots would otherwise leave the ZMP in
+    /// between outside the remaining support. Default true.
+    pub guard_contact_switches: bool,
+    /// Shrink margin of the support polygon for the hard constraint (m). Default 0.02 m.
+    pub shrink_margin: f64,
+    /// Half-width of the band the hard constraint allows around a two-contact segment or a
+    /// one-contact point (m). Default 0.01 m.
+    pub band_tolerance: f64,
+    /// Nominal CoM height above the mean height of the supporting contacts (m). Default 0.9 m
+    /// (Pholus at its neutral pose; take the figure from the robot model).
+    pub nominal_height: f64,
+    /// Jerk weight of the CoM height smoother (per (m/s³)²). Default 1e-4.
+    pub height_jerk_weight: f64,
+    /// Tracking weight of the CoM height smoother (per m²). Default 1.
+    pub height_weight: f64,
+    /// Gravity and the guards of $K = C_z/(\ddot C_z + g)$ (paper Eq. 11). Default [`CartTable::default`].
+    pub cart_table: CartTable,
+    /// Which state the horizon starts from. Default [`StateFeedback::PreviousPlan`].
+    pub feedback: StateFeedback,
+    /// With [`StateFeedback::PreviousPlan`]: measured-minus-predicted CoM position distance (m) above
+    /// which the MPC restarts from the measured state. Default 0.05 m.
+    pub reset_position: f64,
+    /// With [`StateFeedback::PreviousPlan`]: measured-minus-predicted CoM velocity difference (m/s)
+    /// above which the MPC restarts from the measured state. Default 0.5 m/s.
+    pub reset_velocity: f64,
+    /// Largest change of any knot's $K$ (s²) that keeps the previous $K$ profile, and with it the
+    /// QP's Hessian and constraint matrix (so the solver's factorisation is reused). The ZMP error
+    /// this admits is below `k_tolerance` × $|\ddot C|$. Default 1e-9 s².
+    pub k_tolerance: f64,
+    /// Settings handed to the QP solver.
+    pub solver: super::solver::QpSettings,
+}
+
+impl Default for ComMpcSettings {
+    fn default() -> Self {
+        Self {
+            dt: 0.1,
+            horizon: 1.6,
+            n_legs: 4,
+            jerk_weight: 1e-6,
+            zmp_weight: 1.0,
+            hard_constraints: true,
+            guard_contact_switches: true,
+            shrink_margin: 0.02,
+            band_tolerance: 0.01,
+            nominal_height: 0.9,
+            height_jerk_weight: 1e-4,
+            height_weight: 1.0,
+            cart_table: CartTable::default(),
+            feedback: StateFeedback::PreviousPlan,
+            reset_position: 0.05,
+            reset_velocity: 0.5,
+            k_tolerance: 1e-9,
+            solver: super::solver::QpSettings::default(),
+        }
+    }
+}
+
+/// A setting out of its domain.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("ComMpcSettings::{name} {reason}")]
+pub struct SettingsError {
+    /// The field.
+    pub name: &'static str,
+    /// What is wrong with it.
+    pub reason: &'static str,
+}
+
+impl ComMpcSettings {
+    /// Checks every field.
+    ///
+    /// # Errors
+    /// [`SettingsError`] naming the first bad field.
+    pub fn validate(&self) -> Result<(), SettingsError> {
+        let positive = |name, v: f64| {
+            if v.is_finite() && v > 0.0 {
+                Ok(())
+            } else {
+                Err(SettingsError {
+                    name,
+                    reason: "must be finite and positive",
+                })
+            }
+        };
+        let non_negative = |name, v: f64| {
+            if v.is_finite() && v >= 0.0 {
+                Ok(())
+            } else {
+                Err(SettingsError {
+                    name,
+                    reason: "must be finite and non-negative",
+                })
+            }
+        };
+        positive("dt", self.dt)?;
+        positive("horizon", self.horizon)?;
+        let n = (self.horizon / self.dt).round();
+        if n < 1.0 {
+            return Err(SettingsError {
+                name: "horizon",
+                reason: "must span at least one knot interval",
+            });
+        }
+        if n > 200.0 {
+            return Err(SettingsError {
+                name: "horizon",
+                reason: "must span at most 200 knot intervals",
+            });
+        }
+        if self.n_legs == 0 {
+            return Err(SettingsError {
+                name: "n_legs",
+                reason: "must be at least 1",
+            });
+        }
+        positive("jerk_weight", self.jerk_weight)?;
+        positive("zmp_weight", self.zmp_weight)?;
+        non_negative("shrink_margin", self.shrink_margin)?;
+        non_negative("band_tolerance", self.band_tolerance)?;
+        positive("nominal_height", self.nominal_height)?;
+        positive("height_jerk_weight", self.height_jerk_weight)?;
+        positive("height_weight", self.height_weight)?;
+        if self.cart_table.validate().is_err() {
+            return Err(SettingsError {
+                name: "cart_table",
+                reason: "needs finite, positive gravity and guards",
+            });
+        }
+        positive("reset_position", self.reset_position)?;
+        positive("reset_velocity", self.reset_velocity)?;
+        non_negative("k_tolerance", self.k_tolerance)?;
+        Ok(())
+    }
+
+    /// Number of knot intervals $N$ of the horizon.
+    pub fn n_intervals(&self) -> usize {
+        (self.horizon / self.dt).round().max(1.0) as usize
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_are_valid_and_bad_values_named() {
+        let s = ComMpcSettings::default();
+        assert!(s.validate().is_ok());
+        assert_eq!(s.n_intervals(), 16);
+        let bad = ComMpcSettings {
+            zmp_weight: f64::NAN,
+            ..s.clone()
+        };
+        assert_eq!(bad.validate().unwrap_err().name, "zmp_weight");
+        let bad = ComMpcSettings {
+            horizon: 0.01,
+            ..s.clone()
+        };
+        assert_eq!(bad.validate().unwrap_err().name, "horizon");
+        let bad = ComMpcSettings { n_legs: 0, ..s };
+        assert_eq!(bad.validate().unwrap_err().name, "n_legs");
+    }
+}

@@ -1,0 +1,794 @@
+//! The mutable part of the CoM MPC, allocated once from the model, and the per-tick step.
+#![allow(non_snake_case)]
+
+use hylo_dynamics::jerk_model::AxisState;
+use hylo_dynamics::support_polygon::mean_support_height;
+use hylo_dynamics::{ContactPlan, SupportKind, SupportPolygon, ZmpRow};
+use nalgebra::{DMatrix, DVector, Vector2, Vector3};
+
+use super::error::{ComMpcError, ComMpcSetupError};
+use super::model::ComMpcModel;
+use super::report::{DropReason, FeedbackUsed, HardConstraints, MpcReport, TrajectorySource};
+use super::settings::StateFeedback;
+use super::solver::{QpProblem, QpSolver, SolveStatus};
+use super::trajectory::{ComState, ComTrajectory};
+
+/// The QP of the last tick, as handed to the solver (column-major dense matrices):
+/// minimise $\tfrac12 \mathbf U^T \mathbf H \mathbf U + \mathbf g^T \mathbf U$ subject to
+/// $\mathbf l \le \mathbf C \mathbf U \le \mathbf u$ (rows with infinite bounds are switched off).
+///
+/// $\mathbf U$ = (jerks x over intervals `0..N`, jerks y over `0..N`). Useful for logging, for
+/// recording benchmark problems and for checking against an independent solver.
+#[derive(Copy, Clone, Debug)]
+pub struct MpcQp<'a> {
+    /// Number of variables $2N$.
+    pub n: usize,
+    /// Number of constraint rows (0 without hard constraints).
+    pub m: usize,
+    /// $\mathbf H$, $n \times n$.
+    pub hessian: &'a [f64],
+    /// $\mathbf g$, length $n$.
+    pub gradient: &'a [f64],
+    /// $\mathbf C$, $m \times n$.
+    pub constraint_matrix: &'a [f64],
+    /// $\mathbf l$, length $m$.
+    pub lower: &'a [f64],
+    /// $\mathbf u$, length $m$.
+    pub upper: &'a [f64],
+}
+
+/// One tick's result, borrowed from the workspace.
+#[derive(Copy, Clone, Debug)]
+pub struct MpcOutput<'w> {
+    /// The CoM trajectory to track: sample it at the controller's time with
+    /// [`ComTrajectory::sample`].
+    pub trajectory: &'w ComTrajectory,
+    /// What the tick did.
+    pub report: &'w MpcReport,
+}
+
+/// Buffers, solver workspaces and the last plan of the CoM MPC, sized once from a
+/// [`ComMpcModel`]. Nothing is allocated by [`com_mpc_step`](super::com_mpc_step).
+pub struct ComMpcWorkspace {
+    n: usize,
+    n_legs: usize,
+    rpk: usize,
+    hard: bool,
+    // ---- geometry per knot 0..=N, cached by input
+    /// Support polygon of the knot's own contacts (margins, report).
+    polygons: Vec<SupportPolygon>,
+    /// Support polygon for the hard constraint and the reference (switch guard applied).
+    guarded: Vec<SupportPolygon>,
+    cached_points: Vec<Vector3<f64>>,
+    cached_contacts: Vec<bool>,
+    cached_guard: Vec<bool>,
+    guard_scratch: Vec<bool>,
+    cached_valid: Vec<bool>,
+    /// Hard rows of knots 1..=N: knot k at (k-1)*rpk; counts and collapse per knot.
+    rows: Vec<ZmpRow>,
+    row_count: Vec<usize>,
+    collapsed: Vec<bool>,
+    /// Row normals as written into the constraint matrix.
+    normal_in_c: Vec<Vector2<f64>>,
+    // ---- height profile
+    support_height: Vec<f64>,
+    height_residual: DVector<f64>,
+    z_jerk: DVector<f64>,
+    z_states: Vec<AxisState>,
+    // ---- K and ZMP prediction
+    k_new: Vec<f64>,
+    k_used: Vec<f64>,
+    k0: f64,
+    k_clamped: bool,
+    weight_new: Vec<f64>,
+    weight_used: Vec<f64>,
+    zmp_ref: Vec<Vector2<f64>>,
+    zmp_from_state: DMatrix<f64>,
+    zmp_from_jerk: DMatrix<f64>,
+    weighted_zmp_from_jerk: DMatrix<f64>,
+    hessian_block: DMatrix<f64>,
+    free_zmp: [DVector<f64>; 2],
+    residual: DVector<f64>,
+    grad_axis: DVector<f64>,
+    // ---- QP data
+    hessian: Vec<f64>,
+    gradient: Vec<f64>,
+    ineq: Vec<f64>,
+    lower: Vec<f64>,
+    upper: Vec<f64>,
+    hard_solver: Option<QpSolver>,
+    soft_solver: QpSolver,
+    hard_hessian_stale: bool,
+    hard_matrix_stale: bool,
+    soft_hessian_stale: bool,
+    // ---- solution
+    jerks: Vec<f64>,
+    axis_states: Vec<AxisState>,
+    trajectory: ComTrajectory,
+    has_trajectory: bool,
+    report: MpcReport,
+    last_time: Option<f64>,
+}
+
+impl ComMpcWorkspace {
+    /// Allocates everything the MPC needs for `model` and sets up the QP solver(s).
+    ///
+    /// # Errors
+    /// [`ComMpcSetupError::Solver`] if the solver refuses the problem's shape (a bug, reported
+    /// rather than hidden).
+    ///
+    /// # Allocation
+    /// Allocates here, once; the per-tick step does not.
+    pub fn new(model: &ComMpcModel) -> Result<Self, ComMpcSetupError> {
+        let n = model.n;
+        let s = &model.settings;
+        let n_legs = s.n_legs;
+        let rpk = model.rows_per_knot;
+        let hard = s.hard_constraints;
+        let m = model.n_constraints();
+        let nv = 2 * n;
+        let k_static = s.cart_table.static_k(s.nominal_height);
+        let mut ws = Self {
+            n,
+            n_legs,
+            rpk,
+            hard,
+            polygons: (0..=n)
+                .map(|_| SupportPolygon::with_capacity(n_legs))
+                .collect(),
+            guarded: (0..=n)
+                .map(|_| SupportPolygon::with_capacity(n_legs))
+                .collect(),
+            cached_points: vec![Vector3::zeros(); (n + 1) * n_legs],
+            cached_contacts: vec![false; (n + 1) * n_legs],
+            cached_guard: vec![false; (n + 1) * n_legs],
+            guard_scratch: vec![false; n_legs],
+            cached_valid: vec![false; n + 1],
+            rows: vec![ZmpRow::FREE; n * rpk],
+            row_count: vec![0; n + 1],
+            collapsed: vec![false; n + 1],
+            normal_in_c: vec![Vector2::zeros(); n * rpk],
+            support_height: vec![0.0; n + 1],
+            height_residual: DVector::zeros(n),
+            z_jerk: DVector::zeros(n),
+            z_states: vec![AxisState::zeros(); n + 1],
+            k_new: vec![k_static; n],
+            k_used: vec![k_static; n],
+            k0: k_static,
+            k_clamped: false,
+            weight_new: vec![s.zmp_weight; n],
+            weight_used: vec![s.zmp_weight; n],
+            zmp_ref: vec![Vector2::zeros(); n + 1],
+            zmp_from_state: DMatrix::zeros(n, 3),
+            zmp_from_jerk: DMatrix::zeros(n, n),
+            weighted_zmp_from_jerk: DMatrix::zeros(n, n),
+            hessian_block: DMatrix::zeros(n, n),
+            free_zmp: [DVector::zeros(n), DVector::zeros(n)],
+            residual: DVector::zeros(n),
+            grad_axis: DVector::zeros(n),
+            hessian: vec![0.0; nv * nv],
+            gradient: vec![0.0; nv],
+            ineq: vec![0.0; m * nv],
+            lower: vec![f64::NEG_INFINITY; m],
+            upper: vec![f64::INFINITY; m],
+            hard_solver: None,
+            soft_solver: QpSolver::setup(
+                &QpProblem {
+                    n: nv,
+                    h: &vec![0.0; nv * nv],
+                    g: &vec![0.0; nv],
+                    a_eq: &[],
+                    b_eq: &[],
+                    c: &[],
+                    lo: &[],
+                    hi: &[],
+                    lb: &[],
+                    ub: &[],
+                },
+                s.solver.clone(),
+            )?,
+            hard_hessian_stale: false,
+            hard_matrix_stale: false,
+            soft_hessian_stale: false,
+            jerks: vec![0.0; nv],
+            axis_states: vec![AxisState::zeros(); n + 1],
+            trajectory: ComTrajectory::new(n, s.dt),
+            has_trajectory: false,
+            report: MpcReport::new(n + 1),
+            last_time: None,
+        };
+        // Matrices of the nominal K profile, so that the solvers start from a valid Hessian.
+        ws.rebuild_zmp_prediction(model);
+        ws.build_hessian(model);
+        ws.soft_solver = QpSolver::setup(&ws.problem(0), s.solver.clone())?;
+        if hard {
+            ws.hard_solver = Some(QpSolver::setup(&ws.problem(m), s.solver.clone())?);
+        }
+        Ok(ws)
+    }
+
+    fn problem(&self, m: usize) -> QpProblem<'_> {
+        QpProblem {
+            n: 2 * self.n,
+            h: &self.hessian,
+            g: &self.gradient,
+            a_eq: &[],
+            b_eq: &[],
+            c: &self.ineq[..m * 2 * self.n],
+            lo: &self.lower[..m],
+            hi: &self.upper[..m],
+            lb: &[],
+            ub: &[],
+        }
+    }
+
+    /// Whether this workspace was sized for `model`.
+    pub fn fits(&self, model: &ComMpcModel) -> bool {
+        self.n == model.n
+            && self.n_legs == model.settings.n_legs
+            && self.hard == model.settings.hard_constraints
+    }
+
+    /// Forgets the previous plan and the previous tick's time: the next tick starts from the
+    /// measured state and accepts any time. The solver keeps its warm start.
+    pub fn reset(&mut self) {
+        self.has_trajectory = false;
+        self.last_time = None;
+    }
+
+    /// The trajectory of the last successful tick (at rest at the origin before the first).
+    pub fn trajectory(&self) -> &ComTrajectory {
+        &self.trajectory
+    }
+
+    /// Whether a tick has produced a trajectory since construction or [`Self::reset`].
+    pub fn has_trajectory(&self) -> bool {
+        self.has_trajectory
+    }
+
+    /// The report of the last successful tick.
+    pub fn report(&self) -> &MpcReport {
+        &self.report
+    }
+
+    /// The support polygon of knot `k` (`0..=N`) of the last tick: the hull of the legs the plan
+    /// has in contact at that knot (the margins of the report are measured in it).
+    ///
+    /// # Panics
+    /// If `k > N`.
+    pub fn support_polygon(&self, k: usize) -> &SupportPolygon {
+        &self.polygons[k]
+    }
+
+    /// The polygon the hard constraint and the ZMP reference of knot `k` use: as
+    /// [`Self::support_polygon`], less the legs that lift or land next to the knot when
+    /// [`ComMpcSettings::guard_contact_switches`](super::ComMpcSettings::guard_contact_switches)
+    /// is on (before the shrink margin).
+    ///
+    /// # Panics
+    /// If `k > N`.
+    pub fn constraint_polygon(&self, k: usize) -> &SupportPolygon {
+        &self.guarded[k]
+    }
+
+    /// The hard-constrained QP of the last tick (the soft one has the same $\mathbf H$ and
+    /// $\mathbf g$ and no rows).
+    pub fn qp(&self) -> MpcQp<'_> {
+        let m = self.lower.len();
+        MpcQp {
+            n: 2 * self.n,
+            m,
+            hessian: &self.hessian,
+            gradient: &self.gradient,
+            constraint_matrix: &self.ineq,
+            lower: &self.lower,
+            upper: &self.upper,
+        }
+    }
+
+    /// The QP solution (jerks x then y, m/s³) of the last tick.
+    pub fn jerks(&self) -> &[f64] {
+        &self.jerks
+    }
+
+    // ------------------------------------------------------------------ the tick
+
+    /// Refuses bad input before anything changes.
+    fn check_input(
+        &self,
+        model: &ComMpcModel,
+        time: f64,
+        measured: &ComState,
+        plan: &ContactPlan,
+    ) -> Result<(), ComMpcError> {
+        if !time.is_finite() {
+            return Err(ComMpcError::NonFiniteTime);
+        }
+        if let Some(previous) = self.last_time {
+            if time < previous {
+                return Err(ComMpcError::TimeWentBackwards {
+                    previous,
+                    now: time,
+                });
+            }
+        }
+        if !measured.is_finite() {
+            return Err(ComMpcError::NonFiniteState);
+        }
+        if !model.fits(plan) {
+            return Err(ComMpcError::PlanShape {
+                legs: plan.n_legs(),
+                knots: plan.n_knots(),
+                dt: plan.dt(),
+                expected_legs: model.n_legs(),
+                expected_knots: model.n_knots(),
+                expected_dt: model.dt(),
+            });
+        }
+        if !plan.is_finite() {
+            return Err(ComMpcError::NonFinitePlan);
+        }
+        if !(0..plan.n_knots()).any(|k| plan.contacts_at(k).iter().any(|&c| c)) {
+            return Err(ComMpcError::NoSupport);
+        }
+        Ok(())
+    }
+
+    /// Start state per the feedback setting.
+    fn start_state(
+        &self,
+        model: &ComMpcModel,
+        time: f64,
+        measured: &ComState,
+    ) -> (ComState, FeedbackUsed) {
+        let s = &model.settings;
+        match s.feedback {
+            StateFeedback::Measured => (*measured, FeedbackUsed::Measured),
+            StateFeedback::PreviousPlan => {
+                let tr = &self.trajectory;
+                if !self.has_trajectory || time > tr.end_time() || time < tr.start_time() {
+                    return (*measured, FeedbackUsed::Measured);
+                }
+                let predicted = tr.sample(time).state;
+                let dp = (predicted.position - measured.position).norm();
+                let dv = (predicted.velocity - measured.velocity).norm();
+                if dp > s.reset_position || dv > s.reset_velocity {
+                    (*measured, FeedbackUsed::ResetToMeasured)
+                } else {
+                    (predicted, FeedbackUsed::PreviousPlan)
+                }
+            }
+        }
+    }
+
+    /// Support polygon, hard rows and centroid of every knot; geometry is recomputed only for
+    /// knots whose contacts changed.
+    ///
+    /// With the switch guard on, a leg counts for the constraint polygon of knot `k` only if it
+    /// supports at knots `k - 1`, `k` and `k + 1`: the ZMP between two knots is close to the
+    /// segment joining the knots' ZMPs, so both ends must lie in every support that holds during
+    /// the interval, also when a foot lifts or lands between knots.
+    fn update_geometry(&mut self, model: &ComMpcModel, plan: &ContactPlan) {
+        let s = &model.settings;
+        let nl = self.n_legs;
+        let n = self.n;
+        for k in 0..=n {
+            let pts = plan.points_at(k);
+            let cts = plan.contacts_at(k);
+            let before = plan.contacts_at(k.saturating_sub(1));
+            let after = plan.contacts_at((k + 1).min(n));
+            for (leg, g) in self.guard_scratch.iter_mut().enumerate() {
+                *g = cts[leg] && (!s.guard_contact_switches || (before[leg] && after[leg]));
+            }
+            let cache = k * nl..(k + 1) * nl;
+            let same_points = self.cached_valid[k] && self.cached_points[cache.clone()] == *pts;
+            if !(same_points && self.cached_contacts[cache.clone()] == *cts) {
+                self.polygons[k].set_contacts(pts, cts);
+            }
+            if same_points && self.cached_guard[cache.clone()] == *self.guard_scratch {
+                continue;
+            }
+            self.cached_points[cache.clone()].copy_from_slice(pts);
+            self.cached_contacts[cache.clone()].copy_from_slice(cts);
+            self.cached_guard[cache].copy_from_slice(&self.guard_scratch);
+            self.cached_valid[k] = true;
+            self.guarded[k].set_contacts(pts, &self.guard_scratch);
+            if k >= 1 && self.hard {
+                let rows = &mut self.rows[(k - 1) * self.rpk..k * self.rpk];
+                match self.guarded[k].zmp_constraints(s.shrink_margin, s.band_tolerance, rows) {
+                    Ok(c) => {
+                        self.row_count[k] = c;
+                        self.collapsed[k] = false;
+                    }
+                    Err(_) => {
+                        self.row_count[k] = 0;
+                        self.collapsed[k] = true;
+                    }
+                }
+            }
+        }
+        // ZMP reference: the centroid, held over knots without support (they carry no weight).
+        let mut last = None;
+        for k in 0..=n {
+            if let Some(c) = self.guarded[k].centroid() {
+                last = Some(c);
+                self.zmp_ref[k] = c;
+            } else if let Some(c) = last {
+                self.zmp_ref[k] = c;
+            }
+        }
+        let first = (0..=n).find_map(|k| self.guarded[k].centroid());
+        if let Some(c) = first {
+            for k in 0..=n {
+                if self.guarded[k].kind() != SupportKind::None {
+                    break;
+                }
+                self.zmp_ref[k] = c;
+            }
+        }
+    }
+
+    /// Height profile (paper Sec. IV-B): nominal height above the mean support height, smoothed by
+    /// a jerk model; then $K$ per knot (paper Eq. 11).
+    fn update_height(&mut self, model: &ComMpcModel, plan: &ContactPlan, x0z: &AxisState) {
+        let s = &model.settings;
+        let n = self.n;
+        let mut last = None;
+        for k in 0..=n {
+            if let Some(h) = mean_support_height(plan.points_at(k), plan.contacts_at(k)) {
+                last = Some(h);
+                self.support_height[k] = h;
+            } else if let Some(h) = last {
+                self.support_height[k] = h;
+            }
+        }
+        let first =
+            (0..=n).find_map(|k| mean_support_height(plan.points_at(k), plan.contacts_at(k)));
+        if let Some(h) = first {
+            for k in 0..=n {
+                if plan.contacts_at(k).iter().any(|&c| c) {
+                    break;
+                }
+                self.support_height[k] = h;
+            }
+        }
+        // r − P_ps X⁰_z for knots 1..=N, with r_k = h_k + nominal height
+        let pps = model.prediction.pos_from_state();
+        for i in 0..n {
+            let free = pps[(i, 0)] * x0z[0] + pps[(i, 1)] * x0z[1] + pps[(i, 2)] * x0z[2];
+            self.height_residual[i] = self.support_height[i + 1] + s.nominal_height - free;
+        }
+        // U_z = G (r − P_ps X⁰_z)
+        self.z_jerk
+            .gemv(1.0, &model.height_gain, &self.height_residual, 0.0);
+        model
+            .prediction
+            .rollout(x0z, self.z_jerk.as_slice(), &mut self.z_states);
+        // K_k = (C_z,k − h_k) / (C̈_z,k + g), guarded
+        let mut clamped = false;
+        for k in 0..=n {
+            let z = &self.z_states[k];
+            let kk = s.cart_table.k(z[0] - self.support_height[k], z[2]);
+            clamped |= kk.clamped;
+            if k == 0 {
+                self.k0 = kk.k;
+            } else {
+                self.k_new[k - 1] = kk.k;
+            }
+        }
+        self.k_clamped = clamped;
+        for k in 1..=n {
+            self.weight_new[k - 1] = if self.guarded[k].kind() == SupportKind::None {
+                0.0
+            } else {
+                s.zmp_weight
+            };
+        }
+    }
+
+    fn rebuild_zmp_prediction(&mut self, model: &ComMpcModel) {
+        model.prediction.zmp_into(
+            &self.k_used,
+            &mut self.zmp_from_state,
+            &mut self.zmp_from_jerk,
+        );
+    }
+
+    /// $\mathbf H = \operatorname{blkdiag}(\mathbf H_b, \mathbf H_b)$,
+    /// $\mathbf H_b = 2(\alpha \mathbf I + \mathbf P_{zu}^T \mathbf W \mathbf P_{zu})$ (paper Eq. 13).
+    fn build_hessian(&mut self, model: &ComMpcModel) {
+        let n = self.n;
+        let alpha = model.settings.jerk_weight;
+        // W P_zu
+        self.weighted_zmp_from_jerk.copy_from(&self.zmp_from_jerk);
+        for i in 0..n {
+            let w = self.weight_used[i];
+            self.weighted_zmp_from_jerk.row_mut(i).scale_mut(w);
+        }
+        // H_b = P_zuᵀ (W P_zu)
+        self.zmp_from_jerk
+            .tr_mul_to(&self.weighted_zmp_from_jerk, &mut self.hessian_block);
+        let nv = 2 * n;
+        for c in 0..n {
+            for r in 0..n {
+                // H_b = 2(α I + P_zuᵀ W P_zu)
+                let v = 2.0 * (self.hessian_block[(r, c)] + if r == c { alpha } else { 0.0 });
+                self.hessian[r + c * nv] = v;
+                self.hessian[(n + r) + (n + c) * nv] = v;
+            }
+        }
+    }
+
+    /// Gradient, constraint rows and bounds for the start state.
+    fn build_linear_terms(&mut self, x0: &ComState) {
+        let n = self.n;
+        let nv = 2 * n;
+        for axis in 0..2 {
+            let xa = x0.axis(axis);
+            // free ZMP response P_zs X⁰
+            self.free_zmp[axis].gemv(1.0, &self.zmp_from_state, &xa, 0.0);
+            for i in 0..n {
+                // W (P_zs X⁰ − Z_ref)
+                self.residual[i] =
+                    self.weight_used[i] * (self.free_zmp[axis][i] - self.zmp_ref[i + 1][axis]);
+            }
+            // g = 2 P_zuᵀ W (P_zs X⁰ − Z_ref)
+            self.grad_axis
+                .gemv_tr(2.0, &self.zmp_from_jerk, &self.residual, 0.0);
+            self.gradient[axis * n..(axis + 1) * n].copy_from_slice(self.grad_axis.as_slice());
+        }
+        if !self.hard {
+            return;
+        }
+        let m = self.lower.len();
+        let rpk = self.rpk;
+        for k in 1..=n {
+            let i = k - 1;
+            let zs = Vector2::new(self.free_zmp[0][i], self.free_zmp[1][i]);
+            for j in 0..rpk {
+                let r = i * rpk + j;
+                if j >= self.row_count[k] {
+                    self.lower[r] = f64::NEG_INFINITY;
+                    self.upper[r] = f64::INFINITY;
+                    continue;
+                }
+                let row = self.rows[r];
+                // a·(P_zs X⁰ + P_zu U) ∈ [l, u]  ⇒  a·P_zu U ∈ [l − a·P_zs X⁰, u − a·P_zs X⁰]
+                let free = row.normal.dot(&zs);
+                self.lower[r] = row.lower - free;
+                self.upper[r] = row.upper - free;
+                if row.normal != self.normal_in_c[r] {
+                    self.normal_in_c[r] = row.normal;
+                    self.hard_matrix_stale = true;
+                    for u in 0..n {
+                        let pz = self.zmp_from_jerk[(i, u)];
+                        self.ineq[r + u * m] = row.normal.x * pz;
+                        self.ineq[r + (n + u) * m] = row.normal.y * pz;
+                    }
+                }
+            }
+        }
+        debug_assert_eq!(self.ineq.len(), m * nv);
+    }
+
+    /// One MPC tick; see [`com_mpc_step`](super::com_mpc_step).
+    pub(crate) fn step(
+        &mut self,
+        model: &ComMpcModel,
+        time: f64,
+        measured: &ComState,
+        plan: &ContactPlan,
+    ) -> Result<MpcOutput<'_>, ComMpcError> {
+        debug_assert!(self.fits(model), "workspace built for another model");
+        self.check_input(model, time, measured, plan)?;
+        let s = &model.settings;
+        let n = self.n;
+        let (x0, feedback) = self.start_state(model, time, measured);
+
+        self.update_geometry(model, plan);
+        self.update_height(model, plan, &x0.axis(2));
+
+        // Keep K (and the matrices) unless some knot's K moved beyond the tolerance.
+        let k_moved = self
+            .k_new
+            .iter()
+            .zip(&self.k_used)
+            .any(|(a, b)| (a - b).abs() > s.k_tolerance);
+        let w_moved = self.weight_new != self.weight_used;
+        let matrices_changed = k_moved || w_moved;
+        if k_moved {
+            self.k_used.copy_from_slice(&self.k_new);
+            self.rebuild_zmp_prediction(model);
+            // every row's coefficients are stale now, also those of rows switched off this tick
+            self.normal_in_c
+                .iter_mut()
+                .for_each(|v| *v = Vector2::new(f64::NAN, f64::NAN));
+        }
+        if matrices_changed {
+            self.weight_used.copy_from_slice(&self.weight_new);
+            self.build_hessian(model);
+            self.hard_hessian_stale = true;
+            self.soft_hessian_stale = true;
+        }
+        self.build_linear_terms(&x0);
+
+        // ---- solve: hard problem first (if requested and formable), else / then the soft one
+        let mut iterations = 0;
+        let mut hard_outcome = HardConstraints::Disabled;
+        let mut solved = false;
+        let mut status = SolveStatus::Unsolved;
+        if let Some(solver) = self.hard_solver.as_mut() {
+            if let Some(knot) = (1..=n).find(|&k| self.collapsed[k]) {
+                hard_outcome = HardConstraints::Dropped(DropReason::CollapsedSupport { knot });
+            } else {
+                let mut ok = true;
+                if self.hard_hessian_stale {
+                    ok &= solver.update_hessian(&self.hessian).is_ok();
+                }
+                if self.hard_matrix_stale {
+                    ok &= solver.update_ineq_matrix(&self.ineq).is_ok();
+                }
+                ok &= solver.update_linear_cost(&self.gradient).is_ok();
+                ok &= solver.update_ineq_bounds(&self.lower, &self.upper).is_ok();
+                self.hard_hessian_stale = false;
+                self.hard_matrix_stale = false;
+                status = if ok {
+                    solver.solve()
+                } else {
+                    SolveStatus::NumericalError
+                };
+                let sol = solver.solution();
+                iterations += sol.iterations;
+                if status.is_usable() && sol.x.iter().all(|v| v.is_finite()) {
+                    self.jerks.copy_from_slice(sol.x);
+                    hard_outcome = HardConstraints::Enforced;
+                    solved = true;
+                } else {
+                    hard_outcome = HardConstraints::Dropped(DropReason::Solver(status));
+                }
+            }
+        }
+        if !solved {
+            let solver = &mut self.soft_solver;
+            let mut ok = true;
+            if self.soft_hessian_stale {
+                ok &= solver.update_hessian(&self.hessian).is_ok();
+                self.soft_hessian_stale = false;
+            }
+            ok &= solver.update_linear_cost(&self.gradient).is_ok();
+            status = if ok {
+                solver.solve()
+            } else {
+                SolveStatus::NumericalError
+            };
+            let sol = solver.solution();
+            iterations += sol.iterations;
+            if status.is_usable() && sol.x.iter().all(|v| v.is_finite()) {
+                self.jerks.copy_from_slice(sol.x);
+                solved = true;
+            }
+        }
+
+        // ---- trajectory
+        let source = if solved {
+            self.write_trajectory(model, time, &x0);
+            if self.trajectory.is_finite() {
+                TrajectorySource::Solved
+            } else {
+                status = SolveStatus::NumericalError;
+                self.fallback_trajectory(model, time, &x0)
+            }
+        } else {
+            self.fallback_trajectory(model, time, &x0)
+        };
+        self.has_trajectory = true;
+        self.last_time = Some(time);
+        self.fill_report(model, time, &x0);
+        let r = &mut self.report;
+        r.status = status;
+        r.hard_constraints = hard_outcome;
+        r.feedback = feedback;
+        r.source = source;
+        r.iterations = iterations;
+        r.matrices_changed = matrices_changed;
+        Ok(MpcOutput {
+            trajectory: &self.trajectory,
+            report: &self.report,
+        })
+    }
+
+    /// Knot states of x and y from the jerks, z from the height profile.
+    fn write_trajectory(&mut self, model: &ComMpcModel, time: f64, x0: &ComState) {
+        let n = self.n;
+        self.trajectory.set_start_time(time);
+        for axis in 0..2 {
+            let u = &self.jerks[axis * n..(axis + 1) * n];
+            model
+                .prediction
+                .rollout(&x0.axis(axis), u, &mut self.axis_states);
+            for k in 0..=n {
+                self.trajectory.knots_mut()[k].set_axis(axis, &self.axis_states[k]);
+            }
+            for (j, &uj) in u.iter().enumerate() {
+                self.trajectory.jerks_mut()[j][axis] = uj;
+            }
+        }
+        for k in 0..=n {
+            let z = self.z_states[k];
+            self.trajectory.knots_mut()[k].set_axis(2, &z);
+        }
+        for j in 0..n {
+            self.trajectory.jerks_mut()[j][2] = self.z_jerk[j];
+        }
+    }
+
+    /// Nothing solved: keep the previous trajectory if there is one, else zero jerk from `x0`.
+    fn fallback_trajectory(
+        &mut self,
+        model: &ComMpcModel,
+        time: f64,
+        x0: &ComState,
+    ) -> TrajectorySource {
+        if self.has_trajectory && self.trajectory.is_finite() {
+            return TrajectorySource::HeldPrevious;
+        }
+        self.jerks.iter_mut().for_each(|u| *u = 0.0);
+        self.write_trajectory(model, time, x0);
+        if !self.trajectory.is_finite() {
+            // Only a start state near overflow gets here: hold it still.
+            let hold = ComState::at_rest(measured_or_zero(x0));
+            self.trajectory
+                .knots_mut()
+                .iter_mut()
+                .for_each(|k| *k = hold);
+            self.trajectory
+                .jerks_mut()
+                .iter_mut()
+                .for_each(|j| *j = Vector3::zeros());
+        }
+        TrajectorySource::ZeroJerk
+    }
+
+    fn fill_report(&mut self, model: &ComMpcModel, time: f64, x0: &ComState) {
+        let n = self.n;
+        let alpha = model.settings.jerk_weight;
+        let dt = model.dt();
+        let mut cost = 0.0;
+        for k in 0..=n {
+            let kk = if k == 0 { self.k0 } else { self.k_used[k - 1] };
+            let st = if k == 0 {
+                *x0
+            } else {
+                self.trajectory.sample(time + k as f64 * dt).state
+            };
+            // Z = C − K C̈ (paper Eq. 11)
+            let z = Vector2::new(
+                st.position.x - kk * st.acceleration.x,
+                st.position.y - kk * st.acceleration.y,
+            );
+            let r = &mut self.report;
+            r.support[k] = self.polygons[k].kind();
+            r.margins[k] = self.polygons[k].margin(&z);
+            r.zmp[k] = z;
+            r.zmp_reference[k] = self.zmp_ref[k];
+            r.k[k] = kk;
+            r.support_height[k] = self.support_height[k];
+            if k >= 1 {
+                cost += self.weight_used[k - 1] * (z - self.zmp_ref[k]).norm_squared();
+            }
+        }
+        for u in &self.jerks {
+            cost += alpha * u * u;
+        }
+        self.report.cost = cost;
+        self.report.k_clamped = self.k_clamped;
+    }
+}
+
+fn measured_or_zero(x: &ComState) -> Vector3<f64> {
+    if x.position.iter().all(|v| v.is_finite()) {
+        x.position
+    } else {
+        Vector3::zeros()
+    }
+}
