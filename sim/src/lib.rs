@@ -1,7 +1,59 @@
 //! # hylo-sim
 //!
-//! MuJoCo physics simulation of wheeled-legged robots for hylo.
+//! MuJoCo physics simulation of wheeled-legged robots for hylo (issue 7): the robot's URDF in a
+//! scene of flat ground and box obstacles, driven like the real robot (position servos with
+//! velocity feed-forward on every joint, velocity servos on the wheels), observed like the real
+//! robot (IMU and joint encoders, with optional seeded noise), and scored from MuJoCo's ground
+//! truth (base pose and velocity in hylo's conventions, contacts with named geoms, wheel slip).
+//!
+//! ```no_run
+//! use hylo_sim::{Scene, Sim, SimSettings};
+//! # fn joint_names() -> Vec<&'static str> { vec![] }
+//! let order = joint_names(); // hylo-robot's joint order
+//! let mut sim = Sim::new("robot/urdf/pholus.urdf".as_ref(), &order, &Scene::flat(), &SimSettings::default())?;
+//! let hold: Vec<f64> = sim.ground_truth().q[7..].to_vec();
+//! let zero = vec![0.0; sim.dof()];
+//! let _ = sim.set_command(&hold, &zero)?;
+//! sim.step_n(1000);
+//! let (roll, pitch) = sim.ground_truth().roll_pitch();
+//! # let _ = (roll, pitch);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+//!
+//! The MuJoCo library itself is fetched by the build script (see the README's "MuJoCo" section).
+//! Without the default `mujoco` feature the crate is empty.
 #![warn(missing_docs)]
 
+#[cfg(feature = "mujoco")]
+mod error;
+#[cfg(feature = "mujoco")]
+mod model;
+#[cfg(feature = "mujoco")]
+mod noise;
+#[cfg(feature = "mujoco")]
+mod observation;
+#[cfg(feature = "mujoco")]
+mod scene;
+#[cfg(feature = "mujoco")]
+mod settings;
+#[cfg(feature = "mujoco")]
+mod sim;
+
+#[cfg(feature = "mujoco")]
+pub use error::{InputError, SettingsError, SimError};
+#[cfg(feature = "mujoco")]
+pub use observation::{
+    Contact, ContactPartner, GroundTruth, ImuReading, ObstacleFace, SensorReading, WheelContact,
+};
+#[cfg(feature = "mujoco")]
+pub use scene::{BoxObstacle, Scene};
+#[cfg(feature = "mujoco")]
+pub use settings::{
+    Integrator, JointServo, JointServoOverride, SensorNoise, SimSettings, WheelServo,
+};
+#[cfg(feature = "mujoco")]
+pub use sim::{CommandStatus, Sim};
+
+/// The MuJoCo bindings, for what this API does not cover.
 #[cfg(feature = "mujoco")]
 pub use mujoco_rs;

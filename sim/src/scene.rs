@@ -1,0 +1,92 @@
+//! The world the robot moves in: flat ground at height 0 and box obstacles.
+
+use crate::error::SettingsError;
+use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
+
+/// A rigid box fixed in the world (a brick, a plank, a step), as a perception module reports it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BoxObstacle {
+    /// Name used in contact reports (need not be unique). Default `obstacle_<index>` when empty.
+    pub name: String,
+    /// Pose of the box centre in the world frame (`world_from_box`).
+    pub pose: Isometry3<f64>,
+    /// Full extents along the box's own x, y, z axes, m (all > 0).
+    pub size: Vector3<f64>,
+}
+
+impl BoxObstacle {
+    /// A box resting on the ground: centre of its footprint at (`x`, `y`), rotated by `yaw` (rad)
+    /// about the vertical, `length` along its x, `width` along its y, `height` up.
+    ///
+    /// # Examples
+    /// ```
+    /// use hylo_sim::BoxObstacle;
+    /// let brick = BoxObstacle::on_ground("brick", 1.5, 0.2, 0.0, 1.2, 0.3, 0.15);
+    /// assert!((brick.top_height() - 0.15).abs() < 1e-12);
+    /// ```
+    pub fn on_ground(
+        name: &str,
+        x: f64,
+        y: f64,
+        yaw: f64,
+        length: f64,
+        width: f64,
+        height: f64,
+    ) -> Self {
+        Self {
+            name: name.to_owned(),
+            pose: Isometry3::from_parts(
+                Translation3::new(x, y, 0.5 * height),
+                UnitQuaternion::from_axis_angle(&Vector3::z_axis(), yaw),
+            ),
+            size: Vector3::new(length, width, height),
+        }
+    }
+
+    /// Height of the highest point of the box, m.
+    pub fn top_height(&self) -> f64 {
+        let r = self.pose.rotation.to_rotation_matrix();
+        let half = 0.5 * self.size;
+        // Support function of the box in +z: sum of |R_zi| h_i.
+        let reach = (0..3).map(|i| r[(2, i)].abs() * half[i]).sum::<f64>();
+        self.pose.translation.z + reach
+    }
+}
+
+/// Flat ground at z = 0 plus static box obstacles.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Scene {
+    /// The obstacles, in the order contact reports index them.
+    pub obstacles: Vec<BoxObstacle>,
+}
+
+impl Scene {
+    /// Flat ground, no obstacles.
+    pub fn flat() -> Self {
+        Self::default()
+    }
+
+    /// Checks every obstacle.
+    ///
+    /// # Errors
+    /// [`SettingsError::BadObstacle`] for a non-finite pose or a size that is not positive.
+    pub fn validate(&self) -> Result<(), SettingsError> {
+        for (index, o) in self.obstacles.iter().enumerate() {
+            let t = o.pose.translation.vector;
+            let q = o.pose.rotation.coords;
+            if !t.iter().chain(q.iter()).all(|v| v.is_finite()) {
+                return Err(SettingsError::BadObstacle {
+                    index,
+                    problem: "pose is not finite",
+                });
+            }
+            if !o.size.iter().all(|s| s.is_finite() && *s > 0.0) {
+                return Err(SettingsError::BadObstacle {
+                    index,
+                    problem: "size must be finite and > 0",
+                });
+            }
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,64 @@
+//! Standing still on flat ground with the neutral pose held by the joint servos.
+
+mod common;
+
+use hylo_sim::{ContactPartner, Scene, SimSettings};
+
+#[test]
+fn model_loads_with_every_joint_and_four_wheels() {
+    let sim = common::pholus(&Scene::flat(), &SimSettings::default());
+    assert_eq!(sim.dof(), 41);
+    assert_eq!(sim.wheel_count(), 4);
+    for w in 0..4 {
+        assert!((sim.wheel_radius(w) - 0.078).abs() < 1e-9);
+        assert!(sim
+            .joint_names()
+            .nth(sim.wheel_joint(w))
+            .unwrap()
+            .starts_with("wheel_"));
+    }
+    assert!((sim.timestep() - 0.001).abs() < 1e-15);
+}
+
+#[test]
+fn neutral_pose_stands_upright_for_five_seconds() {
+    let mut sim = common::pholus(&Scene::flat(), &SimSettings::default());
+    let z0 = sim.ground_truth().q[2];
+    let mut worst = 0.0_f64;
+    for _ in 0..5000 {
+        sim.step();
+        let (roll, pitch) = sim.ground_truth().roll_pitch();
+        worst = worst.max(roll.abs()).max(pitch.abs());
+    }
+    let gt = sim.ground_truth();
+    assert!(
+        worst.to_degrees() < 2.0,
+        "max |roll|, |pitch| = {:.3} deg",
+        worst.to_degrees()
+    );
+    assert!(
+        (gt.q[2] - z0).abs() < 0.02,
+        "base height {} -> {}",
+        z0,
+        gt.q[2]
+    );
+    assert!(
+        gt.q[0].hypot(gt.q[1]) < 0.01,
+        "drifted to ({}, {})",
+        gt.q[0],
+        gt.q[1]
+    );
+    let wheels = sim.wheels().to_vec();
+    for (k, w) in wheels.iter().enumerate() {
+        assert!(w.in_contact, "wheel {k} lifted");
+        assert_eq!(w.partner, Some(ContactPartner::Floor));
+        // 92 kg on four wheels: about 225 N each.
+        assert!(
+            w.normal_force > 120.0 && w.normal_force < 330.0,
+            "wheel {k} carries {} N",
+            w.normal_force
+        );
+    }
+    // Only the wheels touch anything.
+    assert!(sim.contacts().iter().all(|c| c.wheel.is_some()));
+}
