@@ -6,3 +6,5 @@
 #![warn(missing_docs)]
 
 pub mod com_mpc;
+
+pub mod footstep;

@@ -1,0 +1,51 @@
+//! Hybrid foot placement planning (paper Sec. II-A, Eqs. 1-9, Figs. 2-4).
+//!
+//! Each foot is described by $(\mathbf r_i, c_i)$ (paper Eq. 1) and its velocity
+//! $\dot{\mathbf r}_i$, for n legs. The virtual centre, the centroid of the nominal foot
+//! configuration $\mathbf L_i$ carried by the pelvis, moves with the user's command
+//! $(\dot{\mathbf r}_0, \omega)$ (after the model's velocity and acceleration limits). From it the
+//! planner derives, at the controller rate:
+//!
+//! - **Driving** (Eq. 4): $\dot{\mathbf r}_i = \dot{\mathbf r}_0 + \omega\times\mathbf l_i +
+//!   \dot{\mathbf l}_i$, $c_i = 1$, with an optional change of the support shape ([`Stance`]); the
+//!   wheels steer along their foot velocities (rate-limited, reverse spin rather than a turn of
+//!   more than 90°; the base waits while the wheels turn to a new direction).
+//! - **Walking** (Eqs. 5-6): a periodic gait in the model's lift sequence with stationary
+//!   supporting feet and footholds at $\mathbf r_0 + \mathbf R(\theta)\mathbf L_i$.
+//! - **Hybrid obstacle crossing** (Eqs. 7-8): the feet keep rolling with the virtual centre in
+//!   x, y; each lifts at the distance $\mathbf d_i$ of Eq. 7 before an obstacle, with the lift time
+//!   $T_{lf}$ of a quintic profile bounded by $\dot r^z_{max}$, clears it by the clearance, and lands
+//!   after it, or onto it and rolls on its top if it is long (Fig. 4). The crossing pattern of
+//!   Fig. 3 follows from speed and obstacle size; the planner slows down to avoid speed-induced
+//!   overlaps (b → a unless `allow_pace`, d → c) and stops before what it cannot cross.
+//! - **Moonwalk** (Eq. 9): each foot swings forward and rolls back, $\int_t^{t+T}\dot{\mathbf
+//!   r}_i\,dt = 0$.
+//!
+//! Paper Eqs. 2-3 are checked on every tick's plan ([`KinematicCheck`]). The MPC gets its contact
+//! plan over the horizon from [`HybridPlanner::fill_contact_plan`]; [`GaitGraph`] records the
+//! extended gait graph of Fig. 2.
+//!
+//! Swings that have started are committed: their lift-off never repeats, their landing follows the
+//! terrain as perceived at each tick; new or moved obstacles change only the swings not yet started.
+
+mod command;
+mod error;
+pub mod gait_graph;
+mod geometry;
+mod lookahead;
+mod model;
+mod output;
+mod planner;
+mod settings;
+
+pub use command::{LocomotionCommand, MotionMode, Stance, Twist};
+pub use error::PlannerError;
+pub use gait_graph::{GaitGraph, GaitInterval, GaitSample};
+pub use geometry::{lift_time, Pose2};
+pub use model::{ModelError, PlannerModel};
+pub use output::{
+    CrossingPattern, FootReference, KinematicCheck, LegPhase, ObstacleIssue, PlannerOutput,
+    PlannerStatus, Reactions, VirtualCentre,
+};
+pub use planner::{check_kinematics, HybridPlanner, PlannerInit};
+pub use settings::{PlannerSettings, SettingsError};

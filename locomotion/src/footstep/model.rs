@@ -1,0 +1,265 @@
+//! The planner's robot model: legs, nominal foot configuration $\mathbf L_i$, wheels, Eq. 2
+//! distances and the hardware limits. Built once; never changes.
+
+use nalgebra::Vector2;
+
+/// Bad model data.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum ModelError {
+    /// No legs, or per-leg lists of different lengths.
+    #[error("model needs at least one leg and per-leg data of equal length: {names} names, {feet} nominal feet")]
+    LegCount {
+        /// Number of leg names.
+        names: usize,
+        /// Number of nominal feet.
+        feet: usize,
+    },
+    /// The lift sequence is not a permutation of the legs.
+    #[error("lift sequence must list every leg exactly once")]
+    LiftSequence,
+    /// A Eq. 2 distance matrix of the wrong size or with min ≥ max.
+    #[error("Eq. 2 distances must be n×n with 0 ≤ min < max (legs {0} and {1})")]
+    Distances(usize, usize),
+    /// The nominal configuration itself breaks Eq. 2.
+    #[error("nominal feet {0} and {1} break Eq. 2")]
+    NominalBreaksEq2(usize, usize),
+    /// A parameter that must be finite and positive.
+    #[error("model parameter `{0}` must be finite and positive")]
+    Parameter(&'static str),
+}
+
+/// Immutable description of the robot for the planner (paper Eqs. 1-9). Frames: the virtual
+/// centre's heading frame has x forward, y left, z up; lengths in m, angles in rad.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PlannerModel {
+    /// Leg names, in leg order (the order of every per-leg slice; Pholus: LF, RF, LH, RH).
+    pub leg_names: Vec<String>,
+    /// Nominal foot configuration $\mathbf L_i$ (paper Eq. 6): contact points relative to the
+    /// virtual centre in its heading frame (m). The virtual centre is their centroid (paper Eq. 4).
+    pub nominal_feet: Vec<Vector2<f64>>,
+    /// Lift sequence of the periodic gaits (walk, moonwalk), as leg indices (Pholus: LF → RH → RF →
+    /// LH, paper Sec. II-A-2).
+    pub lift_sequence: Vec<usize>,
+    /// Wheel radius r (m). Pholus: 0.078.
+    pub wheel_radius: f64,
+    /// Wheel width (m). Pholus: 0.07.
+    pub wheel_width: f64,
+    /// $\underline L_{ij}$ of paper Eq. 2, row-major n×n (m; diagonal unused).
+    pub min_foot_distance: Vec<f64>,
+    /// $\bar L_{ij}$ of paper Eq. 2, row-major n×n (m; diagonal unused).
+    pub max_foot_distance: Vec<f64>,
+    /// $\dot r^z_{max}$ of paper Eq. 7: maximum vertical foot speed (m/s). Default 0.3.
+    pub max_vertical_speed: f64,
+    /// Highest a foot can be lifted above the surface it leaves or lands on (m). Pholus: 0.25.
+    pub max_lift_height: f64,
+    /// Limit of the commanded linear speed $|\dot{\mathbf r}_0|$ (m/s). Default 1.0.
+    pub max_linear_speed: f64,
+    /// Limit of the commanded yaw rate $|\omega|$ (rad/s). Default 1.0.
+    pub max_angular_speed: f64,
+    /// Linear acceleration limit of the virtual centre (m/s²). Default 0.5.
+    pub max_linear_acceleration: f64,
+    /// Angular acceleration limit of the virtual centre (rad/s²). Default 1.0.
+    pub max_angular_acceleration: f64,
+    /// Deceleration used to brake (stop command, emergency before an obstacle) (m/s²). Default 1.5.
+    pub max_braking_deceleration: f64,
+    /// Steering rate limit of each wheel (rad/s). Default 3.0.
+    pub max_steering_rate: f64,
+    /// Speed limit of a foot's movement $\dot{\mathbf l}_i$ relative to the virtual centre when the
+    /// support shape changes while driving (m/s). Default 0.1.
+    pub max_stance_speed: f64,
+    /// Acceleration limit of that movement (m/s²). Default 0.2.
+    pub max_stance_acceleration: f64,
+}
+
+impl PlannerModel {
+    /// A model with the given legs and nominal feet, the default limits and Eq. 2 distances of
+    /// `0.6 ×` the smallest and `1.6 ×` the largest nominal distance between two feet.
+    ///
+    /// # Errors
+    /// [`ModelError`] for inconsistent data.
+    pub fn new(
+        leg_names: &[&str],
+        nominal_feet: &[Vector2<f64>],
+        lift_sequence: &[usize],
+        wheel_radius: f64,
+        wheel_width: f64,
+    ) -> Result<Self, ModelError> {
+        let n = nominal_feet.len();
+        let mut dmin = f64::INFINITY;
+        let mut dmax: f64 = 0.0;
+        for i in 0..n {
+            for j in 0..n {
+                if i != j {
+                    let d = (nominal_feet[i] - nominal_feet[j]).norm();
+                    dmin = dmin.min(d);
+                    dmax = dmax.max(d);
+                }
+            }
+        }
+        if n == 1 {
+            dmin = 1.0;
+            dmax = 1.0;
+        }
+        let m = Self {
+            leg_names: leg_names.iter().map(|s| s.to_string()).collect(),
+            nominal_feet: nominal_feet.to_vec(),
+            lift_sequence: lift_sequence.to_vec(),
+            wheel_radius,
+            wheel_width,
+            min_foot_distance: vec![0.6 * dmin; n * n],
+            max_foot_distance: vec![1.6 * dmax; n * n],
+            max_vertical_speed: 0.3,
+            max_lift_height: 0.25,
+            max_linear_speed: 1.0,
+            max_angular_speed: 1.0,
+            max_linear_acceleration: 0.5,
+            max_angular_acceleration: 1.0,
+            max_braking_deceleration: 1.5,
+            max_steering_rate: 3.0,
+            max_stance_speed: 0.1,
+            max_stance_acceleration: 0.2,
+        };
+        m.validate()?;
+        Ok(m)
+    }
+
+    /// Pholus (paper Fig. 1): legs LF, RF, LH, RH, nominal feet at (±0.25, ±0.222) m around the
+    /// virtual centre (the wheel centres of `robot/urdf/pholus.urdf`), wheels of radius 0.078 m and
+    /// width 0.07 m, lift sequence LF → RH → RF → LH, leg lift capability 0.25 m.
+    pub fn pholus() -> Self {
+        let feet = [
+            Vector2::new(0.25, 0.222),
+            Vector2::new(0.25, -0.222),
+            Vector2::new(-0.25, 0.222),
+            Vector2::new(-0.25, -0.222),
+        ];
+        let mut m = Self::new(&["LF", "RF", "LH", "RH"], &feet, &[0, 3, 1, 2], 0.078, 0.07)
+            .expect("the Pholus model is consistent");
+        // Wheels must stay apart (a wheel footprint plus a gap) and within the legs' reach.
+        m.min_foot_distance.fill(0.25);
+        m.max_foot_distance.fill(1.0);
+        m
+    }
+
+    /// Number of legs n (paper Eq. 1).
+    pub fn n_legs(&self) -> usize {
+        self.nominal_feet.len()
+    }
+
+    /// $\underline L_{ij}$ (m).
+    pub fn min_distance(&self, i: usize, j: usize) -> f64 {
+        self.min_foot_distance[i * self.n_legs() + j]
+    }
+
+    /// $\bar L_{ij}$ (m).
+    pub fn max_distance(&self, i: usize, j: usize) -> f64 {
+        self.max_foot_distance[i * self.n_legs() + j]
+    }
+
+    /// Characteristic radius ρ (m): the largest $|\mathbf L_i|$, which turns a yaw rate into a
+    /// speed in the planner's generalised speed $\sqrt{v_x^2 + v_y^2 + (\rho\omega)^2}$.
+    pub fn characteristic_radius(&self) -> f64 {
+        self.nominal_feet
+            .iter()
+            .map(|l| l.norm())
+            .fold(0.0, f64::max)
+            .max(0.1)
+    }
+
+    /// Checks the model.
+    ///
+    /// # Errors
+    /// [`ModelError`] naming the problem.
+    pub fn validate(&self) -> Result<(), ModelError> {
+        let n = self.nominal_feet.len();
+        if n == 0 || self.leg_names.len() != n {
+            return Err(ModelError::LegCount {
+                names: self.leg_names.len(),
+                feet: n,
+            });
+        }
+        let mut seen = vec![false; n];
+        if self.lift_sequence.len() != n {
+            return Err(ModelError::LiftSequence);
+        }
+        for &i in &self.lift_sequence {
+            if i >= n || seen[i] {
+                return Err(ModelError::LiftSequence);
+            }
+            seen[i] = true;
+        }
+        if self.min_foot_distance.len() != n * n || self.max_foot_distance.len() != n * n {
+            return Err(ModelError::Distances(0, 0));
+        }
+        for i in 0..n {
+            for j in 0..n {
+                if i == j {
+                    continue;
+                }
+                let (lo, hi) = (self.min_distance(i, j), self.max_distance(i, j));
+                if !(lo.is_finite() && hi.is_finite() && lo >= 0.0 && lo < hi) {
+                    return Err(ModelError::Distances(i, j));
+                }
+                let d = (self.nominal_feet[i] - self.nominal_feet[j]).norm();
+                if d <= lo || d >= hi {
+                    return Err(ModelError::NominalBreaksEq2(i, j));
+                }
+            }
+        }
+        if !self
+            .nominal_feet
+            .iter()
+            .all(|l| l.x.is_finite() && l.y.is_finite())
+        {
+            return Err(ModelError::Parameter("nominal_feet"));
+        }
+        let positive = [
+            ("wheel_radius", self.wheel_radius),
+            ("wheel_width", self.wheel_width),
+            ("max_vertical_speed", self.max_vertical_speed),
+            ("max_lift_height", self.max_lift_height),
+            ("max_linear_speed", self.max_linear_speed),
+            ("max_angular_speed", self.max_angular_speed),
+            ("max_linear_acceleration", self.max_linear_acceleration),
+            ("max_angular_acceleration", self.max_angular_acceleration),
+            ("max_braking_deceleration", self.max_braking_deceleration),
+            ("max_steering_rate", self.max_steering_rate),
+            ("max_stance_speed", self.max_stance_speed),
+            ("max_stance_acceleration", self.max_stance_acceleration),
+        ];
+        for (name, v) in positive {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(ModelError::Parameter(name));
+            }
+        }
+        Ok(())
+    }
+
+    /// Leg index by name.
+    pub fn leg_index(&self, name: &str) -> Option<usize> {
+        self.leg_names.iter().position(|n| n == name)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn pholus_is_valid() {
+        let m = PlannerModel::pholus();
+        assert_eq!(m.n_legs(), 4);
+        assert_eq!(m.leg_index("RH"), Some(3));
+        assert!(m.validate().is_ok());
+    }
+
+    #[test]
+    fn bad_models_are_refused() {
+        let f = [Vector2::new(0.3, 0.0), Vector2::new(-0.3, 0.0)];
+        assert!(PlannerModel::new(&["A", "B"], &f, &[0, 0], 0.1, 0.05).is_err());
+        assert!(PlannerModel::new(&["A"], &f, &[0, 1], 0.1, 0.05).is_err());
+        assert!(PlannerModel::new(&["A", "B"], &f, &[1, 0], -0.1, 0.05).is_err());
+        // A biped and a hexapod are fine.
+        assert!(PlannerModel::new(&["A", "B"], &f, &[1, 0], 0.1, 0.05).is_ok());
+    }
+}

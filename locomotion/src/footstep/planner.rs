@@ -1,0 +1,1603 @@
+//! [`HybridPlanner`]: the workspace of the hybrid foot placement planner and its tick.
+
+use super::command::{LocomotionCommand, MotionMode, Stance, Twist};
+use super::error::PlannerError;
+use super::geometry::{
+    equivalent_heading, lift_time, point_velocity, ramp_distance, ramp_time, smooth_step, wrap_pi,
+    Move, Pose2,
+};
+use super::lookahead::{Lookahead, StretchKind, FLAT_TOLERANCE};
+use super::model::PlannerModel;
+use super::output::{
+    CrossingPattern, FootReference, KinematicCheck, LegPhase, ObstacleIssue, PlannerOutput,
+    Reactions, VirtualCentre,
+};
+use super::settings::PlannerSettings;
+use hylo_dynamics::terrain::{wheel_footprint_radius, Terrain};
+use hylo_dynamics::ContactPlan;
+use nalgebra::{Vector2, Vector3};
+
+/// Most vertical moves queued in one swing.
+const MAX_MOVES: usize = 4;
+/// Speed below which the virtual centre counts as at rest (generalised, m/s).
+const REST_SPEED: f64 = 1e-4;
+
+/// How the robot was standing when the planner starts: measured feet and base pose.
+#[derive(Copy, Clone, Debug)]
+pub struct PlannerInit<'a> {
+    /// Time (s).
+    pub time: f64,
+    /// Base (pelvis) position x, y in the world (m): the virtual centre's position.
+    pub base_xy: Vector2<f64>,
+    /// Base yaw (rad): the virtual centre's heading.
+    pub base_yaw: f64,
+    /// Measured contact points of the wheels (world frame, m), leg order. All are taken as
+    /// supporting.
+    pub feet: &'a [Vector3<f64>],
+    /// Measured wheel headings in the world frame (rad), leg order; `None`: the base yaw.
+    pub wheel_headings: Option<&'a [f64]>,
+    /// Current base velocity in the heading frame (usually zero).
+    pub twist: Twist,
+}
+
+#[derive(Copy, Clone, Debug, Default)]
+struct Leg {
+    swing: bool,
+    /// Support: surface under the foot. Swing: surface it left.
+    support_z: f64,
+    /// Swing: surface it will land on.
+    land_z: f64,
+    /// Height at lift-off.
+    z_lo: f64,
+    moves: [Move; MAX_MOVES],
+    n_moves: usize,
+    /// Swing: planned apex height.
+    apex: f64,
+    descending: bool,
+    t_td: f64,
+    /// Swing: the foot has been over the conflict it lifted for.
+    cleared: bool,
+    /// Odometer interval of the conflict this swing crosses.
+    task: (f64, f64),
+    // Periodic gaits.
+    t_lo: f64,
+    xy_lo: Vector2<f64>,
+    xy_to: Vector2<f64>,
+    next_lift: f64,
+    rolling_back: bool,
+    rb_t0: f64,
+    // Rolling modes: offset from the virtual centre (heading frame) and its rate.
+    l: Vector2<f64>,
+    l_dot: Vector2<f64>,
+    heading: f64,
+    heading_rate: f64,
+    pos: Vector3<f64>,
+    vel: Vector3<f64>,
+}
+
+impl Leg {
+    /// Swing height and vertical velocity at `t` from the queued moves.
+    fn swing_z(&self, t: f64) -> (f64, f64) {
+        let mut z = self.z_lo;
+        let mut vz = 0.0;
+        for m in &self.moves[..self.n_moves] {
+            let (dz, v) = m.eval(t);
+            z += dz;
+            vz += v;
+        }
+        (z, vz)
+    }
+
+    fn moves_end(&self) -> f64 {
+        self.moves[..self.n_moves]
+            .iter()
+            .map(|m| m.t1())
+            .fold(self.t_lo, f64::max)
+    }
+
+    /// Height the swing reaches once its queued moves are done.
+    fn planned_top(&self) -> f64 {
+        self.z_lo + self.moves[..self.n_moves].iter().map(|m| m.dz).sum::<f64>()
+    }
+
+    fn push_move(&mut self, m: Move) {
+        if self.n_moves < MAX_MOVES {
+            self.moves[self.n_moves] = m;
+            self.n_moves += 1;
+        } else {
+            // Fold the oldest finished move into z_lo to make room.
+            self.z_lo += self.moves[0].dz;
+            self.moves.copy_within(1.., 0);
+            self.moves[MAX_MOVES - 1] = m;
+        }
+    }
+}
+
+/// The hybrid foot placement planner (paper Sec. II-A): a workspace sized by [`HybridPlanner::new`],
+/// advanced by [`HybridPlanner::tick`] at the controller rate, never allocating after `new`.
+///
+/// # Examples
+/// ```
+/// use hylo_dynamics::Terrain;
+/// use hylo_locomotion::footstep::{HybridPlanner, LocomotionCommand, MotionMode, PlannerModel,
+///     PlannerSettings};
+/// let model = PlannerModel::pholus();
+/// let mut planner = HybridPlanner::new(&model, &PlannerSettings::default()).unwrap();
+/// let terrain = Terrain::default();
+/// planner.reset_nominal(0.0, 0.0, 0.0, 0.0, &terrain);
+/// let cmd = LocomotionCommand::new(MotionMode::Drive, 0.3, 0.0, 0.0);
+/// for k in 1..=400 {
+///     let out = planner.tick(k as f64 * 0.005, &cmd, &terrain).unwrap();
+///     assert!(out.feet.iter().all(|f| f.in_contact));
+/// }
+/// assert!((planner.output().centre.twist.vx - 0.3).abs() < 1e-9);
+/// ```
+#[derive(Clone, Debug)]
+pub struct HybridPlanner {
+    model: PlannerModel,
+    settings: PlannerSettings,
+    rho: f64,
+    footprint: f64,
+    max_obstacles: usize,
+    initialised: bool,
+    time: f64,
+    active: MotionMode,
+    requested: MotionMode,
+    pose: Pose2,
+    xi: Twist,
+    /// Direction of motion (unit generalised speed).
+    dir: Twist,
+    /// Odometer: generalised distance travelled.
+    sigma: f64,
+    /// Last valid stance target.
+    stance: Stance,
+    legs: Vec<Leg>,
+    look: Lookahead,
+    /// Governor result of the last step: allowed generalised speed and its acceleration.
+    lambda_goal: f64,
+    gait_t0: f64,
+    /// Periodic gaits: an obstacle blocks the way ahead.
+    barrier: bool,
+    out: PlannerOutput,
+    reactions: Reactions,
+    // Scratch.
+    offsets: Vec<Vector2<f64>>,
+    groups: Vec<u64>,
+    gate: Vec<Option<Gate>>,
+}
+
+/// A leg's next conflict as seen by the governor.
+#[derive(Copy, Clone, Debug)]
+struct Gate {
+    /// τ where the conflict starts and ends.
+    start: f64,
+    end: f64,
+    top: f64,
+    obstacle: usize,
+    /// Surface after the conflict.
+    z_after: f64,
+    /// Apex height needed.
+    apex: f64,
+    crossable: Result<(), ObstacleIssue>,
+}
+
+impl HybridPlanner {
+    /// Builds the workspace for `model` and `settings`, with room for `16` obstacles (see
+    /// [`HybridPlanner::with_capacity`]).
+    ///
+    /// # Errors
+    /// [`PlannerError::Model`] or [`PlannerError::Settings`].
+    ///
+    /// # Allocation
+    /// All buffers are allocated here; nothing allocates afterwards.
+    pub fn new(model: &PlannerModel, settings: &PlannerSettings) -> Result<Self, PlannerError> {
+        Self::with_capacity(model, settings, hylo_dynamics::terrain::DEFAULT_MAX_OBSTACLES)
+    }
+
+    /// As [`HybridPlanner::new`], for terrains of up to `max_obstacles` obstacles.
+    ///
+    /// # Errors
+    /// As [`HybridPlanner::new`].
+    pub fn with_capacity(
+        model: &PlannerModel,
+        settings: &PlannerSettings,
+        max_obstacles: usize,
+    ) -> Result<Self, PlannerError> {
+        model.validate()?;
+        settings.validate()?;
+        let n = model.n_legs();
+        if n > 64 {
+            return Err(PlannerError::Dimension {
+                name: "legs",
+                len: n,
+                expected: 64,
+            });
+        }
+        Ok(Self {
+            rho: model.characteristic_radius(),
+            footprint: wheel_footprint_radius(model.wheel_radius, model.wheel_width),
+            max_obstacles,
+            initialised: false,
+            time: 0.0,
+            active: MotionMode::Stop,
+            requested: MotionMode::Stop,
+            pose: Pose2::default(),
+            xi: Twist::ZERO,
+            dir: Twist::new(1.0, 0.0, 0.0),
+            sigma: 0.0,
+            stance: Stance::NOMINAL,
+            legs: vec![Leg::default(); n],
+            look: Lookahead::new(model, settings, max_obstacles),
+            lambda_goal: 0.0,
+            gait_t0: 0.0,
+            barrier: false,
+            out: PlannerOutput::new(n),
+            reactions: Reactions::default(),
+            offsets: vec![Vector2::zeros(); n],
+            groups: vec![0; n],
+            gate: vec![None; n],
+            model: model.clone(),
+            settings: *settings,
+        })
+    }
+
+    /// The model.
+    pub fn model(&self) -> &PlannerModel {
+        &self.model
+    }
+
+    /// The settings.
+    pub fn settings(&self) -> &PlannerSettings {
+        &self.settings
+    }
+
+    /// Replaces the settings (e.g. `allow_pace`) between ticks.
+    ///
+    /// # Errors
+    /// [`PlannerError::Settings`]; the old settings are then kept. Changing `preview_distance` or
+    /// `preview_step` here is refused (they size the workspace).
+    pub fn set_settings(&mut self, settings: &PlannerSettings) -> Result<(), PlannerError> {
+        settings.validate()?;
+        if (settings.preview_distance / settings.preview_step).ceil()
+            != (self.settings.preview_distance / self.settings.preview_step).ceil()
+        {
+            return Err(PlannerError::Settings(
+                super::settings::SettingsError::OutOfRange {
+                    name: "preview_distance",
+                    value: settings.preview_distance,
+                    expected: "unchanged sample count after set-up",
+                },
+            ));
+        }
+        self.settings = *settings;
+        self.look.valid = false;
+        Ok(())
+    }
+
+    /// The last tick's output.
+    pub fn output(&self) -> &PlannerOutput {
+        &self.out
+    }
+
+    /// The mode being executed.
+    pub fn mode(&self) -> MotionMode {
+        self.active
+    }
+
+    /// Initialises the planner from the robot's measured state, so that a start or restart does
+    /// not jump: the virtual centre at the base pose, every foot supporting where it is measured,
+    /// the mode `Stop`.
+    ///
+    /// # Errors
+    /// [`PlannerError::Dimension`] for slices of the wrong length, [`PlannerError::NonFiniteState`].
+    pub fn reset(&mut self, init: &PlannerInit<'_>, terrain: &Terrain) -> Result<(), PlannerError> {
+        let n = self.model.n_legs();
+        if init.feet.len() != n {
+            return Err(PlannerError::Dimension {
+                name: "feet",
+                len: init.feet.len(),
+                expected: n,
+            });
+        }
+        if let Some(h) = init.wheel_headings {
+            if h.len() != n {
+                return Err(PlannerError::Dimension {
+                    name: "wheel_headings",
+                    len: h.len(),
+                    expected: n,
+                });
+            }
+            if !h.iter().all(|v| v.is_finite()) {
+                return Err(PlannerError::NonFiniteState("wheel_headings"));
+            }
+        }
+        if !init.time.is_finite() {
+            return Err(PlannerError::NonFiniteState("time"));
+        }
+        if !(init.base_xy.iter().all(|v| v.is_finite()) && init.base_yaw.is_finite()) {
+            return Err(PlannerError::NonFiniteState("base"));
+        }
+        if !init.feet.iter().all(|f| f.iter().all(|v| v.is_finite())) {
+            return Err(PlannerError::NonFiniteState("feet"));
+        }
+        if !init.twist.is_finite() {
+            return Err(PlannerError::NonFiniteState("twist"));
+        }
+        self.time = init.time;
+        self.pose = Pose2 {
+            p: init.base_xy,
+            theta: init.base_yaw,
+        };
+        self.xi = init.twist;
+        self.sigma = 0.0;
+        self.active = MotionMode::Stop;
+        self.requested = MotionMode::Stop;
+        self.stance = Stance::NOMINAL;
+        self.lambda_goal = 0.0;
+        self.barrier = false;
+        self.look.valid = false;
+        for (i, leg) in self.legs.iter_mut().enumerate() {
+            let f = init.feet[i];
+            let surf = terrain.height_at(f.x, f.y);
+            *leg = Leg {
+                support_z: if (surf - f.z).abs() <= 0.02 { surf } else { f.z },
+                l: self.pose.inverse_transform(&f.xy()),
+                heading: init.wheel_headings.map_or(init.base_yaw, |h| h[i]),
+                pos: f,
+                ..Leg::default()
+            };
+            leg.land_z = leg.support_z;
+            leg.pos.z = leg.support_z;
+        }
+        self.initialised = true;
+        self.reactions = Reactions::default();
+        self.write_output(terrain);
+        Ok(())
+    }
+
+    /// Initialises the planner with the virtual centre at `(x, y)`, heading `yaw`, and every foot
+    /// at its nominal place on the terrain.
+    pub fn reset_nominal(&mut self, time: f64, x: f64, y: f64, yaw: f64, terrain: &Terrain) {
+        let pose = Pose2 {
+            p: Vector2::new(x, y),
+            theta: yaw,
+        };
+        let n = self.model.n_legs();
+        // Stack buffer for the feet: up to 64 legs.
+        let mut feet = [Vector3::zeros(); 64];
+        for (i, f) in feet.iter_mut().enumerate().take(n) {
+            let q = pose.transform(&self.model.nominal_feet[i]);
+            *f = Vector3::new(q.x, q.y, terrain.height_at(q.x, q.y));
+        }
+        let init = PlannerInit {
+            time,
+            base_xy: pose.p,
+            base_yaw: yaw,
+            feet: &feet[..n],
+            wheel_headings: None,
+            twist: Twist::ZERO,
+        };
+        // Finite by construction.
+        let _ = self.reset(&init, terrain);
+    }
+
+    /// Advances the plan to time `t` (s) under `command` and `terrain`, and returns the references.
+    ///
+    /// Mode changes: between `Drive`, `HybridCrossing` and `Stop` immediately (swings that have
+    /// started are finished in any mode); to or from `Walk` and `Moonwalk` once the robot has come
+    /// to rest with all feet supporting (it decelerates and finishes its swings first, reported as
+    /// `mode_change_pending`). Nothing jumps.
+    ///
+    /// # Errors
+    /// [`PlannerError`] for a non-finite command, a time that does not advance or a stale gap, a
+    /// terrain larger than the planner's capacity, or a tick before `reset`; the planner is then
+    /// unchanged and [`HybridPlanner::output`] still holds the last valid output.
+    ///
+    /// # Allocation
+    /// None.
+    pub fn tick(
+        &mut self,
+        t: f64,
+        command: &LocomotionCommand,
+        terrain: &Terrain,
+    ) -> Result<&PlannerOutput, PlannerError> {
+        if !self.initialised {
+            return Err(PlannerError::NotInitialised);
+        }
+        if !command.twist.is_finite()
+            || !command.stance.length_scale.is_finite()
+            || !command.stance.width_scale.is_finite()
+        {
+            return Err(PlannerError::NonFiniteCommand);
+        }
+        if command.stance.length_scale <= 0.0 || command.stance.width_scale <= 0.0 {
+            return Err(PlannerError::InvalidStance);
+        }
+        if !t.is_finite() || t <= self.time {
+            return Err(PlannerError::TimeNotAdvancing {
+                time: t,
+                previous: self.time,
+            });
+        }
+        let gap = t - self.time;
+        if gap > self.settings.max_time_gap {
+            return Err(PlannerError::StaleTime {
+                gap,
+                max: self.settings.max_time_gap,
+            });
+        }
+        if terrain.len() > self.max_obstacles {
+            return Err(PlannerError::TooManyObstacles {
+                len: terrain.len(),
+                max: self.max_obstacles,
+            });
+        }
+        self.reactions = Reactions::default();
+        let n_steps = (gap / self.settings.max_time_step).ceil().max(1.0) as usize;
+        self.reactions.time_substepped = n_steps > 1;
+        let h = gap / n_steps as f64;
+        for k in 0..n_steps {
+            let t_k = if k + 1 == n_steps {
+                t
+            } else {
+                self.time + h
+            };
+            self.step(t_k, command, terrain);
+        }
+        self.write_output(terrain);
+        Ok(&self.out)
+    }
+
+    // ---------------------------------------------------------------------------------------
+    // One integration step.
+
+    fn step(&mut self, t: f64, command: &LocomotionCommand, terrain: &Terrain) {
+        let h = t - self.time;
+        self.requested = command.mode;
+        let xi_cmd = self.clamp_command(&command.twist);
+        self.update_stance(&command.stance);
+
+        // Mode transitions.
+        let winding_down = if self.requested != self.active {
+            if is_rolling(self.active) && is_rolling(self.requested) {
+                self.active = self.requested;
+                false
+            } else if self.quiescent() {
+                self.enter(self.requested, t);
+                false
+            } else {
+                self.reactions.mode_change_pending = true;
+                true
+            }
+        } else {
+            false
+        };
+        match self.active {
+            MotionMode::Walk | MotionMode::Moonwalk => {
+                self.gait_step(t, h, &xi_cmd, command, winding_down, terrain)
+            }
+            _ => self.rolling_step(t, h, &xi_cmd, winding_down, terrain),
+        }
+        self.time = t;
+    }
+
+    fn clamp_command(&mut self, xi: &Twist) -> Twist {
+        let m = &self.model;
+        let mut out = *xi;
+        let v = (xi.vx * xi.vx + xi.vy * xi.vy).sqrt();
+        if v > m.max_linear_speed {
+            let k = m.max_linear_speed / v;
+            out.vx *= k;
+            out.vy *= k;
+            self.reactions.command_clamped = true;
+        }
+        if out.omega.abs() > m.max_angular_speed {
+            out.omega = m.max_angular_speed.copysign(out.omega);
+            self.reactions.command_clamped = true;
+        }
+        out
+    }
+
+    fn update_stance(&mut self, s: &Stance) {
+        if *s == self.stance {
+            return;
+        }
+        let n = self.model.n_legs();
+        let target = |l: &Vector2<f64>| Vector2::new(l.x * s.length_scale, l.y * s.width_scale);
+        for i in 0..n {
+            for j in (i + 1)..n {
+                let d =
+                    (target(&self.model.nominal_feet[i]) - target(&self.model.nominal_feet[j])).norm();
+                if d <= self.model.min_distance(i, j) || d >= self.model.max_distance(i, j) {
+                    self.reactions.stance_rejected = true;
+                    return;
+                }
+            }
+        }
+        self.stance = *s;
+    }
+
+    fn stance_target(&self, i: usize) -> Vector2<f64> {
+        let l = self.model.nominal_feet[i];
+        Vector2::new(l.x * self.stance.length_scale, l.y * self.stance.width_scale)
+    }
+
+    fn quiescent(&self) -> bool {
+        self.xi.speed(self.rho) < REST_SPEED
+            && self.legs.iter().all(|l| !l.swing && !l.rolling_back)
+    }
+
+    fn enter(&mut self, mode: MotionMode, t: f64) {
+        self.active = mode;
+        self.barrier = false;
+        self.look.valid = false;
+        let pose = self.pose;
+        let n = self.model.n_legs();
+        let period = self.settings.swing_time + self.settings.stance_time;
+        self.gait_t0 = t + self.settings.gait_start_delay;
+        for (i, leg) in self.legs.iter_mut().enumerate() {
+            leg.l = pose.inverse_transform(&leg.pos.xy());
+            leg.l_dot = Vector2::zeros();
+            leg.xy_lo = leg.pos.xy();
+            leg.xy_to = leg.pos.xy();
+            leg.rolling_back = false;
+            let k = self
+                .model
+                .lift_sequence
+                .iter()
+                .position(|&j| j == i)
+                .unwrap_or(i);
+            leg.next_lift = self.gait_t0 + period * k as f64 / n as f64;
+        }
+    }
+
+    // ---------------------------------------------------------------------------------------
+    // Driving, hybrid crossing and stop (paper Eqs. 4, 7, 8).
+
+    fn accel_lambda(&self, dir: &Twist, lin: f64) -> f64 {
+        let v = (dir.vx * dir.vx + dir.vy * dir.vy).sqrt();
+        let ang = lin * self.model.max_angular_acceleration / self.model.max_linear_acceleration;
+        let a = if v > 1e-9 { lin / v } else { f64::INFINITY };
+        let b = if dir.omega.abs() > 1e-9 {
+            ang / dir.omega.abs()
+        } else {
+            f64::INFINITY
+        };
+        a.min(b)
+    }
+
+    fn rolling_step(&mut self, t: f64, h: f64, xi_cmd: &Twist, winding_down: bool, terrain: &Terrain) {
+        let stop = self.active == MotionMode::Stop || winding_down;
+        let target = if stop { Twist::ZERO } else { *xi_cmd };
+        let lam_target = target.speed(self.rho);
+        let lam_a = self.xi.speed(self.rho);
+        if lam_target > 1e-9 {
+            self.dir = target.scaled(1.0 / lam_target);
+        } else if lam_a > 1e-9 {
+            self.dir = self.xi.scaled(1.0 / lam_a);
+        }
+        let dir = self.dir;
+        let a_norm = self.accel_lambda(&dir, self.model.max_linear_acceleration);
+        let a_brake = self.accel_lambda(&dir, self.model.max_braking_deceleration);
+
+        // Support shape: l_i toward the stance target (paper Eq. 4's l̇_i).
+        for i in 0..self.legs.len() {
+            let tgt = self.stance_target(i);
+            let leg = &mut self.legs[i];
+            let (vmax, amax) = (self.model.max_stance_speed, self.model.max_stance_acceleration);
+            let e = tgt - leg.l;
+            let dist = e.norm();
+            let v_des = if dist > 1e-9 {
+                e * (vmax.min((2.0 * amax * dist).sqrt()) / dist)
+            } else {
+                Vector2::zeros()
+            };
+            let dv = v_des - leg.l_dot;
+            let dvn = dv.norm();
+            leg.l_dot += if dvn > amax * h { dv * (amax * h / dvn) } else { dv };
+            let step = leg.l_dot * h;
+            if step.norm() >= dist {
+                leg.l = tgt;
+                leg.l_dot = Vector2::zeros();
+            } else {
+                leg.l += step;
+            }
+            self.offsets[i] = leg.l;
+        }
+
+        // Look-ahead.
+        let need_look = !terrain.is_empty() || self.legs.iter().any(|l| l.swing);
+        if need_look && self.look.stale(terrain, &dir, self.sigma, &self.offsets) {
+            self.look.build(
+                &self.model,
+                &self.settings,
+                terrain,
+                self.pose,
+                dir,
+                self.sigma,
+                &self.offsets,
+            );
+        }
+        let tau = self.sigma - self.look.sigma0;
+        let crossing = self.active == MotionMode::HybridCrossing && !winding_down;
+
+        // Gates and crossing groups.
+        let mut cap = f64::INFINITY;
+        let mut cap_is_gate = false;
+        let mut gate_cap_brake = f64::INFINITY;
+        let n = self.legs.len();
+        for i in 0..n {
+            self.gate[i] = None;
+            self.groups[i] = 1 << i;
+        }
+        if need_look && self.look.valid {
+            for i in 0..n {
+                self.gate[i] = self.gate_of(i, tau, crossing);
+            }
+            // Legs whose conflicts overlap in τ must swing together.
+            for i in 0..n {
+                for j in 0..n {
+                    if i != j {
+                        if let (Some(a), Some(b)) = (self.gate[i], self.gate[j]) {
+                            if a.start < b.end && b.start < a.end {
+                                self.groups[i] |= 1 << j;
+                            }
+                        }
+                    }
+                }
+            }
+            for i in 0..n {
+                if let Some(g) = &mut self.gate[i] {
+                    let size = self.groups[i].count_ones() as usize;
+                    if g.crossable.is_ok() && n - size < self.settings.min_support_legs_forced {
+                        g.crossable = Err(ObstacleIssue::TooManyLegsAtOnce);
+                    }
+                }
+            }
+            // Caps.
+            for i in 0..n {
+                let Some(g) = self.gate[i] else { continue };
+                let leg = &self.legs[i];
+                let d = (g.start - tau).max(0.0);
+                let ready = if leg.swing {
+                    if leg.cleared {
+                        continue;
+                    }
+                    let extra = if g.apex > leg.planned_top() + 1e-6 {
+                        lift_time(g.apex - leg.planned_top(), self.model.max_vertical_speed)
+                    } else {
+                        0.0
+                    };
+                    (leg.moves_end() - t).max(0.0) + extra
+                } else {
+                    match g.crossable {
+                        Ok(()) => lift_time(g.apex - leg.support_z, self.model.max_vertical_speed),
+                        Err(issue) => {
+                            // Stop before it at the normal deceleration.
+                            let stop_tau = (self.settings.stop_margin / self.look.legs[i].foot_rate.max(1e-9))
+                                .min(d);
+                            let c = (2.0 * a_norm * (d - stop_tau).max(0.0)).sqrt();
+                            if c < cap {
+                                cap = c;
+                                cap_is_gate = true;
+                            }
+                            gate_cap_brake = gate_cap_brake.min((2.0 * a_brake * d).sqrt());
+                            if c < lam_target {
+                                self.reactions.stopped_before_obstacle = Some(issue);
+                                self.reactions.obstacle = Some(g.obstacle);
+                            }
+                            continue;
+                        }
+                    }
+                };
+                // Wait for another leg's swing if this one may not lift with it (pattern cap).
+                let mut wait = 0.0;
+                let mut wait_dist = 0.0;
+                for j in 0..n {
+                    if j == i || self.groups[i] & (1 << j) != 0 {
+                        continue;
+                    }
+                    let other = &self.legs[j];
+                    let Some(go) = self.gate[j] else {
+                        if other.swing {
+                            // Already past its conflict: its landing time.
+                            let rem = if other.descending {
+                                other.t_td - t
+                            } else {
+                                lift_time(other.planned_top() - other.land_z, self.model.max_vertical_speed)
+                            };
+                            if !self.may_overlap(i, j) {
+                                wait = f64::max(wait, rem.max(0.0));
+                            }
+                        }
+                        continue;
+                    };
+                    // Only legs that meet their conflict first.
+                    if go.start > g.start || self.may_overlap(i, j) {
+                        continue;
+                    }
+                    let rem = if other.descending {
+                        (other.t_td - t).max(0.0)
+                    } else {
+                        lift_time(go.apex - go.z_after, self.model.max_vertical_speed)
+                    };
+                    let d_other = (go.end - tau).max(0.0);
+                    if rem + 0.0 > wait || d_other > wait_dist {
+                        wait = wait.max(rem);
+                        wait_dist = wait_dist.max(d_other);
+                    }
+                }
+                let c_time = if ready + wait > 1e-9 {
+                    (d - wait_dist).max(0.0) / (ready + wait)
+                } else {
+                    f64::INFINITY
+                };
+                if c_time < cap {
+                    cap = c_time;
+                    cap_is_gate = true;
+                }
+                if c_time < lam_target {
+                    if wait > 0.0 {
+                        self.reactions.slowed_for_pattern = true;
+                    } else {
+                        self.reactions.slowed_to_lift = true;
+                    }
+                    self.reactions.obstacle = Some(g.obstacle);
+                }
+                gate_cap_brake = gate_cap_brake.min((2.0 * a_brake * d).sqrt());
+            }
+            // Landing feet: stay over their landing stretch until they touch down.
+            for i in 0..n {
+                let leg = &self.legs[i];
+                if leg.swing && leg.descending {
+                    let path = &self.look.legs[i];
+                    let st = path.stretches[path.index_at(tau)];
+                    if !st.is_conflict() && st.end.is_finite() {
+                        let rem = (leg.t_td - t).max(1e-6);
+                        cap = cap.min((st.end - tau).max(0.0) / rem);
+                    }
+                }
+            }
+        }
+
+        // Wheels turn first (steering alignment).
+        let align = self.alignment(&target, lam_target);
+        if align < 1.0 - 1e-12 && lam_target > 0.0 {
+            self.reactions.waiting_for_steering = true;
+        }
+        let lam_goal = (lam_target * align).min(cap).max(0.0);
+        self.lambda_goal = lam_goal;
+        if lam_target > 0.0 {
+            self.out.status.speed_scale = lam_goal / lam_target;
+        } else {
+            self.out.status.speed_scale = 1.0;
+        }
+        let goal = if lam_target > 1e-12 {
+            target.scaled(lam_goal / lam_target)
+        } else {
+            Twist::ZERO
+        };
+
+        // Twist update under acceleration limits; the braking limit to stop, or to respect a gate.
+        let over_gate = cap_is_gate && lam_a > cap * 1.001 + 1e-6;
+        let brake = self.active == MotionMode::Stop || over_gate;
+        let (lin, ang) = if brake {
+            let r = self.model.max_braking_deceleration / self.model.max_linear_acceleration;
+            (self.model.max_braking_deceleration, self.model.max_angular_acceleration * r)
+        } else {
+            (self.model.max_linear_acceleration, self.model.max_angular_acceleration)
+        };
+        if over_gate && lam_a > cap + a_norm * h {
+            self.reactions.emergency_brake = true;
+        }
+        self.xi = rate_limit(&self.xi, &goal, lin * h, ang * h);
+
+        // Integrate the virtual centre and check that no foot would touch an obstacle.
+        let new_pose = self.pose.moved(&self.xi, h);
+        let new_sigma = self.sigma + self.xi.speed(self.rho) * h;
+        if !terrain.is_empty() && self.would_touch(&new_pose, t, terrain) {
+            self.reactions.held_to_avoid_contact = true;
+            self.xi = Twist::ZERO;
+        } else {
+            self.pose = new_pose;
+            self.sigma = new_sigma;
+        }
+
+        // Vertical motion of each leg: lift (Eq. 7), clear, land (Eq. 8).
+        let tau = self.sigma - self.look.sigma0;
+        let lam_now = self.xi.speed(self.rho);
+        for i in 0..n {
+            self.update_leg_vertical(i, t, tau, lam_now, lam_goal, a_norm, crossing, h);
+        }
+
+        // Foot positions and velocities (Eq. 4 / Eq. 8).
+        for i in 0..n {
+            let leg = &mut self.legs[i];
+            let q = self.pose.transform(&leg.l);
+            let v = point_velocity(self.pose.theta, &self.xi, &leg.l, &leg.l_dot);
+            let (z, vz) = if leg.swing {
+                leg.swing_z(t)
+            } else {
+                (leg.support_z, 0.0)
+            };
+            leg.pos = Vector3::new(q.x, q.y, z);
+            leg.vel = Vector3::new(v.x, v.y, vz);
+        }
+        self.steer(h, &target, true);
+    }
+
+    fn gate_of(&self, i: usize, tau: f64, crossing: bool) -> Option<Gate> {
+        let path = &self.look.legs[i];
+        let leg = &self.legs[i];
+        let (k, st) = path.next_conflict(tau)?;
+        let StretchKind::Conflict { top, obstacle } = st.kind else {
+            return None;
+        };
+        let z_after = match path.stretches.get(k + 1).filter(|_| k + 1 < path.len) {
+            Some(s) => match s.kind {
+                StretchKind::Level { z, .. } => z,
+                StretchKind::Conflict { top, .. } => top,
+            },
+            None => leg.support_z,
+        };
+        let from = if leg.swing { leg.z_lo } else { leg.support_z };
+        let apex = top.max(from).max(z_after) + self.settings.clearance;
+        let crossable = if !crossing && !leg.swing {
+            Err(ObstacleIssue::ModeDoesNotCross)
+        } else if apex - from.min(z_after) > self.model.max_lift_height + 1e-9 {
+            Err(ObstacleIssue::TooTall)
+        } else {
+            Ok(())
+        };
+        Some(Gate {
+            start: st.start,
+            end: st.end,
+            top,
+            obstacle,
+            z_after,
+            apex,
+            crossable,
+        })
+    }
+
+    /// Whether legs `i` and `j` may be in the air together when their swings overlap only
+    /// because of speed.
+    fn may_overlap(&self, i: usize, j: usize) -> bool {
+        let n = self.legs.len();
+        let together = (self.groups[i] | self.groups[j]).count_ones() as usize;
+        let required = if self.settings.allow_pace {
+            self.settings.min_support_legs_forced
+        } else {
+            self.settings.min_support_legs
+        };
+        n.saturating_sub(together) >= required
+    }
+
+    /// Whether leg `i` may lift now given the legs in the air.
+    fn may_lift(&self, i: usize) -> bool {
+        let n = self.legs.len();
+        let mut swinging = 0u64;
+        for (j, l) in self.legs.iter().enumerate() {
+            if l.swing {
+                swinging |= 1 << j;
+            }
+        }
+        let after = n - swinging.count_ones() as usize - 1;
+        let forced = swinging & !self.groups[i] == 0 || self.settings.allow_pace;
+        let required = if forced {
+            self.settings.min_support_legs_forced
+        } else {
+            self.settings.min_support_legs
+        };
+        after >= required
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn update_leg_vertical(
+        &mut self,
+        i: usize,
+        t: f64,
+        tau: f64,
+        lam_now: f64,
+        lam_goal: f64,
+        a_norm: f64,
+        crossing: bool,
+        h: f64,
+    ) {
+        let vz = self.model.max_vertical_speed;
+        let clearance = self.settings.clearance;
+        if !self.look.valid {
+            // No terrain in view: a swing lands where it is (an obstacle that vanished).
+            let leg = &mut self.legs[i];
+            if leg.swing && !leg.descending && t >= leg.moves_end() {
+                let (z, _) = leg.swing_z(t);
+                let land = leg.land_z;
+                leg.push_move(Move {
+                    t0: t,
+                    duration: lift_time(z - land, vz).max(1e-3),
+                    dz: land - z,
+                });
+                leg.descending = true;
+                leg.t_td = leg.moves_end();
+            }
+            if leg.swing && leg.descending && t >= leg.t_td {
+                leg.swing = false;
+                leg.support_z = leg.land_z;
+                leg.n_moves = 0;
+            }
+            return;
+        }
+        let gate = self.gate[i];
+        let foot_rate = self.look.legs[i].foot_rate.max(1e-9);
+        let margin_tau = self.settings.stop_margin / foot_rate;
+        let path_idx = self.look.legs[i].index_at(tau);
+        let st = self.look.legs[i].stretches[path_idx];
+        let may_lift = self.may_lift(i);
+        let leg = &mut self.legs[i];
+        if leg.swing {
+            if leg.descending {
+                if t >= leg.t_td {
+                    leg.swing = false;
+                    leg.support_z = leg.land_z;
+                    leg.n_moves = 0;
+                }
+                return;
+            }
+            if st.is_conflict() {
+                leg.cleared = true;
+                leg.task.1 = self.look.sigma0 + st.end;
+            }
+            // Raise the apex if the conflict ahead (or under) needs it.
+            if let StretchKind::Conflict { top, .. } = st.kind {
+                let need = top + clearance;
+                if need > leg.planned_top() + 1e-6 {
+                    let start = leg.moves_end().max(t);
+                    let dz = need - leg.planned_top();
+                    leg.push_move(Move {
+                        t0: start,
+                        duration: lift_time(dz, vz),
+                        dz,
+                    });
+                    leg.apex = need;
+                }
+            } else if let Some(g) = gate {
+                if !leg.cleared && g.apex > leg.planned_top() + 1e-6 {
+                    let start = leg.moves_end().max(t);
+                    let dz = g.apex - leg.planned_top();
+                    leg.push_move(Move {
+                        t0: start,
+                        duration: lift_time(dz, vz),
+                        dz,
+                    });
+                    leg.apex = g.apex;
+                }
+            }
+            // Land once over a level stretch long enough for the descent.
+            if let StretchKind::Level { z, .. } = st.kind {
+                let nothing_ahead = gate.is_none_or(|g| g.start - tau > lam_now * 2.0 + 4.0 * margin_tau);
+                if (leg.cleared || nothing_ahead) && t >= leg.moves_end() {
+                    let top = leg.planned_top();
+                    let t_down = lift_time(top - z, vz).max(1e-3);
+                    let travel = ramp_distance(lam_now, lam_goal, a_norm, t_down + h);
+                    if st.end - tau >= travel + margin_tau {
+                        leg.push_move(Move {
+                            t0: t,
+                            duration: t_down,
+                            dz: z - top,
+                        });
+                        leg.descending = true;
+                        leg.t_td = t + t_down;
+                        leg.land_z = z;
+                    }
+                }
+            }
+            return;
+        }
+        // Supporting leg: keep its surface in step with the terrain's level under it.
+        if let StretchKind::Level { z, .. } = st.kind {
+            if (z - leg.support_z).abs() < 0.01 {
+                leg.support_z = z;
+            }
+        }
+        let Some(g) = gate else { return };
+        if g.crossable.is_err() || !crossing || !may_lift {
+            return;
+        }
+        let t_up = lift_time(g.apex - leg.support_z, vz);
+        let d = g.start - tau;
+        // Eq. 7: lift when the distance to the obstacle is what the foot covers while lifting.
+        if ramp_distance(lam_now, lam_goal, a_norm, t_up + 2.0 * h) >= d {
+            leg.swing = true;
+            leg.descending = false;
+            leg.cleared = false;
+            leg.t_lo = t;
+            leg.z_lo = leg.support_z;
+            leg.n_moves = 0;
+            leg.push_move(Move {
+                t0: t,
+                duration: t_up.max(1e-3),
+                dz: g.apex - leg.support_z,
+            });
+            leg.apex = g.apex;
+            leg.land_z = g.z_after;
+            leg.task = (self.look.sigma0 + g.start, self.look.sigma0 + g.end);
+        }
+    }
+
+    /// Whether moving the virtual centre to `pose` makes a foot touch an obstacle.
+    fn would_touch(&self, pose: &Pose2, t: f64, terrain: &Terrain) -> bool {
+        let rf = self.footprint;
+        for leg in &self.legs {
+            let q = pose.transform(&leg.l);
+            let z = if leg.swing {
+                leg.swing_z(t).0
+            } else {
+                leg.support_z
+            };
+            for pr in terrain.prisms() {
+                if pr.top <= z + FLAT_TOLERANCE {
+                    continue;
+                }
+                let d = pr.signed_distance(&q);
+                if d < rf {
+                    // Standing inside a level top at its height is fine.
+                    if pr.level && !leg.swing && d <= -rf && (pr.top - z).abs() < FLAT_TOLERANCE {
+                        continue;
+                    }
+                    // Was it already touching before the move? Then moving away is allowed.
+                    let q0 = self.pose.transform(&leg.l);
+                    if pr.signed_distance(&q0) < rf && d >= pr.signed_distance(&q0) {
+                        continue;
+                    }
+                    return true;
+                }
+            }
+        }
+        false
+    }
+
+    /// Factor in [0, 1] on the speed while wheels are misaligned with the commanded direction.
+    fn alignment(&self, target: &Twist, lam_target: f64) -> f64 {
+        if lam_target <= 1e-12 {
+            return 1.0;
+        }
+        let s = &self.settings;
+        let mut worst: f64 = 0.0;
+        for leg in &self.legs {
+            if leg.swing {
+                continue;
+            }
+            let v = point_velocity(self.pose.theta, target, &leg.l, &Vector2::zeros());
+            if v.norm() < s.steering_speed_threshold {
+                continue;
+            }
+            let dir = v.y.atan2(v.x);
+            let e = (equivalent_heading(leg.heading, dir) - leg.heading).abs();
+            worst = worst.max(e);
+        }
+        ((s.steering_wait_angle - worst) / (s.steering_wait_angle - s.steering_ok_angle)).clamp(0.0, 1.0)
+    }
+
+    /// Steering: each wheel toward its foot velocity (or the commanded direction when slow),
+    /// rate-limited, never turning by more than 90° (reverse spin instead).
+    fn steer(&mut self, h: f64, target: &Twist, rolling: bool) {
+        let rate = self.model.max_steering_rate;
+        let thr = self.settings.steering_speed_threshold;
+        let theta = self.pose.theta;
+        for leg in self.legs.iter_mut() {
+            let v = leg.vel.xy();
+            let want = if (rolling || !leg.swing) && v.norm() >= thr {
+                Some(v.y.atan2(v.x))
+            } else if rolling {
+                let vt = point_velocity(theta, target, &leg.l, &Vector2::zeros());
+                (vt.norm() >= thr).then(|| vt.y.atan2(vt.x))
+            } else {
+                None
+            };
+            let old = leg.heading;
+            if let Some(d) = want {
+                let goal = equivalent_heading(old, d);
+                let step = (goal - old).clamp(-rate * h, rate * h);
+                leg.heading = old + step;
+            }
+            leg.heading_rate = if h > 0.0 { (leg.heading - old) / h } else { 0.0 };
+        }
+    }
+
+    // ---------------------------------------------------------------------------------------
+    // Walking (Eqs. 5-6) and moonwalk (Eq. 9).
+
+    fn gait_step(
+        &mut self,
+        t: f64,
+        h: f64,
+        xi_cmd: &Twist,
+        command: &LocomotionCommand,
+        winding_down: bool,
+        terrain: &Terrain,
+    ) {
+        let s = self.settings;
+        let period = s.swing_time + s.stance_time;
+        let moon = self.active == MotionMode::Moonwalk;
+        // Virtual centre: walks with the command (limited by the stride), stays in the moonwalk.
+        let mut target = if winding_down || moon || self.barrier {
+            Twist::ZERO
+        } else {
+            *xi_cmd
+        };
+        let v = (target.vx * target.vx + target.vy * target.vy).sqrt();
+        let vmax = s.max_stride / period;
+        if v > vmax {
+            target.vx *= vmax / v;
+            target.vy *= vmax / v;
+            self.reactions.command_clamped = true;
+        }
+        if self.barrier && !winding_down {
+            self.reactions.stopped_before_obstacle = Some(ObstacleIssue::ModeDoesNotCross);
+        }
+        let lam_target = target.speed(self.rho);
+        if lam_target > 1e-9 {
+            self.dir = target.scaled(1.0 / lam_target);
+        }
+        self.lambda_goal = lam_target;
+        self.out.status.speed_scale = 1.0;
+        self.xi = rate_limit(
+            &self.xi,
+            &target,
+            self.model.max_linear_acceleration * h,
+            self.model.max_angular_acceleration * h,
+        );
+        self.pose = self.pose.moved(&self.xi, h);
+        self.sigma += self.xi.speed(self.rho) * h;
+
+        let rf = self.footprint + s.horizontal_margin;
+        let vz = self.model.max_vertical_speed;
+        let step_h = s.step_height.min(vz * 0.5 * s.swing_time / super::geometry::SMOOTH_STEP_PEAK_SLOPE);
+        let stride_w = {
+            let sv = Vector2::new(command.twist.vx, command.twist.vy) * period;
+            let sv = if sv.norm() > s.max_stride {
+                sv * (s.max_stride / sv.norm())
+            } else {
+                sv
+            };
+            let (sn, cs) = self.pose.theta.sin_cos();
+            Vector2::new(cs * sv.x - sn * sv.y, sn * sv.x + cs * sv.y)
+        };
+        let n = self.legs.len();
+        let a_norm = self.accel_lambda(&self.dir.clone(), self.model.max_linear_acceleration);
+        let at_rest = self.xi.speed(self.rho) < REST_SPEED && lam_target < 1e-9;
+        for i in 0..n {
+            let nominal = self.stance_target(i);
+            // Foothold of a walking swing landing at t_td: nominal place at the virtual centre's
+            // pose `foothold_phase` into the following stance (Eq. 6).
+            let foothold = |planner: &Self, t_td: f64| -> Vector2<f64> {
+                let dt = (t_td + s.foothold_phase * s.stance_time - t).max(0.0);
+                let lam = planner.xi.speed(planner.rho);
+                let d = ramp_distance(lam, lam_target, a_norm, dt);
+                planner.pose.moved(&planner.dir, d).transform(&nominal)
+            };
+            let leg_swing = self.legs[i].swing;
+            if !leg_swing && !self.legs[i].rolling_back && t >= self.legs[i].next_lift {
+                self.legs[i].next_lift += period;
+                if winding_down {
+                    continue;
+                }
+                let xy = self.legs[i].pos.xy();
+                let to = if moon {
+                    xy + stride_w
+                } else {
+                    foothold(self, t + s.swing_time)
+                };
+                if (to - xy).norm() < 0.01 && (moon || at_rest) {
+                    // Nothing to step for.
+                    continue;
+                }
+                let leg = &mut self.legs[i];
+                leg.swing = true;
+                leg.t_lo = t;
+                leg.t_td = t + s.swing_time;
+                leg.xy_lo = xy;
+                leg.xy_to = to;
+                leg.z_lo = leg.support_z;
+                leg.land_z = terrain.height_at(to.x, to.y);
+                leg.n_moves = 0;
+            }
+            let leg_swing = self.legs[i].swing;
+            if leg_swing {
+                if !moon {
+                    let t_td = self.legs[i].t_td;
+                    let to = foothold(self, t_td);
+                    self.legs[i].xy_to = to;
+                }
+                // An obstacle in the way: shorten the step to stop before it.
+                let (from, to, z_lo) = (self.legs[i].xy_lo, self.legs[i].xy_to, self.legs[i].z_lo);
+                if let Some((u, j)) = terrain.first_obstacle_along(from, to, rf, z_lo + FLAT_TOLERANCE) {
+                    let len = (to - from).norm();
+                    let keep = (u * len - s.stop_margin).max(0.0);
+                    self.legs[i].xy_to = if len > 1e-9 {
+                        from + (to - from) * (keep / len)
+                    } else {
+                        from
+                    };
+                    self.barrier = true;
+                    self.reactions.stopped_before_obstacle = Some(ObstacleIssue::ModeDoesNotCross);
+                    self.reactions.obstacle = Some(j);
+                }
+                let leg = &mut self.legs[i];
+                let apex = leg.z_lo.max(leg.land_z) + step_h;
+                let half = 0.5 * s.swing_time;
+                if leg.n_moves == 0 {
+                    leg.push_move(Move {
+                        t0: leg.t_lo,
+                        duration: half,
+                        dz: apex - leg.z_lo,
+                    });
+                    leg.push_move(Move {
+                        t0: leg.t_lo + half,
+                        duration: half,
+                        dz: leg.land_z - apex,
+                    });
+                    leg.apex = apex;
+                }
+                let k = ((t - leg.t_lo) / s.swing_time).clamp(0.0, 1.0);
+                let (sk, dsk, _) = smooth_step(k);
+                let d = leg.xy_to - leg.xy_lo;
+                let (z, vzz) = leg.swing_z(t);
+                let xy = leg.xy_lo + d * sk;
+                let vxy = d * (dsk / s.swing_time);
+                leg.pos = Vector3::new(xy.x, xy.y, z);
+                leg.vel = Vector3::new(vxy.x, vxy.y, vzz);
+                if t >= leg.t_td - 1e-12 {
+                    leg.swing = false;
+                    leg.n_moves = 0;
+                    leg.support_z = leg.land_z;
+                    leg.pos = Vector3::new(leg.xy_to.x, leg.xy_to.y, leg.land_z);
+                    leg.vel = Vector3::zeros();
+                    if moon {
+                        leg.rolling_back = true;
+                        leg.rb_t0 = t;
+                    }
+                }
+            } else if self.legs[i].rolling_back {
+                // Moonwalk support: roll back to the lift-off place over T_sw (Eq. 9).
+                let leg = &mut self.legs[i];
+                let k = ((t - leg.rb_t0) / s.swing_time).clamp(0.0, 1.0);
+                let (sk, dsk, _) = smooth_step(k);
+                let d = leg.xy_lo - leg.xy_to;
+                let xy = leg.xy_to + d * sk;
+                let vxy = d * (dsk / s.swing_time);
+                leg.pos = Vector3::new(xy.x, xy.y, leg.support_z);
+                leg.vel = Vector3::new(vxy.x, vxy.y, 0.0);
+                if k >= 1.0 {
+                    leg.rolling_back = false;
+                    leg.pos = Vector3::new(leg.xy_lo.x, leg.xy_lo.y, leg.support_z);
+                    leg.vel = Vector3::zeros();
+                }
+            } else {
+                let leg = &mut self.legs[i];
+                leg.vel = Vector3::zeros();
+                leg.pos.z = leg.support_z;
+            }
+        }
+        if winding_down && self.legs.iter().all(|l| !l.swing && !l.rolling_back) {
+            self.barrier = false;
+        }
+        self.steer(h, &Twist::ZERO, false);
+    }
+
+    // ---------------------------------------------------------------------------------------
+    // Output, checks and the MPC's contact plan.
+
+    fn write_output(&mut self, terrain: &Terrain) {
+        let n = self.legs.len();
+        let mut zsum = 0.0;
+        let mut swinging = 0u64;
+        for (i, leg) in self.legs.iter().enumerate() {
+            let f = &mut self.out.feet[i];
+            let (c, s) = (leg.heading.cos(), leg.heading.sin());
+            let gait_swing = leg.swing && matches!(self.active, MotionMode::Walk | MotionMode::Moonwalk);
+            *f = FootReference {
+                position: leg.pos,
+                velocity: leg.vel,
+                in_contact: !leg.swing,
+                phase: if leg.swing {
+                    LegPhase::Swing
+                } else {
+                    LegPhase::Support
+                },
+                steering_yaw: leg.heading,
+                steering_rate: leg.heading_rate,
+                rolling_speed: if gait_swing {
+                    0.0
+                } else {
+                    leg.vel.x * c + leg.vel.y * s
+                },
+                surface_height: if leg.swing { leg.land_z } else { leg.support_z },
+            };
+            if leg.swing {
+                swinging |= 1 << i;
+                let k = ((self.time - leg.t_lo) / (leg.t_td - leg.t_lo).max(1e-6)).clamp(0.0, 1.0);
+                zsum += leg.z_lo + (leg.land_z - leg.z_lo) * k;
+            } else {
+                zsum += leg.support_z;
+            }
+        }
+        let (sn, cs) = self.pose.theta.sin_cos();
+        self.out.time = self.time;
+        self.out.centre = VirtualCentre {
+            position: Vector3::new(self.pose.p.x, self.pose.p.y, zsum / n as f64),
+            yaw: self.pose.theta,
+            velocity: Vector3::new(
+                cs * self.xi.vx - sn * self.xi.vy,
+                sn * self.xi.vx + cs * self.xi.vy,
+                0.0,
+            ),
+            yaw_rate: self.xi.omega,
+            twist: self.xi,
+        };
+        let st = &mut self.out.status;
+        st.mode = self.active;
+        st.requested_mode = self.requested;
+        st.n_support = n - swinging.count_ones() as usize;
+        st.pattern = classify(&self.model, swinging);
+        st.reactions = self.reactions;
+        st.kinematics = check_kinematics(&self.model, &self.settings, &self.out.feet, terrain);
+    }
+
+    /// Fills `plan` with every leg's contact point and status at each of its knots (knot k at
+    /// t + k·dt of the last tick), predicted from the committed schedule assuming the current
+    /// command is held: the virtual centre moves along its current direction with its speed
+    /// ramping to the allowed speed; swings that have started keep their lift-off and land as
+    /// planned; swings not yet started lift where Eq. 7 says; the periodic gaits follow their
+    /// clocks. A pure function of the planner's state (no side effects).
+    ///
+    /// # Errors
+    /// [`PlannerError::Dimension`] if the plan is not sized for this model's legs.
+    ///
+    /// # Allocation
+    /// None.
+    pub fn fill_contact_plan(&self, plan: &mut ContactPlan) -> Result<(), PlannerError> {
+        let n = self.legs.len();
+        if plan.n_legs() != n {
+            return Err(PlannerError::Dimension {
+                name: "ContactPlan legs",
+                len: plan.n_legs(),
+                expected: n,
+            });
+        }
+        let dt = plan.dt();
+        let lam0 = self.xi.speed(self.rho);
+        let dir = self.dir;
+        let a_norm = self.accel_lambda(&dir, self.model.max_linear_acceleration);
+        let lam1 = self.lambda_goal;
+        let vz = self.model.max_vertical_speed;
+        let gait = matches!(self.active, MotionMode::Walk | MotionMode::Moonwalk);
+        let s = &self.settings;
+        let period = s.swing_time + s.stance_time;
+        for k in 0..plan.n_knots() {
+            let tk = k as f64 * dt;
+            let t_abs = self.time + tk;
+            let d = ramp_distance(lam0, lam1, a_norm, tk);
+            let pose = self.pose.moved(&dir, d);
+            for i in 0..n {
+                let leg = &self.legs[i];
+                if k == 0 {
+                    plan.set(0, i, leg.pos, !leg.swing);
+                    continue;
+                }
+                let (p, c) = if gait {
+                    self.predict_gait_leg(i, t_abs, period)
+                } else {
+                    let xy = pose.transform(&leg.l);
+                    let (z, c) = self.predict_rolling_z(i, tk, t_abs, lam0, lam1, a_norm, vz);
+                    (Vector3::new(xy.x, xy.y, z), c)
+                };
+                plan.set(k, i, p, c);
+            }
+        }
+        Ok(())
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn predict_rolling_z(
+        &self,
+        i: usize,
+        tk: f64,
+        t_abs: f64,
+        lam0: f64,
+        lam1: f64,
+        a: f64,
+        vz: f64,
+    ) -> (f64, bool) {
+        let leg = &self.legs[i];
+        if leg.swing {
+            if leg.descending || t_abs <= leg.moves_end() {
+                let (z, _) = leg.swing_z(t_abs);
+                if leg.descending && t_abs >= leg.t_td {
+                    return (leg.land_z, true);
+                }
+                if !leg.descending {
+                    return (z, false);
+                }
+                return (z, false);
+            }
+            // Holding: descent once past the conflict.
+            let tau = self.sigma - self.look.sigma0;
+            let end = leg.task.1 - self.look.sigma0;
+            let t_desc = ramp_time(lam0, lam1, a, (end - tau).max(0.0)).max(leg.moves_end() - self.time);
+            let top = leg.planned_top();
+            let t_down = lift_time(top - leg.land_z, vz);
+            if tk < t_desc {
+                return (top, false);
+            }
+            if tk < t_desc + t_down {
+                let (sk, _, _) = smooth_step((tk - t_desc) / t_down);
+                return (top + (leg.land_z - top) * sk, false);
+            }
+            return (leg.land_z, true);
+        }
+        // Supporting: the next conflicts ahead, in turn.
+        if !self.look.valid || self.active != MotionMode::HybridCrossing {
+            return (leg.support_z, true);
+        }
+        let tau = self.sigma - self.look.sigma0;
+        let path = &self.look.legs[i];
+        let mut z = leg.support_z;
+        for st in path.as_slice() {
+            if !st.is_conflict() || st.end <= tau {
+                continue;
+            }
+            let StretchKind::Conflict { top, .. } = st.kind else {
+                continue;
+            };
+            let apex = top.max(z) + self.settings.clearance;
+            let t_up = lift_time(apex - z, vz);
+            let t_in = ramp_time(lam0, lam1, a, (st.start - tau).max(0.0));
+            let t_lo = (t_in - t_up).max(0.0);
+            if tk < t_lo {
+                return (z, true);
+            }
+            let t_out = ramp_time(lam0, lam1, a, (st.end - tau).max(0.0));
+            // Landing level: the stretch after.
+            let z_after = path
+                .as_slice()
+                .iter()
+                .find(|s| s.start >= st.end - 1e-9 && !s.is_conflict())
+                .map_or(z, |s| match s.kind {
+                    StretchKind::Level { z, .. } => z,
+                    _ => z,
+                });
+            let t_down = lift_time(apex - z_after, vz);
+            if tk < t_lo + t_up {
+                let (sk, _, _) = smooth_step((tk - t_lo) / t_up);
+                return (z + (apex - z) * sk, false);
+            }
+            if tk < t_out {
+                return (apex, false);
+            }
+            if tk < t_out + t_down {
+                let (sk, _, _) = smooth_step((tk - t_out) / t_down);
+                return (apex + (z_after - apex) * sk, false);
+            }
+            z = z_after;
+        }
+        (z, true)
+    }
+
+    fn predict_gait_leg(&self, i: usize, t_abs: f64, period: f64) -> (Vector3<f64>, bool) {
+        let s = &self.settings;
+        let leg = &self.legs[i];
+        let moon = self.active == MotionMode::Moonwalk;
+        if leg.swing && t_abs < leg.t_td {
+            let k = ((t_abs - leg.t_lo) / s.swing_time).clamp(0.0, 1.0);
+            let (sk, _, _) = smooth_step(k);
+            let xy = leg.xy_lo + (leg.xy_to - leg.xy_lo) * sk;
+            return (Vector3::new(xy.x, xy.y, leg.swing_z(t_abs).0), false);
+        }
+        if moon {
+            // Swing ended or rolling back: roll back over T_sw after touch-down.
+            let (t0, from, to) = if leg.swing {
+                (leg.t_td, leg.xy_to, leg.xy_lo)
+            } else if leg.rolling_back {
+                (leg.rb_t0, leg.xy_to, leg.xy_lo)
+            } else {
+                (f64::NEG_INFINITY, leg.pos.xy(), leg.pos.xy())
+            };
+            let k = ((t_abs - t0) / s.swing_time).clamp(0.0, 1.0);
+            let (sk, _, _) = smooth_step(k);
+            let xy = from + (to - from) * sk;
+            // A future lift of this leg.
+            let c = !(t_abs >= leg.next_lift && t_abs < leg.next_lift + s.swing_time && !self.reactions.mode_change_pending);
+            let _ = period;
+            return (Vector3::new(xy.x, xy.y, leg.support_z), c);
+        }
+        let xy = if leg.swing { leg.xy_to } else { leg.pos.xy() };
+        let c = !(t_abs >= leg.next_lift && t_abs < leg.next_lift + s.swing_time && !self.reactions.mode_change_pending);
+        (Vector3::new(xy.x, xy.y, leg.support_z), c)
+    }
+}
+
+fn is_rolling(m: MotionMode) -> bool {
+    matches!(m, MotionMode::Drive | MotionMode::HybridCrossing | MotionMode::Stop)
+}
+
+fn rate_limit(cur: &Twist, goal: &Twist, dv: f64, dw: f64) -> Twist {
+    let ex = goal.vx - cur.vx;
+    let ey = goal.vy - cur.vy;
+    let ew = goal.omega - cur.omega;
+    let ev = (ex * ex + ey * ey).sqrt();
+    let mut k: f64 = 1.0;
+    if ev > dv {
+        k = k.min(dv / ev);
+    }
+    if ew.abs() > dw {
+        k = k.min(dw / ew.abs());
+    }
+    Twist::new(cur.vx + k * ex, cur.vy + k * ey, cur.omega + k * ew)
+}
+
+/// Crossing pattern of a set of swinging legs (bit mask), from the legs' nominal places: same
+/// side (sign of y) is pace-like, same end (sign of x) bounding-like (paper Fig. 3).
+pub(crate) fn classify(model: &PlannerModel, swinging: u64) -> CrossingPattern {
+    let n = model.n_legs();
+    let count = swinging.count_ones() as usize;
+    match count {
+        0 => CrossingPattern::None,
+        1 => CrossingPattern::Single,
+        c if c == n => CrossingPattern::Jump,
+        _ => {
+            let legs = (0..n).filter(|i| swinging & (1 << i) != 0);
+            let (mut ys, mut xs) = (0i32, 0i32);
+            let mut total = 0;
+            for i in legs {
+                let l = model.nominal_feet[i];
+                ys += l.y.signum() as i32;
+                xs += l.x.signum() as i32;
+                total += 1;
+            }
+            if ys.abs() == total {
+                CrossingPattern::Pace
+            } else if xs.abs() == total {
+                CrossingPattern::Bound
+            } else {
+                CrossingPattern::Mixed
+            }
+        }
+    }
+}
+
+/// Checks paper Eq. 2 on every pair of feet and Eq. 3 on every supporting foot.
+pub fn check_kinematics(
+    model: &PlannerModel,
+    settings: &PlannerSettings,
+    feet: &[FootReference],
+    terrain: &Terrain,
+) -> KinematicCheck {
+    let mut out = KinematicCheck::default();
+    let n = feet.len();
+    'eq2: for i in 0..n {
+        for j in (i + 1)..n {
+            let d = (feet[i].position - feet[j].position).norm();
+            if d <= model.min_distance(i, j) || d >= model.max_distance(i, j) {
+                out.eq2_violation = Some((i, j));
+                break 'eq2;
+            }
+        }
+    }
+    for (i, f) in feet.iter().enumerate() {
+        if f.in_contact {
+            let z = terrain.height_at(f.position.x, f.position.y);
+            if (z - f.position.z).abs() > settings.surface_tolerance {
+                out.eq3_violation = Some(i);
+                break;
+            }
+        }
+    }
+    out
+}
+
+/// Wraps the steering yaw of a [`FootReference`] into (−π, π] (the planner hands it on as a
+/// continuous angle).
+pub fn wrapped_yaw(f: &FootReference) -> f64 {
+    wrap_pi(f.steering_yaw)
+}

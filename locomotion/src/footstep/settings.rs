@@ -1,0 +1,206 @@
+//! Settings of the hybrid foot placement planner: plain data with documented defaults.
+
+/// Bad settings.
+#[derive(Copy, Clone, Debug, PartialEq, thiserror::Error)]
+pub enum SettingsError {
+    /// A setting out of its domain.
+    #[error("planner setting `{name}` = {value} is out of range ({expected})")]
+    OutOfRange {
+        /// The field.
+        name: &'static str,
+        /// Its value.
+        value: f64,
+        /// What is expected.
+        expected: &'static str,
+    },
+}
+
+/// Tunable behaviour of [`HybridPlanner`](super::HybridPlanner). All fields in SI units; each is
+/// read at every tick unless marked *setup-only*.
+#[derive(Copy, Clone, Debug, PartialEq)]
+pub struct PlannerSettings {
+    /// $T_{sw}$ of the periodic gaits (walk, moonwalk; paper Eqs. 5, 6, 9) (s). Default 0.8.
+    pub swing_time: f64,
+    /// $T_{st}$ of the periodic gaits (s). Default 2.4 (with 4 legs: one leg in the air at a time).
+    pub stance_time: f64,
+    /// Height of a walking or moonwalk step above the higher of lift-off and landing surface (m).
+    /// Default 0.06. Lowered automatically so the vertical speed stays within the model's limit.
+    pub step_height: f64,
+    /// Fraction of the stance at which a walking foot is at its nominal place $\mathbf L_i$ (0: at
+    /// touch-down, the literal paper Eq. 6; 0.5: mid-stance, the neutral point, centring the
+    /// support polygon on the virtual centre over the stance). Default 0.5.
+    pub foothold_phase: f64,
+    /// Longest walking stride (m); the walking speed is limited to `max_stride / (T_sw + T_st)`.
+    /// Also the longest moonwalk stride. Default 0.3.
+    pub max_stride: f64,
+    /// Delay between entering a periodic gait and the first lift-off, for the CoM to shift (s).
+    /// Default 0.6.
+    pub gait_start_delay: f64,
+    /// Swing clearance: height of the wheel's lowest point above an obstacle it crosses (m).
+    /// Default 0.05.
+    pub clearance: f64,
+    /// Horizontal safety margin between a wheel's footprint and an obstacle (m), also the margin
+    /// kept from an edge when standing on an obstacle. Default 0.02.
+    pub horizontal_margin: f64,
+    /// An obstacle whose level top is at least this long along a foot's path is stepped onto and
+    /// rolled on (paper Fig. 4); shorter ones are stepped over (m). Default 0.3 (about Pholus's
+    /// wheelbase less a wheel footprint: longer obstacles would keep both legs of a side in the air
+    /// at once).
+    pub step_on_min_length: f64,
+    /// Fewest supporting legs while crossing when swings overlap only because of speed (paper
+    /// Fig. 3 a/b); below this the planner slows down so the swings follow one another. Default 3.
+    pub min_support_legs: usize,
+    /// Fewest supporting legs when swings must overlap at any speed, as for a plane across both
+    /// sides (Fig. 3 c, bounding-like). Below this an obstacle cannot be crossed by stepping over
+    /// (Fig. 3 d, jump-like) and the planner stops before it. Default 2.
+    pub min_support_legs_forced: usize,
+    /// Allow speed-induced overlapping swings that keep `min_support_legs_forced` supports (Fig. 3 b,
+    /// pace-like), for an MPC that holds the ZMP on a segment support. Default false: slow down to
+    /// Fig. 3 a instead.
+    pub allow_pace: bool,
+    /// Distance ahead along the feet's paths that the planner examines (m; *setup-only* through
+    /// the sample count). Default 2.5 (a chest camera's range).
+    pub preview_distance: f64,
+    /// Spacing of the samples along a foot's path (m). Default 0.02.
+    pub preview_step: f64,
+    /// Distance kept between a wheel's footprint and an obstacle when stopping before it (m),
+    /// beyond `horizontal_margin`. Default 0.03.
+    pub stop_margin: f64,
+    /// Misalignment of the wheel headings from the commanded directions above which the base
+    /// waits for the wheels to turn (rad). Default 0.35 (20°).
+    pub steering_wait_angle: f64,
+    /// Misalignment below which the base moves at full speed (rad). Default 0.05.
+    pub steering_ok_angle: f64,
+    /// Foot speed below which a wheel is steered toward the commanded direction rather than its
+    /// current velocity, and below which a wheel keeps its heading when there is no command (m/s).
+    /// Default 0.02.
+    pub steering_speed_threshold: f64,
+    /// Largest time step integrated at once (s); longer gaps between ticks are sub-stepped.
+    /// Default 0.01.
+    pub max_time_step: f64,
+    /// Largest gap between two ticks accepted at all (s); a longer one is an error (call `reset`).
+    /// Default 0.5.
+    pub max_time_gap: f64,
+    /// Tolerance of the Eq. 3 check: a supporting foot's distance from the surface (m). Default
+    /// 0.005.
+    pub surface_tolerance: f64,
+}
+
+impl Default for PlannerSettings {
+    fn default() -> Self {
+        Self {
+            swing_time: 0.8,
+            stance_time: 2.4,
+            step_height: 0.06,
+            foothold_phase: 0.5,
+            max_stride: 0.3,
+            gait_start_delay: 0.6,
+            clearance: 0.05,
+            horizontal_margin: 0.02,
+            step_on_min_length: 0.3,
+            min_support_legs: 3,
+            min_support_legs_forced: 2,
+            allow_pace: false,
+            preview_distance: 2.5,
+            preview_step: 0.02,
+            stop_margin: 0.03,
+            steering_wait_angle: 0.35,
+            steering_ok_angle: 0.05,
+            steering_speed_threshold: 0.02,
+            max_time_step: 0.01,
+            max_time_gap: 0.5,
+            surface_tolerance: 0.005,
+        }
+    }
+}
+
+impl PlannerSettings {
+    /// Checks every field.
+    ///
+    /// # Errors
+    /// [`SettingsError::OutOfRange`] naming the first faulty field.
+    pub fn validate(&self) -> Result<(), SettingsError> {
+        let pos = [
+            ("swing_time", self.swing_time),
+            ("stance_time", self.stance_time),
+            ("step_height", self.step_height),
+            ("max_stride", self.max_stride),
+            ("clearance", self.clearance),
+            ("step_on_min_length", self.step_on_min_length),
+            ("preview_distance", self.preview_distance),
+            ("preview_step", self.preview_step),
+            ("steering_wait_angle", self.steering_wait_angle),
+            ("steering_ok_angle", self.steering_ok_angle),
+            ("steering_speed_threshold", self.steering_speed_threshold),
+            ("max_time_step", self.max_time_step),
+            ("max_time_gap", self.max_time_gap),
+            ("surface_tolerance", self.surface_tolerance),
+        ];
+        for (name, value) in pos {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(SettingsError::OutOfRange {
+                    name,
+                    value,
+                    expected: "finite and positive",
+                });
+            }
+        }
+        let nonneg = [
+            ("gait_start_delay", self.gait_start_delay),
+            ("horizontal_margin", self.horizontal_margin),
+            ("stop_margin", self.stop_margin),
+        ];
+        for (name, value) in nonneg {
+            if !(value.is_finite() && value >= 0.0) {
+                return Err(SettingsError::OutOfRange {
+                    name,
+                    value,
+                    expected: "finite and ≥ 0",
+                });
+            }
+        }
+        if !(0.0..=1.0).contains(&self.foothold_phase) {
+            return Err(SettingsError::OutOfRange {
+                name: "foothold_phase",
+                value: self.foothold_phase,
+                expected: "in [0, 1]",
+            });
+        }
+        if self.steering_ok_angle >= self.steering_wait_angle {
+            return Err(SettingsError::OutOfRange {
+                name: "steering_ok_angle",
+                value: self.steering_ok_angle,
+                expected: "below steering_wait_angle",
+            });
+        }
+        if self.swing_time > self.stance_time {
+            return Err(SettingsError::OutOfRange {
+                name: "swing_time",
+                value: self.swing_time,
+                expected: "at most stance_time (the moonwalk rolls back within the stance)",
+            });
+        }
+        if self.max_time_gap < self.max_time_step {
+            return Err(SettingsError::OutOfRange {
+                name: "max_time_gap",
+                value: self.max_time_gap,
+                expected: "at least max_time_step",
+            });
+        }
+        if self.min_support_legs_forced > self.min_support_legs {
+            return Err(SettingsError::OutOfRange {
+                name: "min_support_legs_forced",
+                value: self.min_support_legs_forced as f64,
+                expected: "at most min_support_legs",
+            });
+        }
+        if self.preview_distance / self.preview_step > 4096.0 {
+            return Err(SettingsError::OutOfRange {
+                name: "preview_step",
+                value: self.preview_step,
+                expected: "at least preview_distance / 4096",
+            });
+        }
+        Ok(())
+    }
+}
