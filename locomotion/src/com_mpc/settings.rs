@@ -35,7 +35,8 @@ pub struct ComMpcSettings {
     /// Number of legs $n$ (paper Eq. 1), the largest number of contacts of a support polygon.
     /// Default 4.
     pub n_legs: usize,
-    /// Jerk weight $\alpha$ of paper Eq. 13 (per (m/s³)²). Default 1e-6.
+    /// Jerk weight $\alpha$ of paper Eq. 13 (per (m/s³)²). Default 1e-4 (with $\beta$ = 1: a
+    /// time constant of about 0.4 s to settle onto a new polygon centre).
     pub jerk_weight: f64,
     /// ZMP tracking weight $\beta$ of paper Eq. 13 (per m²). Default 1.
     pub zmp_weight: f64,
@@ -84,7 +85,7 @@ impl Default for ComMpcSettings {
             dt: 0.1,
             horizon: 1.6,
             n_legs: 4,
-            jerk_weight: 1e-6,
+            jerk_weight: 1e-4,
             zmp_weight: 1.0,
             hard_constraints: true,
             guard_contact_switches: true,

@@ -156,11 +156,11 @@ impl QpSolver {
                 continue;
             };
             x = sol.rows(0, n).into_owned();
-            // multipliers: H x + g + C_a^T λ = 0, λ = -sol[n..]; for an upper row λ ≥ 0 (sign +1)
+            // multipliers: H x + g + C_aᵀ ν = 0 with ν = sol[n..]; ν ≥ 0 on an upper row, ≤ 0 on a lower one
             let mut worst = None;
             let mut worst_val = -1e-12;
             for (a, &(_, _, sign)) in active.iter().enumerate() {
-                let lam = -sol[n + a] * sign;
+                let lam = sol[n + a] * sign;
                 if lam < worst_val {
                     worst_val = lam;
                     worst = Some(a);

@@ -1,0 +1,61 @@
+//! Driving at constant velocity (paper Eq. 4): steady tracking of the moving polygon with zero jerk.
+
+mod com_mpc_common;
+
+use com_mpc_common::*;
+use hylo_locomotion::com_mpc::{ComMpcSettings, ComState};
+use nalgebra::{Vector2, Vector3};
+
+const V: Vector2<f64> = Vector2::new(0.5, -0.2);
+
+#[test]
+fn steady_state_is_kept_with_zero_jerk() {
+    for hard in [true, false] {
+        let (mut mpc, mut plan) = mpc(ComMpcSettings {
+            hard_constraints: hard,
+            ..Default::default()
+        });
+        let drive = Drive { velocity: V };
+        // the polygon centre moves as c(t) = V t: start on it with its velocity
+        let start = ComState {
+            position: Vector3::new(0.0, 0.0, 0.9),
+            velocity: Vector3::new(V.x, V.y, 0.0),
+            acceleration: Vector3::zeros(),
+        };
+        let log = run(&mut mpc, &mut plan, &drive, start, 4.0);
+        for l in &log {
+            let err = (l.state.position.xy() - V * l.t).norm();
+            assert!(err < 1e-9, "t = {}: tracking error {err}", l.t);
+            assert!(l.jerk.norm() < 1e-7, "t = {}: jerk {}", l.t, l.jerk.norm());
+            assert!((l.state.velocity.xy() - V).norm() < 1e-9);
+            assert!(l.report.min_margin() > 0.2);
+        }
+    }
+}
+
+#[test]
+fn from_rest_it_settles_into_steady_tracking() {
+    let (mut mpc, mut plan) = mpc(ComMpcSettings::default());
+    let drive = Drive { velocity: V };
+    let log = run(
+        &mut mpc,
+        &mut plan,
+        &drive,
+        ComState::at_rest(Vector3::new(0.0, 0.0, 0.9)),
+        10.0,
+    );
+    let err = |l: &Logged| (l.state.position.xy() - V * l.t).norm();
+    let last = log.last().unwrap();
+    assert!(err(last) < 1e-6, "tracking error {}", err(last));
+    assert!((last.state.velocity.xy() - V).norm() < 1e-6);
+    assert!(last.jerk.norm() < 1e-5, "jerk {}", last.jerk.norm());
+    // monotone settling, second by second
+    let per_second: Vec<f64> = log.iter().step_by(200).skip(1).map(err).collect();
+    for w in per_second.windows(2) {
+        assert!(w[1] < w[0], "{per_second:?}");
+    }
+    // the ZMP stays in the moving polygon at every knot, also while catching up
+    for l in &log {
+        assert!(l.report.min_margin() >= 0.0);
+    }
+}
