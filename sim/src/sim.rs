@@ -8,6 +8,7 @@ use crate::observation::{
 };
 use crate::scene::Scene;
 use crate::settings::SimSettings;
+use hylo_robot::Kinematics;
 use mujoco_rs::prelude::*;
 use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion, Vector3};
 use std::path::Path;
@@ -76,6 +77,20 @@ impl Sim {
         settings: &SimSettings,
     ) -> Result<Self, SimError> {
         Self::build(UrdfSource::File(urdf_path), joint_order, scene, settings)
+    }
+
+    /// As [`new`](Self::new), with the joint order of a hylo-robot model of the same URDF.
+    ///
+    /// # Errors
+    /// As [`new`](Self::new).
+    pub fn for_model<K: Kinematics>(
+        urdf_path: &Path,
+        model: &K,
+        scene: &Scene,
+        settings: &SimSettings,
+    ) -> Result<Self, SimError> {
+        let order: Vec<&str> = model.joint_names().collect();
+        Self::new(urdf_path, &order, scene, settings)
     }
 
     /// As [`new`](Self::new), from URDF text (mesh files, if any, cannot be found).
@@ -668,16 +683,38 @@ impl Sim {
         }
     }
 
-    /// World pose of a MuJoCo body by link name (`world_from_link`), at the observation time;
-    /// `None` if there is no such link.
-    pub fn link_pose(&self, name: &str) -> Option<Isometry3<f64>> {
-        let id = self.layout.link_names.iter().position(|n| n == name)?;
-        let p = self.data.xpos()[id];
-        let q = self.data.xquat()[id];
-        Some(Isometry3::from_parts(
+    /// Index of a robot link (a MuJoCo body) by URDF link name.
+    pub fn link_id(&self, name: &str) -> Option<usize> {
+        self.layout.link_names.iter().position(|n| n == name)
+    }
+
+    /// World pose of link `link` (`world_from_link`) at the observation time.
+    ///
+    /// # Panics
+    /// If `link` is not a link index.
+    pub fn link_pose(&self, link: usize) -> Isometry3<f64> {
+        let p = self.data.xpos()[link];
+        let q = self.data.xquat()[link];
+        Isometry3::from_parts(
             Translation3::new(p[0], p[1], p[2]),
             UnitQuaternion::from_quaternion(Quaternion::new(q[0], q[1], q[2], q[3])),
-        ))
+        )
+    }
+
+    /// World-frame velocity of link `link` at its origin: (linear, angular), at the observation
+    /// time.
+    ///
+    /// # Panics
+    /// If `link` is not a link index.
+    pub fn link_velocity(&self, link: usize) -> (Vector3<f64>, Vector3<f64>) {
+        // MuJoCo's object velocity: [angular; linear], world orientation, at the body frame origin.
+        let v = self
+            .data
+            .object_velocity(MjtObjBase::mjOBJ_XBODY, link, false);
+        (
+            Vector3::new(v[3], v[4], v[5]),
+            Vector3::new(v[0], v[1], v[2]),
+        )
     }
 
     /// A one-line description of a contact for reports, e.g.

@@ -1,6 +1,7 @@
 //! Fixtures shared by the simulator tests.
 #![allow(dead_code)]
 
+use hylo_robot::{Kinematics, RobotModel};
 use hylo_sim::{Scene, Sim, SimSettings};
 use std::path::PathBuf;
 
@@ -9,22 +10,15 @@ pub fn pholus_urdf() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../robot/urdf/pholus.urdf")
 }
 
-/// Movable joints of the URDF in document order.
-pub fn joint_order() -> Vec<String> {
-    let robot = urdf_rs::read_file(pholus_urdf()).expect("Pholus URDF parses");
-    robot
-        .joints
-        .iter()
-        .filter(|j| !matches!(j.joint_type, urdf_rs::JointType::Fixed))
-        .map(|j| j.name.clone())
-        .collect()
+/// hylo-robot's runtime model of Pholus (its joint order is the controller's).
+pub fn pholus_model() -> RobotModel {
+    RobotModel::from_urdf_file(pholus_urdf()).expect("Pholus URDF loads")
 }
 
-/// Pholus on `scene` with `settings`.
+/// Pholus on `scene` with `settings`, in hylo-robot's joint order.
 pub fn pholus(scene: &Scene, settings: &SimSettings) -> Sim {
-    let order = joint_order();
-    let names: Vec<&str> = order.iter().map(String::as_str).collect();
-    Sim::new(&pholus_urdf(), &names, scene, settings).expect("Pholus loads")
+    Sim::for_model(&pholus_urdf(), &pholus_model(), scene, settings)
+        .expect("Pholus loads in MuJoCo")
 }
 
 /// Index of a joint by name.
@@ -32,4 +26,9 @@ pub fn joint(sim: &Sim, name: &str) -> usize {
     sim.joint_names()
         .position(|n| n == name)
         .unwrap_or_else(|| panic!("no joint {name}"))
+}
+
+/// Joint names of a model.
+pub fn names(model: &RobotModel) -> Vec<String> {
+    model.joint_names().map(str::to_owned).collect()
 }
