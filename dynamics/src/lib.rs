@@ -24,8 +24,10 @@ pub mod zmp;
 pub use contact_plan::ContactPlan;
 pub use jerk_model::{AxisState, JerkModel};
 pub use prediction::Prediction;
+pub use support_polygon::{
+    HalfPlane, SupportKind, SupportPolygon, SupportUpdate, ZmpConstraintError, ZmpRow,
+};
 pub use terrain::{Obstacle, Prism, Terrain, TerrainError, WheelCylinder};
-pub use support_polygon::{HalfPlane, SupportKind, SupportPolygon, ZmpConstraintError, ZmpRow};
 pub use zmp::{CartTable, CartTableK, STANDARD_GRAVITY};
 
 /// Misuse of the dynamics models: a parameter out of its domain.

@@ -75,6 +75,18 @@ pub enum ZmpConstraintError {
     Collapsed,
 }
 
+/// What [`SupportPolygon::update_contacts`] had to do.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub enum SupportUpdate {
+    /// Same contacts, same points: nothing changed.
+    Unchanged,
+    /// Same contacts, every point moved by the same vector (rolling or standing feet carried
+    /// along): vertices and offsets moved, edge normals kept bit for bit.
+    Translated,
+    /// The hull was recomputed.
+    Rebuilt,
+}
+
 /// The support region of one instant, stored in place.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SupportPolygon {
@@ -82,11 +94,20 @@ pub struct SupportPolygon {
     kind: SupportKind,
     /// Counter-clockwise vertices; the first `len` are valid (hull construction uses the rest).
     vertices: Vec<Vector2<f64>>,
+    /// Input index of every vertex (`usize::MAX` for shrink candidates).
+    source: Vec<usize>,
     len: usize,
-    /// `edges[i]` runs from vertex `i` to vertex `i + 1` (Polygon only).
+    /// `edges[i]` runs from vertex `i` to vertex `i + 1` (Polygon); a segment keeps its normal
+    /// and direction in `edges[0]` and `edges[1]`.
     edges: Vec<HalfPlane>,
-    /// Hull input (contacts, or shrink candidates).
+    /// Hull input (contacts, or shrink candidates) and their input indices.
     scratch: Vec<Vector2<f64>>,
+    scratch_index: Vec<usize>,
+    /// The input of the last rebuild by [`Self::update_contacts`] / [`Self::set_contacts`].
+    ref_points: Vec<Vector2<f64>>,
+    ref_contacts: Vec<bool>,
+    ref_len: usize,
+    ref_valid: bool,
 }
 
 #[inline]
@@ -112,20 +133,28 @@ impl SupportPolygon {
     /// Allocates its buffers here, once.
     pub fn with_capacity(max_contacts: usize) -> Self {
         // Shrinking intersects every pair of edge lines: up to c(c-1)/2 candidate vertices.
-        let scratch = max_contacts.max(max_contacts * max_contacts.saturating_sub(1) / 2);
+        let scratch = max_contacts
+            .max(max_contacts * max_contacts.saturating_sub(1) / 2)
+            .max(1);
         Self {
             capacity: max_contacts,
             kind: SupportKind::None,
             vertices: vec![Vector2::zeros(); 2 * scratch + 1],
+            source: vec![usize::MAX; 2 * scratch + 1],
             len: 0,
             edges: vec![
                 HalfPlane {
                     normal: Vector2::zeros(),
                     offset: 0.0
                 };
-                max_contacts.max(1)
+                max_contacts.max(2)
             ],
-            scratch: vec![Vector2::zeros(); scratch.max(1)],
+            scratch: vec![Vector2::zeros(); scratch],
+            scratch_index: vec![usize::MAX; scratch],
+            ref_points: vec![Vector2::zeros(); max_contacts],
+            ref_contacts: vec![false; max_contacts],
+            ref_len: 0,
+            ref_valid: false,
         }
     }
 
@@ -163,17 +192,89 @@ impl SupportPolygon {
     pub fn set_contacts(&mut self, points: &[Vector3<f64>], in_contact: &[bool]) {
         assert_eq!(points.len(), in_contact.len());
         let mut m = 0;
-        for (p, &c) in points.iter().zip(in_contact) {
+        for (i, (p, &c)) in points.iter().zip(in_contact).enumerate() {
             if c {
                 assert!(
                     m < self.capacity,
                     "more contacts than the polygon's capacity"
                 );
                 self.scratch[m] = Vector2::new(p.x, p.y);
+                self.scratch_index[m] = i;
                 m += 1;
             }
         }
         self.hull_of_scratch(m);
+        if points.len() <= self.capacity {
+            for (i, p) in points.iter().enumerate() {
+                self.ref_points[i] = Vector2::new(p.x, p.y);
+            }
+            self.ref_contacts[..points.len()].copy_from_slice(in_contact);
+            self.ref_len = points.len();
+            self.ref_valid = true;
+        } else {
+            self.ref_valid = false;
+        }
+    }
+
+    /// As [`Self::set_contacts`], but cheaper when the contacts are those of the last rebuild,
+    /// only carried along by one common translation (within [`GEOMETRY_TOLERANCE`] of it, measured
+    /// against the shape of the last rebuild, so that it cannot drift): then the vertices are the new
+    /// points and the edge normals stay bit for bit the same, which keeps a QP's constraint matrix
+    /// unchanged while the feet roll.
+    ///
+    /// # Panics
+    /// If the slices differ in length or are longer than the capacity. Allocation: none.
+    pub fn update_contacts(
+        &mut self,
+        points: &[Vector3<f64>],
+        in_contact: &[bool],
+    ) -> SupportUpdate {
+        assert_eq!(points.len(), in_contact.len());
+        assert!(
+            points.len() <= self.capacity,
+            "more points than the capacity"
+        );
+        let n = points.len();
+        if !(self.ref_valid && self.ref_len == n && self.ref_contacts[..n] == *in_contact) {
+            self.set_contacts(points, in_contact);
+            return SupportUpdate::Rebuilt;
+        }
+        let Some(first) = in_contact.iter().position(|&c| c) else {
+            return SupportUpdate::Unchanged;
+        };
+        let xy = |p: &Vector3<f64>| Vector2::new(p.x, p.y);
+        let d = xy(&points[first]) - self.ref_points[first];
+        let rigid = (0..n).filter(|&i| in_contact[i]).all(|i| {
+            let e = xy(&points[i]) - self.ref_points[i] - d;
+            e.x.abs() <= GEOMETRY_TOLERANCE && e.y.abs() <= GEOMETRY_TOLERANCE
+        });
+        if !rigid {
+            self.set_contacts(points, in_contact);
+            return SupportUpdate::Rebuilt;
+        }
+        let mut moved = false;
+        for i in 0..self.len {
+            let v = xy(&points[self.source[i]]);
+            moved |= v != self.vertices[i];
+            self.vertices[i] = v;
+        }
+        if !moved {
+            return SupportUpdate::Unchanged;
+        }
+        match self.kind {
+            SupportKind::Polygon => {
+                for i in 0..self.len {
+                    self.edges[i].offset = self.edges[i].normal.dot(&self.vertices[i]);
+                }
+            }
+            SupportKind::Segment => {
+                let a = self.vertices[0];
+                self.edges[0].offset = self.edges[0].normal.dot(&a);
+                self.edges[1].offset = self.edges[1].normal.dot(&a);
+            }
+            SupportKind::Point | SupportKind::None => {}
+        }
+        SupportUpdate::Translated
     }
 
     /// Sets the region to the convex hull of `points` (x, y; m).
@@ -186,76 +287,93 @@ impl SupportPolygon {
             "more points than the capacity"
         );
         self.scratch[..points.len()].copy_from_slice(points);
+        for (i, s) in self.scratch_index[..points.len()].iter_mut().enumerate() {
+            *s = i;
+        }
         self.hull_of_scratch(points.len());
+        self.ref_valid = false;
     }
 
     /// Andrew's monotone chain on `scratch[..m]`, then classification and edges.
     fn hull_of_scratch(&mut self, m: usize) {
         let pts = &mut self.scratch[..m];
+        let idx = &mut self.scratch_index[..m];
         // insertion sort by (x, y): m is a handful
         for i in 1..pts.len() {
             let mut j = i;
             while j > 0 && (pts[j - 1].x, pts[j - 1].y) > (pts[j].x, pts[j].y) {
                 pts.swap(j - 1, j);
+                idx.swap(j - 1, j);
                 j -= 1;
             }
         }
-        let out = &mut self.vertices;
-        let mut k = 0usize;
         if m == 0 {
             self.len = 0;
             self.kind = SupportKind::None;
             return;
         }
+        let out = &mut self.vertices;
+        let src = &mut self.source;
+        let mut k = 0usize;
         // lower hull
-        for p in pts.iter() {
+        for (p, &i) in pts.iter().zip(idx.iter()) {
             while k >= 2 && cross(&out[k - 2], &out[k - 1], p) <= 0.0 {
                 k -= 1;
             }
             out[k] = *p;
+            src[k] = i;
             k += 1;
         }
         // upper hull
         let lower_len = k + 1;
-        for p in pts.iter().rev().skip(1) {
+        for (p, &i) in pts.iter().zip(idx.iter()).rev().skip(1) {
             while k >= lower_len && cross(&out[k - 2], &out[k - 1], p) <= 0.0 {
                 k -= 1;
             }
             out[k] = *p;
+            src[k] = i;
             k += 1;
         }
         // the last point repeats the first
         let mut len = if m > 1 { k - 1 } else { 1 };
-        // extreme points: the two ends of the sorted order are hull vertices
-        let first = pts[0];
-        let last = pts[m - 1];
-        let diameter = (last - first).norm().max(
-            // the sort is lexicographic, so also look at the farthest hull pair
-            (0..len)
-                .flat_map(|i| (i + 1..len).map(move |j| (i, j)))
-                .map(|(i, j)| (out[i] - out[j]).norm())
-                .fold(0.0, f64::max),
-        );
-        if diameter <= GEOMETRY_TOLERANCE {
-            out[0] = first;
+        // farthest pair of hull vertices
+        let (mut a, mut b, mut diameter) = (0, 0, 0.0);
+        for i in 0..len {
+            for j in i + 1..len {
+                let dij = (out[i] - out[j]).norm_squared();
+                if dij > diameter {
+                    (a, b, diameter) = (i, j, dij);
+                }
+            }
+        }
+        if diameter.sqrt() <= GEOMETRY_TOLERANCE {
             len = 1;
             self.kind = SupportKind::Point;
         } else if len < 3 || Self::width(&out[..len]) <= GEOMETRY_TOLERANCE {
-            // collinear: the segment between the farthest pair
-            let (mut a, mut b, mut d) = (0, 0, -1.0);
-            for i in 0..len {
-                for j in i + 1..len {
-                    let dij = (out[i] - out[j]).norm();
-                    if dij > d {
-                        (a, b, d) = (i, j, dij);
-                    }
-                }
-            }
-            let (pa, pb) = (out[a], out[b]);
+            // collinear: the segment between the farthest pair, in sorted order
+            let (a, b) = if (out[a].x, out[a].y) <= (out[b].x, out[b].y) {
+                (a, b)
+            } else {
+                (b, a)
+            };
+            let (pa, pb, sa, sb) = (out[a], out[b], src[a], src[b]);
             out[0] = pa;
             out[1] = pb;
+            src[0] = sa;
+            src[1] = sb;
             len = 2;
             self.kind = SupportKind::Segment;
+            // direction and normal, kept while the segment is only translated
+            let d = (pb - pa).normalize();
+            let n = Vector2::new(d.y, -d.x);
+            self.edges[0] = HalfPlane {
+                normal: n,
+                offset: n.dot(&pa),
+            };
+            self.edges[1] = HalfPlane {
+                normal: d,
+                offset: d.dot(&pa),
+            };
         } else {
             self.kind = SupportKind::Polygon;
             for i in 0..len {
@@ -414,6 +532,7 @@ impl SupportPolygon {
                 out.kind = self.kind;
                 out.len = self.len;
                 out.vertices[..self.len].copy_from_slice(&self.vertices[..self.len]);
+                out.source[..self.len].copy_from_slice(&self.source[..self.len]);
                 out.edges[..self.edges().len()].copy_from_slice(self.edges());
             }
             return;
@@ -433,6 +552,7 @@ impl SupportPolygon {
             }
         }
         out.hull_of_scratch(m);
+        out.ref_valid = false;
     }
 
     /// The hard ZMP constraint of this support as linear rows $l \le \mathbf a\cdot\mathbf Z \le u$,
@@ -459,10 +579,23 @@ impl SupportPolygon {
         band: f64,
         out: &mut [ZmpRow],
     ) -> Result<usize, ZmpConstraintError> {
+        if self.kind == SupportKind::Polygon && !self.survives_shrink(margin) {
+            return Err(ZmpConstraintError::Collapsed);
+        }
+        Ok(self.zmp_rows(margin, band, out))
+    }
+
+    /// The rows of [`Self::zmp_constraints`] without the collapse check, for a caller that knows
+    /// the polygon survives the shrink (it was checked before a [`SupportUpdate::Translated`]).
+    /// Row normals are those of the last rebuild, bit for bit.
+    ///
+    /// # Panics
+    /// If `out` is shorter than `max(capacity, 2)`. Allocation: none.
+    pub fn zmp_rows(&self, margin: f64, band: f64, out: &mut [ZmpRow]) -> usize {
         assert!(out.len() >= self.capacity.max(2), "too few constraint rows");
         let v = self.vertices();
         match self.kind {
-            SupportKind::None => Ok(0),
+            SupportKind::None => 0,
             SupportKind::Point => {
                 let p = v[0];
                 out[0] = ZmpRow {
@@ -475,30 +608,28 @@ impl SupportPolygon {
                     lower: p.y - band,
                     upper: p.y + band,
                 };
-                Ok(2)
+                2
             }
             SupportKind::Segment => {
                 let (a, b) = (v[0], v[1]);
-                let l = (b - a).norm();
-                let d = (b - a) / l;
-                let n = Vector2::new(d.y, -d.x);
+                let across = self.edges[0];
+                let along = self.edges[1];
+                let (n, d) = (across.normal, along.normal);
+                let l = d.dot(&(b - a));
                 let cut = margin.max(0.0).min(l / 2.0);
                 out[0] = ZmpRow {
                     normal: n,
-                    lower: n.dot(&a) - band,
-                    upper: n.dot(&a) + band,
+                    lower: across.offset - band,
+                    upper: across.offset + band,
                 };
                 out[1] = ZmpRow {
                     normal: d,
-                    lower: d.dot(&a) + cut - band,
-                    upper: d.dot(&b) - cut + band,
+                    lower: along.offset + cut - band,
+                    upper: along.offset + l - cut + band,
                 };
-                Ok(2)
+                2
             }
             SupportKind::Polygon => {
-                if !self.survives_shrink(margin) {
-                    return Err(ZmpConstraintError::Collapsed);
-                }
                 for (row, e) in out.iter_mut().zip(self.edges()) {
                     *row = ZmpRow {
                         normal: e.normal,
@@ -506,7 +637,7 @@ impl SupportPolygon {
                         upper: e.offset - margin,
                     };
                 }
-                Ok(self.len)
+                self.len
             }
         }
     }
@@ -658,6 +789,73 @@ mod tests {
                     }
                 }
             }
+        }
+    }
+
+    #[test]
+    fn rolling_contacts_translate_without_touching_the_normals() {
+        let base = [
+            Vector3::new(0.25, 0.22, 0.0),
+            Vector3::new(0.25, -0.22, 0.0),
+            Vector3::new(-0.25, 0.22, 0.0),
+            Vector3::new(-0.25, -0.22, 0.0),
+        ];
+        for contacts in [
+            [true; 4],
+            [false, true, true, true],
+            [false, true, false, true],
+            [true, false, false, false],
+        ] {
+            let mut rolling = SupportPolygon::with_capacity(4);
+            let mut fresh = SupportPolygon::with_capacity(4);
+            assert_eq!(
+                rolling.update_contacts(&base, &contacts),
+                SupportUpdate::Rebuilt
+            );
+            assert_eq!(
+                rolling.update_contacts(&base, &contacts),
+                SupportUpdate::Unchanged
+            );
+            let normals: Vec<_> = (0..2).map(|i| rolling.edges[i].normal).collect();
+            let mut rows = [ZmpRow::FREE; 4];
+            let mut rows_fresh = [ZmpRow::FREE; 4];
+            for step in 1..2000 {
+                let d = Vector3::new(0.0123 * step as f64, -0.004 * step as f64, 0.0);
+                let pts = base.map(|p| p + d);
+                let up = rolling.update_contacts(&pts, &contacts);
+                assert_eq!(up, SupportUpdate::Translated);
+                fresh.set_contacts(&pts, &contacts);
+                assert_eq!(rolling.kind(), fresh.kind());
+                for (a, b) in rolling.vertices().iter().zip(fresh.vertices()) {
+                    assert!((a - b).norm() < 1e-12);
+                }
+                for i in 0..2 {
+                    assert_eq!(rolling.edges[i].normal, normals[i]);
+                }
+                let r = rolling.zmp_rows(0.02, 0.01, &mut rows);
+                let rf = fresh.zmp_constraints(0.02, 0.01, &mut rows_fresh).unwrap();
+                assert_eq!(r, rf);
+                for (a, b) in rows[..r].iter().zip(&rows_fresh[..r]) {
+                    assert!((a.normal - b.normal).norm() < 1e-12);
+                    assert!(a.lower == b.lower || (a.lower - b.lower).abs() < 1e-12);
+                    assert!((a.upper - b.upper).abs() < 1e-12);
+                }
+            }
+            // a change of shape or contacts rebuilds
+            let mut moved = base;
+            moved[1].x += 0.01;
+            if contacts[1] {
+                assert_eq!(
+                    rolling.update_contacts(&moved, &contacts),
+                    SupportUpdate::Rebuilt
+                );
+            }
+            let mut other = contacts;
+            other[0] = !other[0];
+            assert_eq!(
+                rolling.update_contacts(&moved, &other),
+                SupportUpdate::Rebuilt
+            );
         }
     }
 

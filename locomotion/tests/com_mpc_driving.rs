@@ -23,6 +23,12 @@ fn steady_state_is_kept_with_zero_jerk() {
             acceleration: Vector3::zeros(),
         };
         let log = run(&mut mpc, &mut plan, &drive, start, 4.0);
+        // rolling feet translate the polygons: after the first tick only g and the bounds change,
+        // so the solver keeps its factorisation
+        for l in &log[1..] {
+            assert!(!l.report.hessian_updated, "t = {}", l.t);
+            assert!(!l.report.constraint_matrix_updated, "t = {}", l.t);
+        }
         for l in &log {
             let err = (l.state.position.xy() - V * l.t).norm();
             assert!(err < 1e-9, "t = {}: tracking error {err}", l.t);

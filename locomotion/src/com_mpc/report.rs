@@ -74,9 +74,13 @@ pub struct MpcReport {
     pub cost: f64,
     /// Whether a guard of $K$ (height or support acceleration) was active at some knot.
     pub k_clamped: bool,
-    /// Whether the QP's Hessian and constraint matrix were rebuilt this tick (the $K$ profile,
-    /// the support shapes or their edge directions changed), as opposed to only the linear terms.
-    pub matrices_changed: bool,
+    /// Whether the QP's Hessian changed this tick (the $K$ profile or the supported knots
+    /// changed), so that the solver refactorised it.
+    pub hessian_updated: bool,
+    /// Whether the hard constraints' matrix changed this tick (the $K$ profile or an edge
+    /// direction changed: a foot lifted or landed, the support turned). A support that only
+    /// translates (rolling feet) changes the bounds, not the matrix.
+    pub constraint_matrix_updated: bool,
     pub(crate) support: Vec<SupportKind>,
     pub(crate) margins: Vec<f64>,
     pub(crate) zmp: Vec<Vector2<f64>>,
@@ -95,7 +99,8 @@ impl MpcReport {
             iterations: 0,
             cost: 0.0,
             k_clamped: false,
-            matrices_changed: false,
+            hessian_updated: false,
+            constraint_matrix_updated: false,
             support: vec![SupportKind::None; n_knots],
             margins: vec![0.0; n_knots],
             zmp: vec![Vector2::zeros(); n_knots],

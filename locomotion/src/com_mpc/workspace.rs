@@ -3,7 +3,7 @@
 
 use hylo_dynamics::jerk_model::AxisState;
 use hylo_dynamics::support_polygon::mean_support_height;
-use hylo_dynamics::{ContactPlan, SupportKind, SupportPolygon, ZmpRow};
+use hylo_dynamics::{ContactPlan, SupportKind, SupportPolygon, SupportUpdate, ZmpRow};
 use nalgebra::{DMatrix, DVector, Vector2, Vector3};
 
 use super::error::{ComMpcError, ComMpcSetupError};
@@ -54,16 +54,12 @@ pub struct ComMpcWorkspace {
     n_legs: usize,
     rpk: usize,
     hard: bool,
-    // ---- geometry per knot 0..=N, cached by input
+    // ---- geometry per knot 0..=N
     /// Support polygon of the knot's own contacts (margins, report).
     polygons: Vec<SupportPolygon>,
     /// Support polygon for the hard constraint and the reference (switch guard applied).
     guarded: Vec<SupportPolygon>,
-    cached_points: Vec<Vector3<f64>>,
-    cached_contacts: Vec<bool>,
-    cached_guard: Vec<bool>,
     guard_scratch: Vec<bool>,
-    cached_valid: Vec<bool>,
     /// Hard rows of knots 1..=N: knot k at (k-1)*rpk; counts and collapse per knot.
     rows: Vec<ZmpRow>,
     row_count: Vec<usize>,
@@ -139,11 +135,7 @@ impl ComMpcWorkspace {
             guarded: (0..=n)
                 .map(|_| SupportPolygon::with_capacity(n_legs))
                 .collect(),
-            cached_points: vec![Vector3::zeros(); (n + 1) * n_legs],
-            cached_contacts: vec![false; (n + 1) * n_legs],
-            cached_guard: vec![false; (n + 1) * n_legs],
             guard_scratch: vec![false; n_legs],
-            cached_valid: vec![false; n + 1],
             rows: vec![ZmpRow::FREE; n * rpk],
             row_count: vec![0; n + 1],
             collapsed: vec![false; n + 1],
@@ -361,8 +353,9 @@ impl ComMpcWorkspace {
         }
     }
 
-    /// Support polygon, hard rows and centroid of every knot; geometry is recomputed only for
-    /// knots whose contacts changed.
+    /// Support polygon, hard rows and centroid of every knot; a hull is recomputed only where the
+    /// contacts changed other than by a common translation (rolling feet), which also keeps the
+    /// row normals, and so the QP's constraint matrix, bit for bit.
     ///
     /// With the switch guard on, a leg counts for the constraint polygon of knot `k` only if it
     /// supports at knots `k - 1`, `k` and `k + 1`: the ZMP between two knots is close to the
@@ -370,7 +363,6 @@ impl ComMpcWorkspace {
     /// the interval, also when a foot lifts or lands between knots.
     fn update_geometry(&mut self, model: &ComMpcModel, plan: &ContactPlan) {
         let s = &model.settings;
-        let nl = self.n_legs;
         let n = self.n;
         for k in 0..=n {
             let pts = plan.points_at(k);
@@ -380,29 +372,31 @@ impl ComMpcWorkspace {
             for (leg, g) in self.guard_scratch.iter_mut().enumerate() {
                 *g = cts[leg] && (!s.guard_contact_switches || (before[leg] && after[leg]));
             }
-            let cache = k * nl..(k + 1) * nl;
-            let same_points = self.cached_valid[k] && self.cached_points[cache.clone()] == *pts;
-            if !(same_points && self.cached_contacts[cache.clone()] == *cts) {
-                self.polygons[k].set_contacts(pts, cts);
-            }
-            if same_points && self.cached_guard[cache.clone()] == *self.guard_scratch {
+            self.polygons[k].update_contacts(pts, cts);
+            let update = self.guarded[k].update_contacts(pts, &self.guard_scratch);
+            if k == 0 || !self.hard {
                 continue;
             }
-            self.cached_points[cache.clone()].copy_from_slice(pts);
-            self.cached_contacts[cache.clone()].copy_from_slice(cts);
-            self.cached_guard[cache].copy_from_slice(&self.guard_scratch);
-            self.cached_valid[k] = true;
-            self.guarded[k].set_contacts(pts, &self.guard_scratch);
-            if k >= 1 && self.hard {
-                let rows = &mut self.rows[(k - 1) * self.rpk..k * self.rpk];
-                match self.guarded[k].zmp_constraints(s.shrink_margin, s.band_tolerance, rows) {
-                    Ok(c) => {
-                        self.row_count[k] = c;
-                        self.collapsed[k] = false;
+            let rows = &mut self.rows[(k - 1) * self.rpk..k * self.rpk];
+            match update {
+                SupportUpdate::Unchanged => {}
+                // a translation keeps the shape: still (or still not) surviving the shrink
+                SupportUpdate::Translated => {
+                    if !self.collapsed[k] {
+                        self.row_count[k] =
+                            self.guarded[k].zmp_rows(s.shrink_margin, s.band_tolerance, rows);
                     }
-                    Err(_) => {
-                        self.row_count[k] = 0;
-                        self.collapsed[k] = true;
+                }
+                SupportUpdate::Rebuilt => {
+                    match self.guarded[k].zmp_constraints(s.shrink_margin, s.band_tolerance, rows) {
+                        Ok(c) => {
+                            self.row_count[k] = c;
+                            self.collapsed[k] = false;
+                        }
+                        Err(_) => {
+                            self.row_count[k] = 0;
+                            self.collapsed[k] = true;
+                        }
                     }
                 }
             }
@@ -614,6 +608,7 @@ impl ComMpcWorkspace {
 
         // ---- solve: hard problem first (if requested and formable), else / then the soft one
         let mut iterations = 0;
+        let mut matrix_updated = false;
         let mut hard_outcome = HardConstraints::Disabled;
         let mut solved = false;
         let mut status = SolveStatus::Unsolved;
@@ -622,6 +617,7 @@ impl ComMpcWorkspace {
                 hard_outcome = HardConstraints::Dropped(DropReason::CollapsedSupport { knot });
             } else {
                 let mut ok = true;
+                matrix_updated = self.hard_matrix_stale;
                 if self.hard_hessian_stale {
                     ok &= solver.update_hessian(&self.hessian).is_ok();
                 }
@@ -690,7 +686,8 @@ impl ComMpcWorkspace {
         r.feedback = feedback;
         r.source = source;
         r.iterations = iterations;
-        r.matrices_changed = matrices_changed;
+        r.hessian_updated = matrices_changed;
+        r.constraint_matrix_updated = matrix_updated;
         Ok(MpcOutput {
             trajectory: &self.trajectory,
             report: &self.report,
