@@ -25,7 +25,7 @@ impl SolveStatus {
     }
 }
 
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct QpSettings {
     pub max_iter: usize,
 }
@@ -48,8 +48,8 @@ pub enum UpdateError {
     Dimension(&'static str),
 }
 
+#[derive(Default)]
 pub struct QpProblem<'a> {
-    pub n: usize,
     pub h: &'a [f64],
     pub g: &'a [f64],
     pub a_eq: &'a [f64],
@@ -81,7 +81,7 @@ pub struct QpSolver {
 
 impl QpSolver {
     pub fn setup(p: &QpProblem, s: QpSettings) -> Result<Self, SetupError> {
-        let n = p.n;
+        let n = p.g.len();
         let m = p.lo.len();
         if p.h.len() != n * n || p.g.len() != n || p.c.len() != m * n || p.hi.len() != m {
             return Err(SetupError::Dimension("setup"));

@@ -166,18 +166,11 @@ impl ComMpcWorkspace {
             hard_solver: None,
             soft_solver: QpSolver::setup(
                 &QpProblem {
-                    n: nv,
-                    h: &vec![0.0; nv * nv],
+                    h: &identity(nv),
                     g: &vec![0.0; nv],
-                    a_eq: &[],
-                    b_eq: &[],
-                    c: &[],
-                    lo: &[],
-                    hi: &[],
-                    lb: &[],
-                    ub: &[],
+                    ..Default::default()
                 },
-                s.solver.clone(),
+                s.solver,
             )?,
             hard_hessian_stale: false,
             hard_matrix_stale: false,
@@ -192,25 +185,21 @@ impl ComMpcWorkspace {
         // Matrices of the nominal K profile, so that the solvers start from a valid Hessian.
         ws.rebuild_zmp_prediction(model);
         ws.build_hessian(model);
-        ws.soft_solver = QpSolver::setup(&ws.problem(0), s.solver.clone())?;
+        ws.soft_solver = QpSolver::setup(&ws.problem(0), s.solver)?;
         if hard {
-            ws.hard_solver = Some(QpSolver::setup(&ws.problem(m), s.solver.clone())?);
+            ws.hard_solver = Some(QpSolver::setup(&ws.problem(m), s.solver)?);
         }
         Ok(ws)
     }
 
     fn problem(&self, m: usize) -> QpProblem<'_> {
         QpProblem {
-            n: 2 * self.n,
             h: &self.hessian,
             g: &self.gradient,
-            a_eq: &[],
-            b_eq: &[],
             c: &self.ineq[..m * 2 * self.n],
             lo: &self.lower[..m],
             hi: &self.upper[..m],
-            lb: &[],
-            ub: &[],
+            ..Default::default()
         }
     }
 
@@ -504,11 +493,13 @@ impl ComMpcWorkspace {
             .tr_mul_to(&self.weighted_zmp_from_jerk, &mut self.hessian_block);
         let nv = 2 * n;
         for c in 0..n {
-            for r in 0..n {
-                // H_b = 2(α I + P_zuᵀ W P_zu)
+            for r in c..n {
+                // H_b = 2(α I + P_zuᵀ W P_zu), from its lower triangle: exactly symmetric
                 let v = 2.0 * (self.hessian_block[(r, c)] + if r == c { alpha } else { 0.0 });
                 self.hessian[r + c * nv] = v;
+                self.hessian[c + r * nv] = v;
                 self.hessian[(n + r) + (n + c) * nv] = v;
+                self.hessian[(n + c) + (n + r) * nv] = v;
             }
         }
     }
@@ -780,6 +771,15 @@ impl ComMpcWorkspace {
         self.report.cost = cost;
         self.report.k_clamped = self.k_clamped;
     }
+}
+
+/// The identity, column-major.
+fn identity(n: usize) -> Vec<f64> {
+    let mut h = vec![0.0; n * n];
+    for i in 0..n {
+        h[i + i * n] = 1.0;
+    }
+    h
 }
 
 fn measured_or_zero(x: &ComState) -> Vector3<f64> {
