@@ -36,7 +36,9 @@ pub enum PlannerError {
         max: f64,
     },
     /// A tick before `reset`.
-    #[error("the planner must be reset (initialised from the robot's state) before the first tick")]
+    #[error(
+        "the planner must be reset (initialised from the robot's state) before the first tick"
+    )]
     NotInitialised,
     /// A terrain with more obstacles than the planner was sized for.
     #[error("terrain holds {len} obstacles, the planner was sized for {max}")]

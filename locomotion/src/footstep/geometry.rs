@@ -56,7 +56,12 @@ impl Pose2 {
 /// with `xi`, plus its own velocity `l_dot` in the heading frame: paper Eq. 4,
 /// $\dot{\mathbf r}_i = \dot{\mathbf r}_0 + \omega \times \mathbf l_i + \dot{\mathbf l}_i$.
 #[inline]
-pub fn point_velocity(theta: f64, xi: &Twist, l: &Vector2<f64>, l_dot: &Vector2<f64>) -> Vector2<f64> {
+pub fn point_velocity(
+    theta: f64,
+    xi: &Twist,
+    l: &Vector2<f64>,
+    l_dot: &Vector2<f64>,
+) -> Vector2<f64> {
     let vx = xi.vx - xi.omega * l.y + l_dot.x;
     let vy = xi.vy + xi.omega * l.x + l_dot.y;
     let (s, c) = theta.sin_cos();
@@ -232,7 +237,10 @@ mod tests {
             for k in 1..50 {
                 let t = 0.05 * k as f64;
                 let d = ramp_distance(v0, v1, 0.5, t);
-                assert!((ramp_time(v0, v1, 0.5, d) - t).abs() < 1e-9, "{v0} {v1} {t}");
+                assert!(
+                    (ramp_time(v0, v1, 0.5, d) - t).abs() < 1e-9,
+                    "{v0} {v1} {t}"
+                );
             }
         }
         assert!(ramp_time(0.5, 0.0, 1.0, 1.0).is_infinite());

@@ -135,8 +135,8 @@ impl PlannerModel {
         ];
         let mut m = Self::new(&["LF", "RF", "LH", "RH"], &feet, &[0, 3, 1, 2], 0.078, 0.07)
             .expect("the Pholus model is consistent");
-        // Wheels must stay apart (a wheel footprint plus a gap) and within the legs' reach.
-        m.min_foot_distance.fill(0.25);
+        // Wheels must stay apart (two footprint radii plus a gap) and within the legs' reach.
+        m.min_foot_distance.fill(0.2);
         m.max_foot_distance.fill(1.0);
         m
     }

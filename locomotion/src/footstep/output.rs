@@ -87,7 +87,8 @@ pub enum ObstacleIssue {
 pub struct Reactions {
     /// The command exceeded the velocity limits and was clamped to them.
     pub command_clamped: bool,
-    /// The requested stance breaks Eq. 2; the last valid stance is kept.
+    /// The requested stance breaks Eq. 2 (the last valid stance is kept), or a walking foothold
+    /// would have (the step was shortened to keep Eq. 2).
     pub stance_rejected: bool,
     /// Slowed down so that swings follow one another instead of overlapping (Fig. 3 b → a, or
     /// d → c).

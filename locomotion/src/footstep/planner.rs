@@ -191,7 +191,11 @@ impl HybridPlanner {
     /// # Allocation
     /// All buffers are allocated here; nothing allocates afterwards.
     pub fn new(model: &PlannerModel, settings: &PlannerSettings) -> Result<Self, PlannerError> {
-        Self::with_capacity(model, settings, hylo_dynamics::terrain::DEFAULT_MAX_OBSTACLES)
+        Self::with_capacity(
+            model,
+            settings,
+            hylo_dynamics::terrain::DEFAULT_MAX_OBSTACLES,
+        )
     }
 
     /// As [`HybridPlanner::new`], for terrains of up to `max_obstacles` obstacles.
@@ -340,7 +344,11 @@ impl HybridPlanner {
             let f = init.feet[i];
             let surf = terrain.height_at(f.x, f.y);
             *leg = Leg {
-                support_z: if (surf - f.z).abs() <= 0.02 { surf } else { f.z },
+                support_z: if (surf - f.z).abs() <= 0.02 {
+                    surf
+                } else {
+                    f.z
+                },
                 l: self.pose.inverse_transform(&f.xy()),
                 heading: init.wheel_headings.map_or(init.base_yaw, |h| h[i]),
                 pos: f,
@@ -437,11 +445,7 @@ impl HybridPlanner {
         self.reactions.time_substepped = n_steps > 1;
         let h = gap / n_steps as f64;
         for k in 0..n_steps {
-            let t_k = if k + 1 == n_steps {
-                t
-            } else {
-                self.time + h
-            };
+            let t_k = if k + 1 == n_steps { t } else { self.time + h };
             self.step(t_k, command, terrain);
         }
         self.write_output(terrain);
@@ -506,8 +510,8 @@ impl HybridPlanner {
         let target = |l: &Vector2<f64>| Vector2::new(l.x * s.length_scale, l.y * s.width_scale);
         for i in 0..n {
             for j in (i + 1)..n {
-                let d =
-                    (target(&self.model.nominal_feet[i]) - target(&self.model.nominal_feet[j])).norm();
+                let d = (target(&self.model.nominal_feet[i]) - target(&self.model.nominal_feet[j]))
+                    .norm();
                 if d <= self.model.min_distance(i, j) || d >= self.model.max_distance(i, j) {
                     self.reactions.stance_rejected = true;
                     return;
@@ -519,7 +523,10 @@ impl HybridPlanner {
 
     fn stance_target(&self, i: usize) -> Vector2<f64> {
         let l = self.model.nominal_feet[i];
-        Vector2::new(l.x * self.stance.length_scale, l.y * self.stance.width_scale)
+        Vector2::new(
+            l.x * self.stance.length_scale,
+            l.y * self.stance.width_scale,
+        )
     }
 
     fn quiescent(&self) -> bool {
@@ -566,7 +573,14 @@ impl HybridPlanner {
         a.min(b)
     }
 
-    fn rolling_step(&mut self, t: f64, h: f64, xi_cmd: &Twist, winding_down: bool, terrain: &Terrain) {
+    fn rolling_step(
+        &mut self,
+        t: f64,
+        h: f64,
+        xi_cmd: &Twist,
+        winding_down: bool,
+        terrain: &Terrain,
+    ) {
         let stop = self.active == MotionMode::Stop || winding_down;
         let target = if stop { Twist::ZERO } else { *xi_cmd };
         let lam_target = target.speed(self.rho);
@@ -584,7 +598,10 @@ impl HybridPlanner {
         for i in 0..self.legs.len() {
             let tgt = self.stance_target(i);
             let leg = &mut self.legs[i];
-            let (vmax, amax) = (self.model.max_stance_speed, self.model.max_stance_acceleration);
+            let (vmax, amax) = (
+                self.model.max_stance_speed,
+                self.model.max_stance_acceleration,
+            );
             let e = tgt - leg.l;
             let dist = e.norm();
             let v_des = if dist > 1e-9 {
@@ -594,11 +611,16 @@ impl HybridPlanner {
             };
             let dv = v_des - leg.l_dot;
             let dvn = dv.norm();
-            leg.l_dot += if dvn > amax * h { dv * (amax * h / dvn) } else { dv };
+            leg.l_dot += if dvn > amax * h {
+                dv * (amax * h / dvn)
+            } else {
+                dv
+            };
             let step = leg.l_dot * h;
             if step.norm() >= dist {
+                // Arrive; the rate handed on is that of this last step.
+                leg.l_dot = if h > 0.0 { e / h } else { Vector2::zeros() };
                 leg.l = tgt;
-                leg.l_dot = Vector2::zeros();
             } else {
                 leg.l += step;
             }
@@ -674,8 +696,9 @@ impl HybridPlanner {
                         Ok(()) => lift_time(g.apex - leg.support_z, self.model.max_vertical_speed),
                         Err(issue) => {
                             // Stop before it at the normal deceleration.
-                            let stop_tau = (self.settings.stop_margin / self.look.legs[i].foot_rate.max(1e-9))
-                                .min(d);
+                            let stop_tau = (self.settings.stop_margin
+                                / self.look.legs[i].foot_rate.max(1e-9))
+                            .min(d);
                             let c = (2.0 * a_norm * (d - stop_tau).max(0.0)).sqrt();
                             if c < cap {
                                 cap = c;
@@ -704,7 +727,10 @@ impl HybridPlanner {
                             let rem = if other.descending {
                                 other.t_td - t
                             } else {
-                                lift_time(other.planned_top() - other.land_z, self.model.max_vertical_speed)
+                                lift_time(
+                                    other.planned_top() - other.land_z,
+                                    self.model.max_vertical_speed,
+                                )
                             };
                             if !self.may_overlap(i, j) {
                                 wait = f64::max(wait, rem.max(0.0));
@@ -783,9 +809,15 @@ impl HybridPlanner {
         let brake = self.active == MotionMode::Stop || over_gate;
         let (lin, ang) = if brake {
             let r = self.model.max_braking_deceleration / self.model.max_linear_acceleration;
-            (self.model.max_braking_deceleration, self.model.max_angular_acceleration * r)
+            (
+                self.model.max_braking_deceleration,
+                self.model.max_angular_acceleration * r,
+            )
         } else {
-            (self.model.max_linear_acceleration, self.model.max_angular_acceleration)
+            (
+                self.model.max_linear_acceleration,
+                self.model.max_angular_acceleration,
+            )
         };
         if over_gate && lam_a > cap + a_norm * h {
             self.reactions.emergency_brake = true;
@@ -974,7 +1006,8 @@ impl HybridPlanner {
             }
             // Land once over a level stretch long enough for the descent.
             if let StretchKind::Level { z, .. } = st.kind {
-                let nothing_ahead = gate.is_none_or(|g| g.start - tau > lam_now * 2.0 + 4.0 * margin_tau);
+                let nothing_ahead =
+                    gate.is_none_or(|g| g.start - tau > lam_now * 2.0 + 4.0 * margin_tau);
                 if (leg.cleared || nothing_ahead) && t >= leg.moves_end() {
                     let top = leg.planned_top();
                     let t_down = lift_time(top - z, vz).max(1e-3);
@@ -1075,7 +1108,8 @@ impl HybridPlanner {
             let e = (equivalent_heading(leg.heading, dir) - leg.heading).abs();
             worst = worst.max(e);
         }
-        ((s.steering_wait_angle - worst) / (s.steering_wait_angle - s.steering_ok_angle)).clamp(0.0, 1.0)
+        ((s.steering_wait_angle - worst) / (s.steering_wait_angle - s.steering_ok_angle))
+            .clamp(0.0, 1.0)
     }
 
     /// Steering: each wheel toward its foot velocity (or the commanded direction when slow),
@@ -1100,7 +1134,11 @@ impl HybridPlanner {
                 let step = (goal - old).clamp(-rate * h, rate * h);
                 leg.heading = old + step;
             }
-            leg.heading_rate = if h > 0.0 { (leg.heading - old) / h } else { 0.0 };
+            leg.heading_rate = if h > 0.0 {
+                (leg.heading - old) / h
+            } else {
+                0.0
+            };
         }
     }
 
@@ -1152,7 +1190,9 @@ impl HybridPlanner {
 
         let rf = self.footprint + s.horizontal_margin;
         let vz = self.model.max_vertical_speed;
-        let step_h = s.step_height.min(vz * 0.5 * s.swing_time / super::geometry::SMOOTH_STEP_PEAK_SLOPE);
+        let step_h = s
+            .step_height
+            .min(vz * 0.5 * s.swing_time / super::geometry::SMOOTH_STEP_PEAK_SLOPE);
         let stride_w = {
             let sv = Vector2::new(command.twist.vx, command.twist.vy) * period;
             let sv = if sv.norm() > s.max_stride {
@@ -1177,7 +1217,9 @@ impl HybridPlanner {
                 planner.pose.moved(&planner.dir, d).transform(&nominal)
             };
             let leg_swing = self.legs[i].swing;
-            if !leg_swing && !self.legs[i].rolling_back && t >= self.legs[i].next_lift {
+            if !leg_swing && !self.legs[i].rolling_back && t >= self.legs[i].next_lift - 1e-9 {
+                // Anchored to the gait clock, so swings follow one another exactly.
+                let t_sched = self.legs[i].next_lift;
                 self.legs[i].next_lift += period;
                 if winding_down {
                     continue;
@@ -1192,10 +1234,11 @@ impl HybridPlanner {
                     // Nothing to step for.
                     continue;
                 }
+                let to = self.eq2_foothold(i, xy, to);
                 let leg = &mut self.legs[i];
                 leg.swing = true;
-                leg.t_lo = t;
-                leg.t_td = t + s.swing_time;
+                leg.t_lo = t_sched;
+                leg.t_td = t_sched + s.swing_time;
                 leg.xy_lo = xy;
                 leg.xy_to = to;
                 leg.z_lo = leg.support_z;
@@ -1207,11 +1250,22 @@ impl HybridPlanner {
                 if !moon {
                     let t_td = self.legs[i].t_td;
                     let to = foothold(self, t_td);
-                    self.legs[i].xy_to = to;
+                    let to = self.eq2_foothold(i, self.legs[i].xy_lo, to);
+                    // The landing may move, smoothly (at most the stance speed).
+                    let old = self.legs[i].xy_to;
+                    let dmax = self.model.max_stance_speed * h;
+                    let d = to - old;
+                    self.legs[i].xy_to = if d.norm() > dmax {
+                        old + d * (dmax / d.norm())
+                    } else {
+                        to
+                    };
                 }
                 // An obstacle in the way: shorten the step to stop before it.
                 let (from, to, z_lo) = (self.legs[i].xy_lo, self.legs[i].xy_to, self.legs[i].z_lo);
-                if let Some((u, j)) = terrain.first_obstacle_along(from, to, rf, z_lo + FLAT_TOLERANCE) {
+                if let Some((u, j)) =
+                    terrain.first_obstacle_along(from, to, rf, z_lo + FLAT_TOLERANCE)
+                {
                     let len = (to - from).norm();
                     let keep = (u * len - s.stop_margin).max(0.0);
                     self.legs[i].xy_to = if len > 1e-9 {
@@ -1247,7 +1301,7 @@ impl HybridPlanner {
                 let vxy = d * (dsk / s.swing_time);
                 leg.pos = Vector3::new(xy.x, xy.y, z);
                 leg.vel = Vector3::new(vxy.x, vxy.y, vzz);
-                if t >= leg.t_td - 1e-12 {
+                if t >= leg.t_td - 1e-9 {
                     leg.swing = false;
                     leg.n_moves = 0;
                     leg.support_z = leg.land_z;
@@ -1285,6 +1339,35 @@ impl HybridPlanner {
         self.steer(h, &Twist::ZERO, false);
     }
 
+    /// The foothold `to` of leg `i`, pulled back toward `from` until it keeps paper Eq. 2 with the
+    /// other feet (their current places, or the landing places of swinging ones).
+    fn eq2_foothold(&mut self, i: usize, from: Vector2<f64>, to: Vector2<f64>) -> Vector2<f64> {
+        let ok = |p: &Vector2<f64>, planner: &Self| {
+            planner.legs.iter().enumerate().all(|(j, o)| {
+                if j == i {
+                    return true;
+                }
+                let q = if o.swing { o.xy_to } else { o.pos.xy() };
+                let d = (p - q).norm();
+                d > planner.model.min_distance(i, j) && d < planner.model.max_distance(i, j)
+            })
+        };
+        if ok(&to, self) || !ok(&from, self) {
+            return to;
+        }
+        let (mut good, mut bad) = (0.0, 1.0);
+        for _ in 0..20 {
+            let m = 0.5 * (good + bad);
+            if ok(&(from + (to - from) * m), self) {
+                good = m;
+            } else {
+                bad = m;
+            }
+        }
+        self.reactions.stance_rejected = true;
+        from + (to - from) * good
+    }
+
     // ---------------------------------------------------------------------------------------
     // Output, checks and the MPC's contact plan.
 
@@ -1295,7 +1378,8 @@ impl HybridPlanner {
         for (i, leg) in self.legs.iter().enumerate() {
             let f = &mut self.out.feet[i];
             let (c, s) = (leg.heading.cos(), leg.heading.sin());
-            let gait_swing = leg.swing && matches!(self.active, MotionMode::Walk | MotionMode::Moonwalk);
+            let gait_swing =
+                leg.swing && matches!(self.active, MotionMode::Walk | MotionMode::Moonwalk);
             *f = FootReference {
                 position: leg.pos,
                 velocity: leg.vel,
@@ -1424,7 +1508,8 @@ impl HybridPlanner {
             // Holding: descent once past the conflict.
             let tau = self.sigma - self.look.sigma0;
             let end = leg.task.1 - self.look.sigma0;
-            let t_desc = ramp_time(lam0, lam1, a, (end - tau).max(0.0)).max(leg.moves_end() - self.time);
+            let t_desc =
+                ramp_time(lam0, lam1, a, (end - tau).max(0.0)).max(leg.moves_end() - self.time);
             let top = leg.planned_top();
             let t_down = lift_time(top - leg.land_z, vz);
             if tk < t_desc {
@@ -1507,18 +1592,25 @@ impl HybridPlanner {
             let (sk, _, _) = smooth_step(k);
             let xy = from + (to - from) * sk;
             // A future lift of this leg.
-            let c = !(t_abs >= leg.next_lift && t_abs < leg.next_lift + s.swing_time && !self.reactions.mode_change_pending);
+            let c = !(t_abs >= leg.next_lift
+                && t_abs < leg.next_lift + s.swing_time
+                && !self.reactions.mode_change_pending);
             let _ = period;
             return (Vector3::new(xy.x, xy.y, leg.support_z), c);
         }
         let xy = if leg.swing { leg.xy_to } else { leg.pos.xy() };
-        let c = !(t_abs >= leg.next_lift && t_abs < leg.next_lift + s.swing_time && !self.reactions.mode_change_pending);
+        let c = !(t_abs >= leg.next_lift
+            && t_abs < leg.next_lift + s.swing_time
+            && !self.reactions.mode_change_pending);
         (Vector3::new(xy.x, xy.y, leg.support_z), c)
     }
 }
 
 fn is_rolling(m: MotionMode) -> bool {
-    matches!(m, MotionMode::Drive | MotionMode::HybridCrossing | MotionMode::Stop)
+    matches!(
+        m,
+        MotionMode::Drive | MotionMode::HybridCrossing | MotionMode::Stop
+    )
 }
 
 fn rate_limit(cur: &Twist, goal: &Twist, dv: f64, dw: f64) -> Twist {

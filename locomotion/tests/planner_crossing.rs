@@ -1,0 +1,361 @@
+//! Hybrid obstacle crossing (paper Eqs. 7-8, Figs. 3-4).
+mod planner_support;
+
+use hylo_dynamics::terrain::wheel_footprint_radius;
+use hylo_dynamics::Terrain;
+use hylo_locomotion::footstep::{
+    lift_time, CrossingPattern, LocomotionCommand, MotionMode, ObstacleIssue, PlannerModel,
+    PlannerSettings,
+};
+use planner_support::*;
+
+const LF: usize = 0;
+const RF: usize = 1;
+const LH: usize = 2;
+const RH: usize = 3;
+
+fn cross(v: f64) -> impl Fn(f64) -> LocomotionCommand {
+    move |_| LocomotionCommand::new(MotionMode::HybridCrossing, v, 0.0, 0.0)
+}
+
+fn terrain_with(o: hylo_dynamics::Obstacle) -> Terrain {
+    let mut t = Terrain::default();
+    t.push(o).unwrap();
+    t
+}
+
+/// The thin plane of paper Sec. IV-A: 10 cm high, on the left side (under the left wheels only).
+fn thin_plane() -> Terrain {
+    terrain_with(block(1.5, 0.222, 0.03, 0.2, 0.10))
+}
+
+/// Speed above which the swings of LF and LH must overlap (Eq. 7 and the wheelbase): LF's swing
+/// takes T_up + T_down plus the time to pass the obstacle; LH reaches the obstacle one wheelbase
+/// later. The footprint conflict length is the obstacle's depth plus twice the footprint radius
+/// and margin, plus the planner's sample spacing on each side.
+fn overlap_speed(depth: f64, height: f64) -> f64 {
+    let m = PlannerModel::pholus();
+    let s = PlannerSettings::default();
+    let rf = wheel_footprint_radius(m.wheel_radius, m.wheel_width);
+    let conflict = depth + 2.0 * (rf + s.horizontal_margin) + 3.0 * s.preview_step;
+    let t_up = lift_time(height + s.clearance, m.max_vertical_speed);
+    let wheelbase = 0.5;
+    (wheelbase - conflict) / (2.0 * t_up)
+}
+
+fn min_speed_after(r: &Run, t0: f64) -> f64 {
+    r.outputs
+        .iter()
+        .filter(|o| o.time > t0)
+        .map(|o| o.centre.twist.vx)
+        .fold(f64::INFINITY, f64::min)
+}
+
+fn overlaps(a: &[(f64, f64)], b: &[(f64, f64)]) -> bool {
+    a.iter().any(|x| b.iter().any(|y| x.0 < y.1 && y.0 < x.1))
+}
+
+#[test]
+fn thin_plane_at_slow_speed_gives_pattern_a_without_stopping() {
+    let r = run(&thin_plane(), 32.0, cross(0.1));
+    assert_eq!(swings(&r, LF).len(), 1);
+    assert_eq!(swings(&r, LH).len(), 1);
+    assert!(swings(&r, RF).is_empty() && swings(&r, RH).is_empty());
+    assert!(
+        swings(&r, LF)[0].1 < swings(&r, LH)[0].0,
+        "LF lands before LH lifts"
+    );
+    assert_eq!(r.graph.patterns(), vec![CrossingPattern::Single]);
+    assert!(
+        (min_speed_after(&r, 1.0) - 0.1).abs() < 1e-9,
+        "kept driving"
+    );
+    assert!(
+        r.max_penetration < 1e-9,
+        "penetration {}",
+        r.max_penetration
+    );
+    assert!(r.kinematics_ok);
+    // Swing clearance: 5 cm above the plane while over it.
+    let apex = r
+        .outputs
+        .iter()
+        .map(|o| o.feet[LF].position.z)
+        .fold(0.0, f64::max);
+    assert!((apex - 0.15).abs() < 1e-6);
+    // Eq. 7: the lift starts T_lf before the foot reaches the obstacle's conflict zone.
+    let vz = PlannerModel::pholus().max_vertical_speed;
+    for o in &r.outputs {
+        assert!(o.feet.iter().all(|f| f.velocity.z.abs() <= vz + 1e-9));
+    }
+}
+
+#[test]
+fn thin_plane_at_overlap_speed_slows_down_to_pattern_a() {
+    let v = 1.4 * overlap_speed(0.03, 0.10);
+    let r = run(&thin_plane(), 30.0, cross(v));
+    assert_eq!(max_swinging(&r), 1);
+    assert!(!overlaps(&swings(&r, LF), &swings(&r, LH)));
+    assert!(r
+        .outputs
+        .iter()
+        .any(|o| o.status.reactions.slowed_for_pattern));
+    assert!(min_speed_after(&r, 2.0) < v - 0.01);
+    assert!(r.outputs.last().unwrap().centre.position.x > 2.5, "crossed");
+    assert!(
+        r.max_penetration < 1e-9,
+        "penetration {}",
+        r.max_penetration
+    );
+    assert!(r.kinematics_ok);
+}
+
+#[test]
+fn thin_plane_at_overlap_speed_with_pace_allowed_gives_pattern_b() {
+    let v = 1.4 * overlap_speed(0.03, 0.10);
+    let s = PlannerSettings {
+        allow_pace: true,
+        ..Default::default()
+    };
+    let r = run_with(&s, &thin_plane(), 14.0, cross(v));
+    assert!(overlaps(&swings(&r, LF), &swings(&r, LH)), "swings overlap");
+    assert!(r.graph.patterns().contains(&CrossingPattern::Pace));
+    assert!((min_speed_after(&r, 1.0) - v).abs() < 1e-9, "no slow-down");
+    assert!(
+        r.max_penetration < 1e-9,
+        "penetration {}",
+        r.max_penetration
+    );
+    assert!(r.kinematics_ok);
+    // Below the overlap speed the same settings still give (a).
+    let r = run_with(
+        &s,
+        &thin_plane(),
+        30.0,
+        cross(0.7 * overlap_speed(0.03, 0.10)),
+    );
+    assert!(!overlaps(&swings(&r, LF), &swings(&r, LH)));
+}
+
+#[test]
+fn plane_across_both_sides_gives_bounding_pattern_c() {
+    let terrain = terrain_with(block(1.5, 0.0, 0.05, 1.2, 0.05));
+    let r = run(&terrain, 30.0, cross(0.1));
+    let (lf, rf, lh, rh) = (
+        swings(&r, LF),
+        swings(&r, RF),
+        swings(&r, LH),
+        swings(&r, RH),
+    );
+    assert_eq!((lf.len(), rf.len(), lh.len(), rh.len()), (1, 1, 1, 1));
+    assert!((lf[0].0 - rf[0].0).abs() < 1e-9, "front pair together");
+    assert!((lh[0].0 - rh[0].0).abs() < 1e-9, "hind pair together");
+    assert!(
+        lf[0].1 < lh[0].0,
+        "front pair lands before the hind pair lifts"
+    );
+    assert_eq!(r.graph.patterns(), vec![CrossingPattern::Bound]);
+    assert!((min_speed_after(&r, 1.0) - 0.1).abs() < 1e-9);
+    assert!(
+        r.max_penetration < 1e-9,
+        "penetration {}",
+        r.max_penetration
+    );
+    assert!(r.kinematics_ok);
+}
+
+#[test]
+fn deep_plane_at_high_speed_slows_down_instead_of_jumping() {
+    let terrain = terrain_with(block(1.8, 0.0, 0.12, 1.2, 0.05));
+    let v = 0.4;
+    assert!(v > overlap_speed(0.12, 0.05));
+    let r = run(&terrain, 30.0, cross(v));
+    assert!(max_swinging(&r) <= 2, "never all four in the air");
+    assert!(!r.graph.patterns().contains(&CrossingPattern::Jump));
+    assert!(r.graph.patterns().contains(&CrossingPattern::Bound));
+    assert!(r
+        .outputs
+        .iter()
+        .any(|o| o.status.reactions.slowed_for_pattern));
+    assert!(min_speed_after(&r, 1.0) < v - 0.05);
+    assert!(r.outputs.last().unwrap().centre.position.x > 2.8);
+    assert!(
+        r.max_penetration < 1e-9,
+        "penetration {}",
+        r.max_penetration
+    );
+    assert!(r.kinematics_ok);
+}
+
+#[test]
+fn long_bricks_are_stepped_on_rolled_on_and_stepped_off() {
+    // Paper Sec. IV-B: 15 cm high, 120 cm long bricks blocking the left half.
+    let terrain = terrain_with(block(2.0, 0.222, 1.2, 0.3, 0.15));
+    let r = run(&terrain, 45.0, cross(0.1));
+    for leg in [LF, LH] {
+        let sw = swings(&r, leg);
+        assert_eq!(sw.len(), 2, "step on and step off");
+        assert!(r.graph.stood_on_obstacle(leg));
+        // While on top: supporting at the brick's height, rolling with the virtual centre.
+        let on_top: Vec<_> = r
+            .outputs
+            .iter()
+            .filter(|o| o.time > sw[0].1 + 0.01 && o.time < sw[1].0 - 0.01)
+            .collect();
+        assert!(on_top.len() > 400);
+        for o in on_top {
+            let f = &o.feet[leg];
+            assert!(f.in_contact && (f.position.z - 0.15).abs() < 1e-12);
+            assert!((f.velocity.x - 0.1).abs() < 1e-9);
+        }
+    }
+    assert!(swings(&r, RF).is_empty() && swings(&r, RH).is_empty());
+    assert!(
+        (min_speed_after(&r, 1.0) - 0.1).abs() < 1e-9,
+        "kept driving"
+    );
+    assert!(r.outputs.last().unwrap().centre.position.x > 3.5);
+    assert!(
+        r.max_penetration < 1e-9,
+        "penetration {}",
+        r.max_penetration
+    );
+    assert!(r.kinematics_ok);
+    // The virtual centre's height follows the supports.
+    let zmax = r
+        .outputs
+        .iter()
+        .map(|o| o.centre.position.z)
+        .fold(0.0, f64::max);
+    assert!((zmax - 0.075).abs() < 1e-9);
+}
+
+#[test]
+fn obstacle_too_tall_stops_the_robot_before_it() {
+    let terrain = terrain_with(block(1.5, 0.222, 0.1, 0.3, 0.30));
+    let r = run(&terrain, 20.0, cross(0.3));
+    let last = r.outputs.last().unwrap();
+    assert!(last.centre.velocity.norm() < 1e-9);
+    assert_eq!(
+        last.status.reactions.stopped_before_obstacle,
+        Some(ObstacleIssue::TooTall)
+    );
+    assert_eq!(max_swinging(&r), 0);
+    assert!(
+        r.max_penetration < 1e-9,
+        "penetration {}",
+        r.max_penetration
+    );
+}
+
+#[test]
+fn driving_mode_stops_before_an_obstacle() {
+    let terrain = thin_plane();
+    let r = run(&terrain, 20.0, |_| {
+        LocomotionCommand::new(MotionMode::Drive, 0.3, 0.0, 0.0)
+    });
+    let last = r.outputs.last().unwrap();
+    assert!(last.centre.velocity.norm() < 1e-9);
+    assert_eq!(
+        last.status.reactions.stopped_before_obstacle,
+        Some(ObstacleIssue::ModeDoesNotCross)
+    );
+    assert_eq!(max_swinging(&r), 0);
+    assert!(
+        r.max_penetration < 1e-9,
+        "penetration {}",
+        r.max_penetration
+    );
+    // Switching to hybrid crossing carries on over it.
+    let r = run(&terrain, 40.0, |t| {
+        let m = if t < 15.0 {
+            MotionMode::Drive
+        } else {
+            MotionMode::HybridCrossing
+        };
+        LocomotionCommand::new(m, 0.1, 0.0, 0.0)
+    });
+    assert!(r.outputs.last().unwrap().centre.position.x > 2.3);
+    assert!(
+        r.max_penetration < 1e-9,
+        "penetration {}",
+        r.max_penetration
+    );
+}
+
+#[test]
+fn obstacle_appearing_too_close_is_handled_without_contact() {
+    // Perceived only when the left front wheel is 12 cm from it, at 0.4 m/s: Eq. 7 cannot hold.
+    let model = PlannerModel::pholus();
+    let mut planner =
+        hylo_locomotion::footstep::HybridPlanner::new(&model, &PlannerSettings::default()).unwrap();
+    let mut terrain = Terrain::default();
+    planner.reset_nominal(0.0, 0.0, 0.0, 0.0, &terrain);
+    let cmd = LocomotionCommand::new(MotionMode::HybridCrossing, 0.4, 0.0, 0.0);
+    let mut seen = false;
+    let mut max_pen: f64 = 0.0;
+    let mut reacted = false;
+    for k in 1..4000 {
+        let t = k as f64 * DT;
+        let x = planner.output().feet[LF].position.x;
+        if !seen && x > 1.0 {
+            terrain
+                .push(block(x + 0.2, 0.222, 0.03, 0.2, 0.10))
+                .unwrap();
+            seen = true;
+        }
+        let out = planner.tick(t, &cmd, &terrain).unwrap();
+        let re = out.status.reactions;
+        reacted |= re.emergency_brake || re.held_to_avoid_contact || re.slowed_to_lift;
+        for f in &out.feet {
+            let w = hylo_dynamics::WheelCylinder {
+                contact: f.position,
+                heading: f.steering_yaw,
+                radius: model.wheel_radius,
+                width: model.wheel_width,
+            };
+            max_pen = max_pen.max(terrain.wheel_penetration(&w));
+        }
+    }
+    assert!(seen && reacted);
+    assert!(max_pen < 1e-9);
+    assert!(
+        planner.output().centre.position.x > 2.0,
+        "crossed after all"
+    );
+}
+
+#[test]
+fn started_swings_are_committed_and_land_when_the_obstacle_vanishes() {
+    let model = PlannerModel::pholus();
+    let mut planner =
+        hylo_locomotion::footstep::HybridPlanner::new(&model, &PlannerSettings::default()).unwrap();
+    let mut terrain = thin_plane();
+    planner.reset_nominal(0.0, 0.0, 0.0, 0.0, &terrain);
+    let cmd = LocomotionCommand::new(MotionMode::HybridCrossing, 0.1, 0.0, 0.0);
+    let mut lifted_at = None;
+    let mut lifts = 0;
+    let mut was_in_air = false;
+    for k in 1..6000 {
+        let t = k as f64 * DT;
+        let out = planner.tick(t, &cmd, &terrain).unwrap();
+        let in_air = !out.feet[LF].in_contact;
+        if in_air && !was_in_air {
+            lifts += 1;
+            lifted_at.get_or_insert(t);
+        }
+        was_in_air = in_air;
+        // Half a second into the swing the plane is moved 10 cm further: landing moves.
+        if lifted_at.is_some_and(|t0| (t - t0 - 0.5).abs() < 1e-9) {
+            terrain
+                .replace(0, block(1.6, 0.222, 0.03, 0.2, 0.10))
+                .unwrap();
+        }
+        // Later it vanishes while the foot is in the air.
+        if lifted_at.is_some_and(|t0| (t - t0 - 1.5).abs() < 1e-9) {
+            terrain.clear();
+        }
+    }
+    assert_eq!(lifts, 1, "the lift-off never repeats");
+    assert!(planner.output().feet[LF].in_contact);
+}
