@@ -829,8 +829,8 @@ mod tests {
                 for (a, b) in rolling.vertices().iter().zip(fresh.vertices()) {
                     assert!((a - b).norm() < 1e-12);
                 }
-                for i in 0..2 {
-                    assert_eq!(rolling.edges[i].normal, normals[i]);
+                for (e, n) in rolling.edges.iter().zip(&normals) {
+                    assert_eq!(e.normal, *n);
                 }
                 let r = rolling.zmp_rows(0.02, 0.01, &mut rows);
                 let rf = fresh.zmp_constraints(0.02, 0.01, &mut rows_fresh).unwrap();
