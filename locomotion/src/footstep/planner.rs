@@ -143,6 +143,7 @@ pub struct HybridPlanner {
     time: f64,
     active: MotionMode,
     requested: MotionMode,
+    requested_twist: Twist,
     pose: Pose2,
     xi: Twist,
     /// Direction of motion (unit generalised speed).
@@ -225,6 +226,7 @@ impl HybridPlanner {
             time: 0.0,
             active: MotionMode::Stop,
             requested: MotionMode::Stop,
+            requested_twist: Twist::ZERO,
             pose: Pose2::default(),
             xi: Twist::ZERO,
             dir: Twist::new(1.0, 0.0, 0.0),
@@ -458,6 +460,7 @@ impl HybridPlanner {
     fn step(&mut self, t: f64, command: &LocomotionCommand, terrain: &Terrain) {
         let h = t - self.time;
         self.requested = command.mode;
+        self.requested_twist = command.twist;
         let xi_cmd = self.clamp_command(&command.twist);
         self.update_stance(&command.stance);
 
@@ -1569,40 +1572,79 @@ impl HybridPlanner {
         (z, true)
     }
 
-    fn predict_gait_leg(&self, i: usize, t_abs: f64, period: f64) -> (Vector3<f64>, bool) {
+    fn predict_gait_leg(&self, i: usize, t_abs: f64, _period: f64) -> (Vector3<f64>, bool) {
         let s = &self.settings;
         let leg = &self.legs[i];
         let moon = self.active == MotionMode::Moonwalk;
+        let swing_xy = |from: Vector2<f64>, to: Vector2<f64>, t0: f64| {
+            let (sk, _, _) = smooth_step(((t_abs - t0) / s.swing_time).clamp(0.0, 1.0));
+            from + (to - from) * sk
+        };
+        let z = |t0: f64, z0: f64, z1: f64| {
+            let apex = z0.max(z1)
+                + s.step_height.min(
+                    self.model.max_vertical_speed * 0.5 * s.swing_time
+                        / super::geometry::SMOOTH_STEP_PEAK_SLOPE,
+                );
+            let u = (t_abs - t0) / s.swing_time;
+            let (a, _, _) = smooth_step(2.0 * u);
+            let (b, _, _) = smooth_step(2.0 * u - 1.0);
+            z0 + (apex - z0) * a + (z1 - apex) * b
+        };
+        // The current swing.
         if leg.swing && t_abs < leg.t_td {
-            let k = ((t_abs - leg.t_lo) / s.swing_time).clamp(0.0, 1.0);
-            let (sk, _, _) = smooth_step(k);
-            let xy = leg.xy_lo + (leg.xy_to - leg.xy_lo) * sk;
+            let xy = swing_xy(leg.xy_lo, leg.xy_to, leg.t_lo);
             return (Vector3::new(xy.x, xy.y, leg.swing_z(t_abs).0), false);
         }
-        if moon {
-            // Swing ended or rolling back: roll back over T_sw after touch-down.
-            let (t0, from, to) = if leg.swing {
-                (leg.t_td, leg.xy_to, leg.xy_lo)
-            } else if leg.rolling_back {
-                (leg.rb_t0, leg.xy_to, leg.xy_lo)
-            } else {
-                (f64::NEG_INFINITY, leg.pos.xy(), leg.pos.xy())
-            };
-            let k = ((t_abs - t0) / s.swing_time).clamp(0.0, 1.0);
-            let (sk, _, _) = smooth_step(k);
-            let xy = from + (to - from) * sk;
-            // A future lift of this leg.
-            let c = !(t_abs >= leg.next_lift
-                && t_abs < leg.next_lift + s.swing_time
-                && !self.reactions.mode_change_pending);
-            let _ = period;
-            return (Vector3::new(xy.x, xy.y, leg.support_z), c);
+        // Where the foot rests (or rolls back) before its next lift.
+        let (mut rest, rb) = if leg.swing {
+            (leg.xy_to, moon.then_some((leg.t_td, leg.xy_to, leg.xy_lo)))
+        } else if leg.rolling_back {
+            (leg.pos.xy(), Some((leg.rb_t0, leg.xy_to, leg.xy_lo)))
+        } else {
+            (leg.pos.xy(), None)
+        };
+        if let Some((t0, from, to)) = rb {
+            rest = swing_xy(from, to, t0);
+            if t_abs < leg.next_lift || self.reactions.mode_change_pending {
+                return (Vector3::new(rest.x, rest.y, leg.support_z), true);
+            }
+            rest = to;
         }
-        let xy = if leg.swing { leg.xy_to } else { leg.pos.xy() };
-        let c = !(t_abs >= leg.next_lift
-            && t_abs < leg.next_lift + s.swing_time
-            && !self.reactions.mode_change_pending);
-        (Vector3::new(xy.x, xy.y, leg.support_z), c)
+        if self.reactions.mode_change_pending || t_abs < leg.next_lift {
+            return (Vector3::new(rest.x, rest.y, leg.support_z), true);
+        }
+        // The next swing (one per leg within any horizon shorter than a period).
+        let t_lo = leg.next_lift;
+        let t_td = t_lo + s.swing_time;
+        let to = if moon {
+            let sv = Vector2::new(self.requested_twist.vx, self.requested_twist.vy)
+                * (s.swing_time + s.stance_time);
+            let sv = if sv.norm() > s.max_stride {
+                sv * (s.max_stride / sv.norm())
+            } else {
+                sv
+            };
+            let (sn, cs) = self.pose.theta.sin_cos();
+            rest + Vector2::new(cs * sv.x - sn * sv.y, sn * sv.x + cs * sv.y)
+        } else {
+            let lam0 = self.xi.speed(self.rho);
+            let a = self.accel_lambda(&self.dir, self.model.max_linear_acceleration);
+            let dt = t_td + s.foothold_phase * s.stance_time - self.time;
+            let d = ramp_distance(lam0, self.lambda_goal, a, dt);
+            self.pose
+                .moved(&self.dir, d)
+                .transform(&self.stance_target(i))
+        };
+        if t_abs < t_td {
+            let xy = swing_xy(rest, to, t_lo);
+            return (
+                Vector3::new(xy.x, xy.y, z(t_lo, leg.support_z, leg.support_z)),
+                false,
+            );
+        }
+        let xy = if moon { swing_xy(to, rest, t_td) } else { to };
+        (Vector3::new(xy.x, xy.y, leg.support_z), true)
     }
 }
 

@@ -1,0 +1,88 @@
+//! Zero heap allocations per planner tick (and per contact-plan fill) after `HybridPlanner::new`,
+//! over every mode and mode change, with obstacles updated online. Runs with its own `main`
+//! (`harness = false`): the only thread is this one.
+
+use hylo_dynamics::{ContactPlan, Obstacle, Terrain};
+use hylo_locomotion::footstep::{
+    HybridPlanner, LocomotionCommand, MotionMode, PlannerModel, PlannerSettings, Stance,
+};
+use nalgebra::Vector3;
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+struct Counting;
+static ALLOCS: AtomicUsize = AtomicUsize::new(0);
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCS.fetch_add(1, Ordering::SeqCst);
+        let p = unsafe { System.alloc(layout) };
+        if !p.is_null() {
+            // Fresh memory is poisoned, so that reading uninitialised buffers shows.
+            unsafe { std::ptr::write_bytes(p, 0x7F, layout.size()) };
+        }
+        p
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { System.dealloc(ptr, layout) }
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        ALLOCS.fetch_add(1, Ordering::SeqCst);
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+fn main() {
+    let model = PlannerModel::pholus();
+    let mut planner = HybridPlanner::new(&model, &PlannerSettings::default()).unwrap();
+    let mut terrain = Terrain::default();
+    let mut plan = ContactPlan::new(4, 17, 0.1);
+    planner.reset_nominal(0.0, 0.0, 0.0, 0.0, &terrain);
+    let bricks = Obstacle::resting(6.0, 0.222, 0.0, 0.0, Vector3::new(1.2, 0.3, 0.15));
+    let plane = Obstacle::resting(3.0, 0.222, 0.0, 0.0, Vector3::new(0.03, 0.2, 0.10));
+
+    let before = ALLOCS.load(Ordering::SeqCst);
+    let dt = 0.005;
+    let ticks = 20_000;
+    for k in 1..=ticks {
+        let t = k as f64 * dt;
+        // Perception updates at 20 Hz: the plane appears, the bricks follow, both re-measured.
+        if k % 10 == 0 {
+            let jitter = 0.002 * ((k / 10) % 3) as f64;
+            let mut p = plane;
+            p.world_from_box.translation.x += jitter;
+            let list = [p, bricks];
+            terrain
+                .set_obstacles(&list[..if t > 10.0 { 2 } else { 1 }])
+                .unwrap();
+        }
+        let mode = match (t / 10.0) as usize {
+            0 => MotionMode::Drive,
+            1..=5 => MotionMode::HybridCrossing,
+            6 => MotionMode::Walk,
+            7 => MotionMode::Moonwalk,
+            _ => MotionMode::Stop,
+        };
+        let mut cmd = LocomotionCommand::new(mode, 0.1, 0.0, if t < 5.0 { 0.0 } else { 0.0 });
+        if (2.0..4.0).contains(&t) {
+            cmd.stance = Stance {
+                length_scale: 1.1,
+                width_scale: 0.9,
+            };
+        }
+        let out = planner.tick(t, &cmd, &terrain).expect("tick");
+        assert!(out.is_finite());
+        planner.fill_contact_plan(&mut plan).expect("plan");
+    }
+    let after = ALLOCS.load(Ordering::SeqCst);
+    assert_eq!(
+        after - before,
+        0,
+        "heap allocations in {ticks} planner ticks"
+    );
+    println!("planner_no_alloc: {ticks} ticks, 0 allocations");
+    println!("1 passed, 0 failed");
+}
