@@ -1,0 +1,92 @@
+//! The Cholesky factor of the Hessian, $H + \varepsilon I = L L^\top$, that maps the QP to its
+//! least-distance form (DAQP: $u = L^\top x + L^{-1} g$).
+use crate::linalg::cholesky::{cholesky_in_place, padded_ld};
+use crate::linalg::Arch;
+use crate::settings::QpSettings;
+use crate::status::UpdateError;
+
+/// $L$ with $L L^\top = H + \varepsilon I$, plus a second buffer so that a failed
+/// factorisation leaves the current one untouched.
+#[derive(Clone, Debug)]
+pub(crate) struct HessianFactor {
+    pub n: usize,
+    /// Leading dimension of `l` (`n` rounded up to four).
+    pub ld: usize,
+    /// $L$, column-major `ld×n`, lower triangle (the upper triangle holds scratch).
+    pub l: Vec<f64>,
+    /// $1/L_{jj}$.
+    pub inv_diag: Vec<f64>,
+    /// Proximal weight $\varepsilon$ (0: $H$ strictly convex, no proximal term).
+    pub eps: f64,
+    l_next: Vec<f64>,
+    inv_diag_next: Vec<f64>,
+}
+
+impl HessianFactor {
+    pub(crate) fn new(n: usize) -> Self {
+        let ld = padded_ld(n);
+        Self {
+            n,
+            ld,
+            l: vec![0.0; ld * n],
+            inv_diag: vec![0.0; n],
+            eps: 0.0,
+            l_next: vec![0.0; ld * n],
+            inv_diag_next: vec![0.0; n],
+        }
+    }
+
+    fn load(&mut self, h: &[f64], shift: f64) {
+        let (n, ld) = (self.n, self.ld);
+        for j in 0..n {
+            let dst = &mut self.l_next[j * ld..j * ld + n];
+            dst.copy_from_slice(&h[j * n..(j + 1) * n]);
+            dst[j] += shift;
+        }
+    }
+
+    /// Factorises the symmetric `h` (column-major `n×n`, lower triangle used): without a
+    /// proximal term if every pivot is above `pd_tol·s`, else $H + \varepsilon I$ with
+    /// $\varepsilon$ = `prox_eps·s`, $s = \max(1, \max_i H_{ii})$. On error nothing changes.
+    ///
+    /// # Errors
+    /// [`UpdateError::NotPositiveSemidefinite`] when $H + \varepsilon I$ is not positive
+    /// definite.
+    #[inline(always)]
+    pub(crate) fn factorize<A: Arch>(
+        &mut self,
+        arch: A,
+        h: &[f64],
+        s: &QpSettings,
+    ) -> Result<(), UpdateError> {
+        let n = self.n;
+        let scale = (0..n).fold(1.0f64, |m, j| m.max(h[j * n + j]));
+        self.load(h, 0.0);
+        let eps = match cholesky_in_place(
+            arch,
+            &mut self.l_next,
+            n,
+            &mut self.inv_diag_next,
+            s.pd_tol * scale,
+        ) {
+            Ok(_) => 0.0,
+            Err(_) => {
+                let eps = s.prox_eps * scale;
+                self.load(h, eps);
+                cholesky_in_place(
+                    arch,
+                    &mut self.l_next,
+                    n,
+                    &mut self.inv_diag_next,
+                    1e-3 * eps,
+                )
+                .map_err(|e| UpdateError::NotPositiveSemidefinite { pivot: e.index })?;
+                eps
+            }
+        };
+        std::mem::swap(&mut self.l, &mut self.l_next);
+        std::mem::swap(&mut self.inv_diag, &mut self.inv_diag_next);
+        self.eps = eps;
+        Ok(())
+    }
+}

@@ -1,0 +1,358 @@
+//! The working set of the dual active-set method and the recursive $LDL^\top$ factorisation of
+//! its Gram matrix $G = \tilde M_W \tilde M_W^\top$ (DAQP `factorization.c`, written anew).
+//!
+//! Constraint $i$ of the working set, active on side $s_i$ ($+1$ upper or equality, $-1$ lower),
+//! is stored as its least-distance row $\tilde m_i = s_i L^{-1} a_i$ (so that
+//! $s_i a_i^\top x \le s_i b_i \iff \tilde m_i^\top u \le \tilde d_i$ with
+//! $\tilde d_i = s_i b_i + \tilde m_i^\top v$). Adding a row appends one row to $L$ and one
+//! entry to $D$; removing one is a rank-one update of the trailing block
+//! (Gill, Golub, Murray & Saunders 1974, method C1). Nothing is refactorised per iteration.
+use super::factor::HessianFactor;
+use crate::linalg::triangular::forward_solve;
+use crate::linalg::vecops::{axpy, dot, dot4};
+use crate::linalg::Arch;
+use crate::problem::{Con, ProblemData};
+
+/// Marker for "not in the working set".
+pub(crate) const NONE: usize = usize::MAX;
+
+#[derive(Clone, Debug)]
+pub(crate) struct WorkingSet {
+    n: usize,
+    /// Row stride of `lg` (= most positions, `n`).
+    ldg: usize,
+    /// Number of constraints in the working set.
+    pub k: usize,
+    /// Per position: constraint index, side, whether it is an (immutable) equality, row slot.
+    pub con: Vec<usize>,
+    pub sign: Vec<f64>,
+    pub fixed: Vec<bool>,
+    pub slot: Vec<usize>,
+    /// Per position: current multiplier $\lambda$, trial multiplier $\lambda^*$, offset $\tilde d$.
+    pub lambda: Vec<f64>,
+    pub lambda_star: Vec<f64>,
+    pub dt: Vec<f64>,
+    /// Per constraint: position in the working set or [`NONE`].
+    pub pos_of: Vec<usize>,
+    /// Row slots (`n + 1` of them, `n` wide): $\tilde m$ vectors.
+    rows: Vec<f64>,
+    /// First index of a slot's row that may be non-zero (a bound on $x_j$ starts at $j$); the
+    /// entries before it are zero.
+    start: Vec<usize>,
+    free_slots: Vec<usize>,
+    /// Unit lower factor, row-major, stride `ldg`.
+    lg: Vec<f64>,
+    dg: Vec<f64>,
+    /// Scratch: $w = L^{-1} r$, $l = D^{-1} w$, singular direction $p$.
+    w: Vec<f64>,
+    l: Vec<f64>,
+    pub p: Vec<f64>,
+}
+
+impl WorkingSet {
+    pub(crate) fn new(n: usize, n_con: usize) -> Self {
+        let cap = n.max(1);
+        Self {
+            n,
+            ldg: cap,
+            k: 0,
+            con: vec![NONE; cap],
+            sign: vec![0.0; cap],
+            fixed: vec![false; cap],
+            slot: vec![0; cap],
+            lambda: vec![0.0; cap],
+            lambda_star: vec![0.0; cap],
+            dt: vec![0.0; cap],
+            pos_of: vec![NONE; n_con],
+            rows: vec![0.0; (cap + 1) * n],
+            start: vec![0; cap + 1],
+            free_slots: (0..cap + 1).rev().collect(),
+            lg: vec![0.0; cap * cap],
+            dg: vec![0.0; cap],
+            w: vec![0.0; cap],
+            l: vec![0.0; cap],
+            p: vec![0.0; cap],
+        }
+    }
+
+    /// Empties the working set.
+    pub(crate) fn clear(&mut self) {
+        for pos in 0..self.k {
+            self.pos_of[self.con[pos]] = NONE;
+            let s = self.slot[pos];
+            self.free_slots.push(s);
+        }
+        self.k = 0;
+    }
+
+    #[inline]
+    pub(crate) fn row(&self, pos: usize) -> (&[f64], usize) {
+        let s = self.slot[pos];
+        (&self.rows[s * self.n..(s + 1) * self.n], self.start[s])
+    }
+
+    #[inline]
+    pub(crate) fn take_slot(&mut self) -> usize {
+        // `n + 1` slots and at most `n` positions: one is always free here.
+        self.free_slots.pop().unwrap_or(0)
+    }
+
+    #[inline]
+    pub(crate) fn give_slot(&mut self, slot: usize) {
+        self.free_slots.push(slot);
+    }
+
+    /// Writes $\tilde m = s\, L^{-1} a_{idx}$ to `slot` and returns $\|\tilde m\|^2$.
+    #[inline(always)]
+    pub(crate) fn compute_row<A: Arch>(
+        &mut self,
+        arch: A,
+        d: &ProblemData,
+        f: &HessianFactor,
+        idx: usize,
+        sign: f64,
+        slot: usize,
+    ) -> f64 {
+        let n = self.n;
+        let row = &mut self.rows[slot * n..(slot + 1) * n];
+        let start = match d.con(idx) {
+            Con::Eq(i) => {
+                for (r, a) in row.iter_mut().zip(&d.a_eq[i * n..(i + 1) * n]) {
+                    *r = sign * a;
+                }
+                0
+            }
+            Con::Ineq(i) => {
+                for (r, a) in row.iter_mut().zip(&d.c[i * n..(i + 1) * n]) {
+                    *r = sign * a;
+                }
+                0
+            }
+            Con::Bound(j) => {
+                // L⁻¹ e_j is zero above j (kept zero so that dot products may start early).
+                row.fill(0.0);
+                row[j] = sign;
+                j
+            }
+        };
+        // m̃ = L⁻¹ (s a)
+        forward_solve(arch, &f.l, f.ld, n, &f.inv_diag, row, start);
+        self.start[slot] = start;
+        let r = &row[start..];
+        dot(arch, r, r)
+    }
+
+    /// $\tilde d = s\, b + \tilde m^\top v$ for position `pos`.
+    #[inline(always)]
+    pub(crate) fn offset<A: Arch>(&self, arch: A, d: &ProblemData, pos: usize, v: &[f64]) -> f64 {
+        let (row, st) = self.row(pos);
+        let s = self.sign[pos];
+        // d̃ = s b + m̃ᵀ v
+        s * d.side_bound(self.con[pos], s) + dot(arch, &row[st..], &v[st..])
+    }
+
+    /// Tries to append the row in `slot` as constraint `idx`. Computes
+    /// $r = \tilde M_W \tilde m$, $w = L^{-1} r$, $l = D^{-1} w$ and the new pivot
+    /// $\|\tilde m\|^2 - w^\top l$; appends when the pivot is above `tol·‖m̃‖²` and returns
+    /// `true`. Otherwise nothing changes but $l$ is kept for [`Self::singular_direction`].
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn try_append<A: Arch>(
+        &mut self,
+        arch: A,
+        idx: usize,
+        sign: f64,
+        fixed: bool,
+        slot: usize,
+        norm2: f64,
+        tol: f64,
+    ) -> bool {
+        let (n, k, ldg) = (self.n, self.k, self.ldg);
+        let rows = &self.rows;
+        let new = &rows[slot * n..(slot + 1) * n];
+        let st_new = self.start[slot];
+        // r_i = m̃_iᵀ m̃, four rows at a time when they start together
+        let mut i = 0;
+        while i < k {
+            let s0 = self.slot[i];
+            if i + 4 <= k {
+                let (s1, s2, s3) = (self.slot[i + 1], self.slot[i + 2], self.slot[i + 3]);
+                // Rows are zero below their start, so one common start is exact.
+                let st = st_new.max(
+                    self.start[s0]
+                        .min(self.start[s1])
+                        .min(self.start[s2])
+                        .min(self.start[s3]),
+                );
+                let r = dot4(
+                    arch,
+                    &rows[s0 * n + st..(s0 + 1) * n],
+                    &rows[s1 * n + st..(s1 + 1) * n],
+                    &rows[s2 * n + st..(s2 + 1) * n],
+                    &rows[s3 * n + st..(s3 + 1) * n],
+                    &new[st..],
+                );
+                self.w[i..i + 4].copy_from_slice(&r);
+                i += 4;
+                continue;
+            }
+            let st = st_new.max(self.start[s0]);
+            self.w[i] = dot(arch, &rows[s0 * n + st..(s0 + 1) * n], &new[st..]);
+            i += 1;
+        }
+        // w = L⁻¹ r (unit lower, row-major)
+        for i in 1..k {
+            let s = dot(arch, &self.lg[i * ldg..i * ldg + i], &self.w[..i]);
+            self.w[i] -= s;
+        }
+        // l = D⁻¹ w ; pivot = ‖m̃‖² − wᵀ D⁻¹ w
+        let mut pivot = norm2;
+        for i in 0..k {
+            let li = self.w[i] / self.dg[i];
+            self.l[i] = li;
+            pivot -= li * self.w[i];
+        }
+        if !(pivot > tol * norm2) || k >= self.ldg || norm2 <= 0.0 {
+            return false;
+        }
+        self.lg[k * ldg..k * ldg + k].copy_from_slice(&self.l[..k]);
+        self.dg[k] = pivot;
+        self.con[k] = idx;
+        self.sign[k] = sign;
+        self.fixed[k] = fixed;
+        self.slot[k] = slot;
+        self.lambda[k] = 0.0;
+        self.dt[k] = 0.0;
+        self.pos_of[idx] = k;
+        self.k = k + 1;
+        true
+    }
+
+    /// After a failed [`Self::try_append`]: $p = -L^{-\top} l$, the multiplier direction with
+    /// $\tilde M_W^\top p = -\tilde m$, in `self.p[..k]`.
+    #[inline(always)]
+    pub(crate) fn singular_direction<A: Arch>(&mut self, arch: A) {
+        let (k, ldg) = (self.k, self.ldg);
+        for i in 0..k {
+            self.p[i] = -self.l[i];
+        }
+        // z ← L⁻ᵀ z by rows from the bottom: z[..q] -= z_q L[q, ..q]
+        for q in (1..k).rev() {
+            let zq = self.p[q];
+            axpy(arch, -zq, &self.lg[q * ldg..q * ldg + q], &mut self.p[..q]);
+        }
+    }
+
+    /// $z \leftarrow G^{-1} z$ for the first `k` entries.
+    #[inline(always)]
+    pub(crate) fn solve_gram<A: Arch>(&self, arch: A, z: &mut [f64]) {
+        let (k, ldg) = (self.k, self.ldg);
+        for i in 1..k {
+            let s = dot(arch, &self.lg[i * ldg..i * ldg + i], &z[..i]);
+            z[i] -= s;
+        }
+        for i in 0..k {
+            z[i] /= self.dg[i];
+        }
+        for q in (1..k).rev() {
+            let zq = z[q];
+            axpy(arch, -zq, &self.lg[q * ldg..q * ldg + q], &mut z[..q]);
+        }
+    }
+
+    /// $\lambda^* = -G^{-1} \tilde d$ into `lambda_star`.
+    #[inline(always)]
+    pub(crate) fn trial_multipliers<A: Arch>(&mut self, arch: A) {
+        let k = self.k;
+        let mut z = std::mem::take(&mut self.lambda_star);
+        for i in 0..k {
+            z[i] = -self.dt[i];
+        }
+        self.solve_gram(arch, &mut z);
+        self.lambda_star = z;
+    }
+
+    /// Removes position `pos`: rank-one update $L_{22} D_{22} L_{22}^\top + d_r w w^\top$ of the
+    /// trailing block, then the rows and per-position data move up by one.
+    #[inline(always)]
+    pub(crate) fn remove(&mut self, pos: usize) {
+        let (k, ldg) = (self.k, self.ldg);
+        let r = pos;
+        // w = L[r+1..k, r]
+        for i in r + 1..k {
+            self.w[i] = self.lg[i * ldg + r];
+        }
+        let mut alpha = self.dg[r];
+        for i in r + 1..k {
+            let p = self.w[i];
+            let di = self.dg[i];
+            // d̄_i = d_i + α p²
+            let dbar = di + alpha * p * p;
+            let beta = p * alpha / dbar;
+            alpha = alpha * di / dbar;
+            self.dg[i] = dbar;
+            for q in i + 1..k {
+                // w_q -= p L_qi ; L̄_qi = L_qi + β w_q
+                let lqi = self.lg[q * ldg + i];
+                let wq = self.w[q] - p * lqi;
+                self.w[q] = wq;
+                self.lg[q * ldg + i] = lqi + beta * wq;
+            }
+        }
+        // Row i moves to i−1 without column r.
+        for i in r + 1..k {
+            let src = i * ldg;
+            let dst = (i - 1) * ldg;
+            self.lg.copy_within(src..src + r, dst);
+            self.lg.copy_within(src + r + 1..src + i, dst + r);
+        }
+        self.pos_of[self.con[r]] = NONE;
+        let s = self.slot[r];
+        self.free_slots.push(s);
+        for i in r + 1..k {
+            self.con[i - 1] = self.con[i];
+            self.sign[i - 1] = self.sign[i];
+            self.fixed[i - 1] = self.fixed[i];
+            self.slot[i - 1] = self.slot[i];
+            self.lambda[i - 1] = self.lambda[i];
+            self.lambda_star[i - 1] = self.lambda_star[i];
+            self.dt[i - 1] = self.dt[i];
+            self.dg[i - 1] = self.dg[i];
+            self.pos_of[self.con[i - 1]] = i - 1;
+        }
+        self.k = k - 1;
+    }
+
+    /// $u = -\sum_i \lambda_i \tilde m_i$.
+    #[inline(always)]
+    pub(crate) fn primal_u<A: Arch>(&self, arch: A, u: &mut [f64]) {
+        u.fill(0.0);
+        for pos in 0..self.k {
+            let (row, st) = self.row(pos);
+            axpy(arch, -self.lambda[pos], &row[st..], &mut u[st..]);
+        }
+    }
+
+    /// Reconstruction check for tests: $\|L D L^\top - \tilde M_W \tilde M_W^\top\|_{\max}$.
+    #[cfg(test)]
+    pub(crate) fn gram_error(&self) -> f64 {
+        let (k, ldg, n) = (self.k, self.ldg, self.n);
+        let mut err = 0.0f64;
+        for i in 0..k {
+            for j in 0..=i {
+                let mut s = 0.0;
+                for q in 0..=j {
+                    let li = if q == i { 1.0 } else { self.lg[i * ldg + q] };
+                    let lj = if q == j { 1.0 } else { self.lg[j * ldg + q] };
+                    s += li * self.dg[q] * lj;
+                }
+                let (ri, _) = self.row(i);
+                let (rj, _) = self.row(j);
+                let st = self.start[self.slot[i]].max(self.start[self.slot[j]]);
+                let g: f64 = (st..n).map(|t| ri[t] * rj[t]).sum();
+                err = err.max((s - g).abs());
+            }
+        }
+        err
+    }
+}

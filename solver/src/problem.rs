@@ -1,0 +1,441 @@
+//! The problem as the caller gives it ([`QpProblem`], column-major slices) and as the solver
+//! stores it (row-major rows, classified constraints).
+use crate::status::UpdateError;
+
+/// A dense convex QP, borrowed from the caller. All matrices are **column-major** (so
+/// nalgebra's `DMatrix::as_slice()` feeds them directly).
+///
+/// $$\min_x \tfrac12 x^\top H x + g^\top x \quad\text{s.t.}\quad A_{eq} x = b_{eq},\;
+///   lo \le C x \le hi,\; lb \le x \le ub$$
+///
+/// The dimensions are read from the vectors: $n$ = `g.len()`, $m_{eq}$ = `b_eq.len()`,
+/// $m$ = `lo.len()`. Bounds may be $\pm\infty$; `lo[i] == hi[i]` makes row $i$ an equality;
+/// `lb`/`ub` may be left empty for "no simple bounds". Empty slices stand for absent parts, so
+/// `QpProblem { h: &h, g: &g, ..Default::default() }` is an unconstrained QP.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct QpProblem<'a> {
+    /// $H$, $n \times n$, symmetric positive semidefinite (the lower triangle is used).
+    pub h: &'a [f64],
+    /// $g$, length $n$.
+    pub g: &'a [f64],
+    /// $A_{eq}$, $m_{eq} \times n$. All-zero rows with $b_{eq,i} = 0$ are accepted (unused slots).
+    pub a_eq: &'a [f64],
+    /// $b_{eq}$, length $m_{eq}$.
+    pub b_eq: &'a [f64],
+    /// $C$, $m \times n$.
+    pub c: &'a [f64],
+    /// $lo$, length $m$ (may be $-\infty$).
+    pub lo: &'a [f64],
+    /// $hi$, length $m$ (may be $+\infty$).
+    pub hi: &'a [f64],
+    /// $lb$, length $n$ or empty (may be $-\infty$).
+    pub lb: &'a [f64],
+    /// $ub$, length $n$ or empty (may be $+\infty$).
+    pub ub: &'a [f64],
+}
+
+/// Dimensions fixed at set-up.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct QpDims {
+    /// Number of variables $n$.
+    pub n: usize,
+    /// Number of equality rows $m_{eq}$.
+    pub m_eq: usize,
+    /// Number of two-sided inequality rows $m$.
+    pub m: usize,
+}
+
+impl QpProblem<'_> {
+    /// The dimensions this problem implies: `n = g.len()`, `m_eq = b_eq.len()`, `m = lo.len()`.
+    pub fn dims(&self) -> QpDims {
+        QpDims {
+            n: self.g.len(),
+            m_eq: self.b_eq.len(),
+            m: self.lo.len(),
+        }
+    }
+}
+
+/// What a constraint row (or a simple bound) currently is, from its bounds and coefficients.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Kind {
+    /// Both bounds infinite: never checked.
+    Free,
+    /// Only the lower bound is finite.
+    Lower,
+    /// Only the upper bound is finite.
+    Upper,
+    /// Both bounds finite and different.
+    Range,
+    /// Lower bound equals upper bound (or an $A_{eq}$ row).
+    Equality,
+    /// All coefficients zero (rows only): feasible iff $lo \le 0 \le hi$.
+    Zero,
+}
+
+impl Kind {
+    pub(crate) fn of_bounds(lo: f64, hi: f64) -> Kind {
+        match (lo > f64::NEG_INFINITY, hi < f64::INFINITY) {
+            (false, false) => Kind::Free,
+            (true, false) => Kind::Lower,
+            (false, true) => Kind::Upper,
+            (true, true) if lo == hi => Kind::Equality,
+            (true, true) => Kind::Range,
+        }
+    }
+
+    /// Whether the lower (`sign < 0`) or upper (`sign > 0`) side can be active.
+    pub(crate) fn has_side(self, sign: f64) -> bool {
+        match self {
+            Kind::Free | Kind::Zero => false,
+            Kind::Lower => sign < 0.0,
+            Kind::Upper => sign > 0.0,
+            Kind::Range | Kind::Equality => true,
+        }
+    }
+}
+
+/// Where constraint `idx` lives: `0..m_eq` equality rows, then `m` inequality rows, then the
+/// `n` simple bounds.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Con {
+    /// Row of $A_{eq}$.
+    Eq(usize),
+    /// Row of $C$.
+    Ineq(usize),
+    /// Simple bound on $x_j$.
+    Bound(usize),
+}
+
+/// The problem as stored by the solver (allocated once at set-up).
+#[derive(Clone, Debug)]
+pub(crate) struct ProblemData {
+    pub n: usize,
+    pub m_eq: usize,
+    pub m: usize,
+    /// $H$, full symmetric, column-major `n×n` (symmetrised from the lower triangle).
+    pub h: Vec<f64>,
+    pub g: Vec<f64>,
+    /// $A_{eq}$, **row-major** `m_eq×n`.
+    pub a_eq: Vec<f64>,
+    pub b_eq: Vec<f64>,
+    /// $1/\|a_i\|$ (0 for a zero row).
+    pub eq_inv_norm: Vec<f64>,
+    pub eq_kind: Vec<Kind>,
+    /// $C$, **row-major** `m×n`.
+    pub c: Vec<f64>,
+    pub lo: Vec<f64>,
+    pub hi: Vec<f64>,
+    pub c_inv_norm: Vec<f64>,
+    pub c_nonzero: Vec<bool>,
+    pub ineq_kind: Vec<Kind>,
+    /// Rows of $C$ that need checking (kind neither `Free` nor `Zero`).
+    pub ineq_check: Vec<usize>,
+    pub lb: Vec<f64>,
+    pub ub: Vec<f64>,
+    pub bound_kind: Vec<Kind>,
+    /// Variables with at least one finite bound.
+    pub bound_check: Vec<usize>,
+}
+
+pub(crate) fn check_len(name: &'static str, v: &[f64], expected: usize) -> Result<(), UpdateError> {
+    if v.len() == expected {
+        Ok(())
+    } else {
+        Err(UpdateError::DimensionMismatch {
+            name,
+            expected,
+            found: v.len(),
+        })
+    }
+}
+
+pub(crate) fn check_finite(name: &'static str, v: &[f64]) -> Result<(), UpdateError> {
+    match v.iter().position(|x| !x.is_finite()) {
+        None => Ok(()),
+        Some(index) => Err(UpdateError::NotFinite { name, index }),
+    }
+}
+
+/// `lo ≤ hi`, no NaN, `lo < +∞`, `hi > -∞`.
+pub(crate) fn check_bounds(name: &'static str, lo: &[f64], hi: &[f64]) -> Result<(), UpdateError> {
+    for (i, (&l, &h)) in lo.iter().zip(hi).enumerate() {
+        if l.is_nan() || h.is_nan() {
+            return Err(UpdateError::NotFinite { name, index: i });
+        }
+        if l > h || l == f64::INFINITY || h == f64::NEG_INFINITY {
+            return Err(UpdateError::InvalidBounds { name, index: i });
+        }
+    }
+    Ok(())
+}
+
+impl ProblemData {
+    /// Zero data for the given dimensions: $H = 0$, no finite bound anywhere.
+    pub(crate) fn zeros(d: QpDims) -> Self {
+        let QpDims { n, m_eq, m } = d;
+        Self {
+            n,
+            m_eq,
+            m,
+            h: vec![0.0; n * n],
+            g: vec![0.0; n],
+            a_eq: vec![0.0; m_eq * n],
+            b_eq: vec![0.0; m_eq],
+            eq_inv_norm: vec![0.0; m_eq],
+            eq_kind: vec![Kind::Zero; m_eq],
+            c: vec![0.0; m * n],
+            lo: vec![f64::NEG_INFINITY; m],
+            hi: vec![f64::INFINITY; m],
+            c_inv_norm: vec![0.0; m],
+            c_nonzero: vec![false; m],
+            ineq_kind: vec![Kind::Free; m],
+            ineq_check: Vec::with_capacity(m),
+            lb: vec![f64::NEG_INFINITY; n],
+            ub: vec![f64::INFINITY; n],
+            bound_kind: vec![Kind::Free; n],
+            bound_check: Vec::with_capacity(n),
+        }
+    }
+
+    /// Total number of constraints (equality rows, inequality rows, bounds).
+    #[inline]
+    pub(crate) fn n_con(&self) -> usize {
+        self.m_eq + self.m + self.n
+    }
+
+    #[inline]
+    pub(crate) fn con(&self, idx: usize) -> Con {
+        if idx < self.m_eq {
+            Con::Eq(idx)
+        } else if idx < self.m_eq + self.m {
+            Con::Ineq(idx - self.m_eq)
+        } else {
+            Con::Bound(idx - self.m_eq - self.m)
+        }
+    }
+
+    #[inline]
+    pub(crate) fn kind(&self, idx: usize) -> Kind {
+        match self.con(idx) {
+            Con::Eq(i) => self.eq_kind[i],
+            Con::Ineq(i) => self.ineq_kind[i],
+            Con::Bound(j) => self.bound_kind[j],
+        }
+    }
+
+    /// The bound on the side `sign` (+1 upper, -1 lower) of constraint `idx`.
+    #[inline]
+    pub(crate) fn side_bound(&self, idx: usize, sign: f64) -> f64 {
+        match self.con(idx) {
+            Con::Eq(i) => self.b_eq[i],
+            Con::Ineq(i) => {
+                if sign > 0.0 {
+                    self.hi[i]
+                } else {
+                    self.lo[i]
+                }
+            }
+            Con::Bound(j) => {
+                if sign > 0.0 {
+                    self.ub[j]
+                } else {
+                    self.lb[j]
+                }
+            }
+        }
+    }
+
+    /// Validates `h` (length, finite, symmetric) without touching `self`.
+    pub(crate) fn check_hessian(&self, h: &[f64], symmetry_tol: f64) -> Result<(), UpdateError> {
+        let n = self.n;
+        check_len("h", h, n * n)?;
+        check_finite("h", h)?;
+        let scale = h.iter().fold(1.0f64, |m, v| m.max(v.abs()));
+        let tol = symmetry_tol * scale;
+        for j in 0..n {
+            for i in j + 1..n {
+                if (h[j * n + i] - h[i * n + j]).abs() > tol {
+                    return Err(UpdateError::NotSymmetric { row: i, col: j });
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Stores `h` symmetrised from its lower triangle. Returns whether it changed.
+    pub(crate) fn set_hessian(&mut self, h: &[f64]) -> bool {
+        let n = self.n;
+        let mut changed = false;
+        for j in 0..n {
+            for i in j..n {
+                let v = h[j * n + i];
+                if self.h[j * n + i] != v || self.h[i * n + j] != v {
+                    changed = true;
+                    self.h[j * n + i] = v;
+                    self.h[i * n + j] = v;
+                }
+            }
+        }
+        changed
+    }
+
+    pub(crate) fn check_linear_cost(&self, g: &[f64]) -> Result<(), UpdateError> {
+        check_len("g", g, self.n)?;
+        check_finite("g", g)
+    }
+
+    pub(crate) fn check_eq(&self, a_eq: &[f64], b_eq: &[f64]) -> Result<(), UpdateError> {
+        check_len("a_eq", a_eq, self.m_eq * self.n)?;
+        check_finite("a_eq", a_eq)?;
+        self.check_eq_rhs(b_eq)
+    }
+
+    pub(crate) fn check_eq_rhs(&self, b_eq: &[f64]) -> Result<(), UpdateError> {
+        check_len("b_eq", b_eq, self.m_eq)?;
+        check_finite("b_eq", b_eq)
+    }
+
+    /// Stores column-major `a_eq` as rows. Calls `changed(i)` for every row whose coefficients
+    /// changed and returns whether a row switched between zero and non-zero.
+    pub(crate) fn set_eq_matrix(&mut self, a_eq: &[f64], mut changed: impl FnMut(usize)) -> bool {
+        let (n, m_eq) = (self.n, self.m_eq);
+        let mut kind_changed = false;
+        for i in 0..m_eq {
+            let row = &mut self.a_eq[i * n..(i + 1) * n];
+            let mut row_changed = false;
+            let mut norm2 = 0.0;
+            for (j, r) in row.iter_mut().enumerate() {
+                let v = a_eq[j * m_eq + i];
+                if *r != v {
+                    *r = v;
+                    row_changed = true;
+                }
+                norm2 += v * v;
+            }
+            if row_changed {
+                changed(i);
+            }
+            let kind = if norm2 > 0.0 {
+                Kind::Equality
+            } else {
+                Kind::Zero
+            };
+            self.eq_inv_norm[i] = if norm2 > 0.0 { 1.0 / norm2.sqrt() } else { 0.0 };
+            if kind != self.eq_kind[i] {
+                kind_changed = true;
+                self.eq_kind[i] = kind;
+            }
+        }
+        kind_changed
+    }
+
+    pub(crate) fn check_ineq_matrix(&self, c: &[f64]) -> Result<(), UpdateError> {
+        check_len("c", c, self.m * self.n)?;
+        check_finite("c", c)
+    }
+
+    pub(crate) fn check_ineq_bounds(&self, lo: &[f64], hi: &[f64]) -> Result<(), UpdateError> {
+        check_len("lo", lo, self.m)?;
+        check_len("hi", hi, self.m)?;
+        check_bounds("lo/hi", lo, hi)
+    }
+
+    /// Stores column-major `c` as rows; calls `changed(i, kind)` (kind before the update) for
+    /// every row whose coefficients changed, and returns whether a row changed between equality,
+    /// zero and inequality.
+    pub(crate) fn set_ineq_matrix(
+        &mut self,
+        c: &[f64],
+        mut changed: impl FnMut(usize, Kind),
+    ) -> bool {
+        let (n, m) = (self.n, self.m);
+        for i in 0..m {
+            let row = &mut self.c[i * n..(i + 1) * n];
+            let mut row_changed = false;
+            let mut norm2 = 0.0;
+            for (j, r) in row.iter_mut().enumerate() {
+                let v = c[j * m + i];
+                if *r != v {
+                    *r = v;
+                    row_changed = true;
+                }
+                norm2 += v * v;
+            }
+            if row_changed {
+                changed(i, self.ineq_kind[i]);
+            }
+            self.c_nonzero[i] = norm2 > 0.0;
+            self.c_inv_norm[i] = if norm2 > 0.0 { 1.0 / norm2.sqrt() } else { 0.0 };
+        }
+        self.classify_ineq()
+    }
+
+    /// Stores `lo`, `hi`; returns whether a row changed between equality and not.
+    pub(crate) fn set_ineq_bounds(&mut self, lo: &[f64], hi: &[f64]) -> bool {
+        self.lo.copy_from_slice(lo);
+        self.hi.copy_from_slice(hi);
+        self.classify_ineq()
+    }
+
+    /// Recomputes the kinds and the check list of the rows of $C$. Returns whether any row
+    /// changed between equality, zero, and inequality (the working set must then be rebuilt).
+    fn classify_ineq(&mut self) -> bool {
+        let mut structural = false;
+        self.ineq_check.clear();
+        for i in 0..self.m {
+            let b = Kind::of_bounds(self.lo[i], self.hi[i]);
+            let kind = if b != Kind::Free && !self.c_nonzero[i] {
+                Kind::Zero
+            } else {
+                b
+            };
+            let old = self.ineq_kind[i];
+            if (old == Kind::Equality) != (kind == Kind::Equality)
+                || (old == Kind::Zero) != (kind == Kind::Zero)
+            {
+                structural = true;
+            }
+            self.ineq_kind[i] = kind;
+            if !matches!(kind, Kind::Free | Kind::Zero) {
+                self.ineq_check.push(i);
+            }
+        }
+        structural
+    }
+
+    /// Validates simple bounds (`lb`, `ub` of length `n`, or both empty for none).
+    pub(crate) fn check_simple_bounds(&self, lb: &[f64], ub: &[f64]) -> Result<(), UpdateError> {
+        if lb.is_empty() && ub.is_empty() {
+            return Ok(());
+        }
+        check_len("lb", lb, self.n)?;
+        check_len("ub", ub, self.n)?;
+        check_bounds("lb/ub", lb, ub)
+    }
+
+    /// Stores simple bounds (empty slices: none); returns whether a variable changed between
+    /// fixed (`lb == ub`) and not.
+    pub(crate) fn set_simple_bounds(&mut self, lb: &[f64], ub: &[f64]) -> bool {
+        if lb.is_empty() && ub.is_empty() {
+            self.lb.fill(f64::NEG_INFINITY);
+            self.ub.fill(f64::INFINITY);
+        } else {
+            self.lb.copy_from_slice(lb);
+            self.ub.copy_from_slice(ub);
+        }
+        let mut structural = false;
+        self.bound_check.clear();
+        for j in 0..self.n {
+            let kind = Kind::of_bounds(self.lb[j], self.ub[j]);
+            if (self.bound_kind[j] == Kind::Equality) != (kind == Kind::Equality) {
+                structural = true;
+            }
+            self.bound_kind[j] = kind;
+            if kind != Kind::Free {
+                self.bound_check.push(j);
+            }
+        }
+        structural
+    }
+}

@@ -1,0 +1,108 @@
+//! KKT residuals of a candidate solution, shared by both methods (Clarabel `residuals.rs`).
+use crate::linalg::triangular::symv;
+use crate::linalg::vecops::{axpy, dot, norm_inf};
+use crate::linalg::Arch;
+use crate::problem::{Kind, ProblemData};
+
+/// Residuals and objective of $(x, y)$.
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct Residuals {
+    pub objective: f64,
+    pub primal: f64,
+    pub dual: f64,
+    pub complementarity: f64,
+}
+
+/// Largest violation of any constraint at `x`.
+#[inline(always)]
+pub(crate) fn primal_residual<A: Arch>(arch: A, d: &ProblemData, x: &[f64]) -> f64 {
+    let n = d.n;
+    let mut r = 0.0f64;
+    for i in 0..d.m_eq {
+        // |a_iᵀx − b_i|
+        let v = (dot(arch, &d.a_eq[i * n..(i + 1) * n], x) - d.b_eq[i]).abs();
+        r = r.max(v);
+    }
+    for i in 0..d.m {
+        if d.ineq_kind[i] == Kind::Free {
+            continue;
+        }
+        let ax = dot(arch, &d.c[i * n..(i + 1) * n], x);
+        r = r.max(d.lo[i] - ax).max(ax - d.hi[i]);
+    }
+    for &j in &d.bound_check {
+        r = r.max(d.lb[j] - x[j]).max(x[j] - d.ub[j]);
+    }
+    r
+}
+
+/// Objective, stationarity $\|Hx + g + A_{eq}^\top y_{eq} + C^\top y_{ineq} + y_b\|_\infty$ and
+/// complementarity; the primal residual is taken from `primal` when the caller has it, else
+/// computed. `hx` and `r` are scratch of length `n`. Allocation: none.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn kkt_residuals<A: Arch>(
+    arch: A,
+    d: &ProblemData,
+    x: &[f64],
+    y_eq: &[f64],
+    y_ineq: &[f64],
+    y_b: &[f64],
+    hx: &mut [f64],
+    r: &mut [f64],
+    primal: Option<f64>,
+) -> Residuals {
+    let n = d.n;
+    // hx = H x
+    symv(arch, &d.h, n, x, hx);
+    // objective = ½ xᵀHx + gᵀx
+    let objective = 0.5 * dot(arch, x, hx) + dot(arch, &d.g, x);
+    // r = Hx + g + Aᵀy
+    for j in 0..n {
+        r[j] = hx[j] + d.g[j] + y_b[j];
+    }
+    let mut compl = 0.0f64;
+    for i in 0..d.m_eq {
+        if y_eq[i] != 0.0 {
+            let row = &d.a_eq[i * n..(i + 1) * n];
+            axpy(arch, y_eq[i], row, r);
+            compl = compl.max((y_eq[i] * (dot(arch, row, x) - d.b_eq[i])).abs());
+        }
+    }
+    for i in 0..d.m {
+        let y = y_ineq[i];
+        if y != 0.0 {
+            let row = &d.c[i * n..(i + 1) * n];
+            axpy(arch, y, row, r);
+            let b = if y > 0.0 { d.hi[i] } else { d.lo[i] };
+            let gap = if b.is_finite() {
+                dot(arch, row, x) - b
+            } else {
+                f64::INFINITY
+            };
+            compl = compl.max((y * gap).abs());
+        }
+    }
+    for j in 0..n {
+        let y = y_b[j];
+        if y != 0.0 {
+            let b = if y > 0.0 { d.ub[j] } else { d.lb[j] };
+            let gap = if b.is_finite() {
+                x[j] - b
+            } else {
+                f64::INFINITY
+            };
+            compl = compl.max((y * gap).abs());
+        }
+    }
+    let primal = match primal {
+        Some(p) => p,
+        None => primal_residual(arch, d, x),
+    };
+    Residuals {
+        objective,
+        primal,
+        dual: norm_inf(r),
+        complementarity: compl,
+    }
+}

@@ -1,0 +1,887 @@
+//! [`QpSolver`]: set-up (the only allocation), `update_*`, `solve`, and the borrowed solution.
+use crate::active_set::factor::HessianFactor;
+use crate::active_set::working_set::NONE;
+use crate::active_set::{self, ActiveSetWorkspace, Budget};
+use crate::admm::{self, AdmmWorkspace};
+use crate::info::SolveInfo;
+use crate::linalg::{dispatch, Arch, Isa};
+use crate::problem::{check_finite, check_len, Kind, ProblemData, QpDims, QpProblem};
+use crate::residuals::{kkt_residuals, Residuals};
+use crate::settings::{QpMethod, QpSettings};
+use crate::solution::{ConstraintState, Solution};
+use crate::status::{SettingsError, SetupError, SolveStatus, UpdateError};
+use std::time::Instant;
+
+/// Multipliers given to [`QpSolver::warm_start`]; an empty slice means "unknown".
+#[derive(Clone, Copy, Debug, Default)]
+pub struct WarmDuals<'a> {
+    /// Multipliers of the equality rows (length $m_{eq}$ or empty).
+    pub y_eq: &'a [f64],
+    /// Multipliers of the inequality rows (length $m$ or empty).
+    pub y_ineq: &'a [f64],
+    /// Multipliers of the simple bounds (length $n$ or empty).
+    pub y_bounds: &'a [f64],
+}
+
+#[derive(Clone, Debug)]
+struct Output {
+    status: SolveStatus,
+    x: Vec<f64>,
+    y_eq: Vec<f64>,
+    y_ineq: Vec<f64>,
+    y_bounds: Vec<f64>,
+    eq_state: Vec<ConstraintState>,
+    ineq_state: Vec<ConstraintState>,
+    bound_state: Vec<ConstraintState>,
+    iterations: usize,
+    objective: f64,
+}
+
+impl Output {
+    fn new(d: QpDims) -> Self {
+        Self {
+            status: SolveStatus::Unsolved,
+            x: vec![0.0; d.n],
+            y_eq: vec![0.0; d.m_eq],
+            y_ineq: vec![0.0; d.m],
+            y_bounds: vec![0.0; d.n],
+            eq_state: vec![ConstraintState::Inactive; d.m_eq],
+            ineq_state: vec![ConstraintState::Inactive; d.m],
+            bound_state: vec![ConstraintState::Inactive; d.n],
+            iterations: 0,
+            objective: 0.0,
+        }
+    }
+
+    fn clear_duals(&mut self) {
+        self.y_eq.fill(0.0);
+        self.y_ineq.fill(0.0);
+        self.y_bounds.fill(0.0);
+        self.eq_state.fill(ConstraintState::Inactive);
+        self.ineq_state.fill(ConstraintState::Inactive);
+        self.bound_state.fill(ConstraintState::Inactive);
+    }
+}
+
+/// Dense convex QP solver: workspace sized at set-up, data updated in place, warm-started.
+///
+/// $$\min_x \tfrac12 x^\top H x + g^\top x \quad\text{s.t.}\quad A_{eq} x = b_{eq},\;
+///   lo \le C x \le hi,\; lb \le x \le ub$$
+///
+/// # Examples
+/// ```
+/// use hylo_solver::{QpProblem, QpSettings, QpSolver, SolveStatus};
+/// // min ½‖x‖² − x₀ − x₁  s.t.  x₀ + x₁ ≤ 1,  0 ≤ x ≤ 0.8
+/// let h = [1.0, 0.0, 0.0, 1.0];
+/// let g = [-1.0, -1.0];
+/// let c = [1.0, 1.0]; // 1×2, column-major
+/// let p = QpProblem {
+///     h: &h, g: &g, c: &c, lo: &[f64::NEG_INFINITY], hi: &[1.0],
+///     lb: &[0.0, 0.0], ub: &[0.8, 0.8], ..Default::default()
+/// };
+/// let mut qp = QpSolver::setup(&p, QpSettings::default()).unwrap();
+/// assert_eq!(qp.solve(), SolveStatus::Solved);
+/// let sol = qp.solution();
+/// assert!((sol.x[0] - 0.5).abs() < 1e-12 && (sol.x[1] - 0.5).abs() < 1e-12);
+/// assert!((sol.y_ineq[0] - 0.5).abs() < 1e-12); // Hx + g + Cᵀy = 0
+/// ```
+#[derive(Clone, Debug)]
+pub struct QpSolver {
+    settings: QpSettings,
+    isa: Isa,
+    data: ProblemData,
+    factor: HessianFactor,
+    asw: ActiveSetWorkspace,
+    admm: AdmmWorkspace,
+    out: Output,
+    info: SolveInfo,
+    hx: Vec<f64>,
+    r: Vec<f64>,
+}
+
+fn factorize(
+    isa: Isa,
+    f: &mut HessianFactor,
+    h: &[f64],
+    s: &QpSettings,
+) -> Result<(), UpdateError> {
+    dispatch!(isa, (f: &mut HessianFactor, h: &[f64], s: &QpSettings) -> Result<(), UpdateError>, |arch| {
+        f.factorize(arch, h, s)
+    })
+}
+
+impl QpSolver {
+    /// Validates the settings and the data, allocates every buffer for the dimensions of `p`
+    /// (see [`QpProblem::dims`]) and factorises $H$. This is the only call that allocates.
+    ///
+    /// # Errors
+    /// [`SetupError::Settings`] for settings out of range; [`SetupError::Data`] for a length
+    /// that does not match the dimensions, a NaN or infinite entry, `lo > hi`, an asymmetric
+    /// $H$, or an $H$ that is not positive semidefinite within tolerance.
+    pub fn setup(p: &QpProblem<'_>, settings: QpSettings) -> Result<Self, SetupError> {
+        settings.validate()?;
+        let dims = p.dims();
+        let mut data = ProblemData::zeros(dims);
+        data.check_hessian(p.h, settings.symmetry_tol)?;
+        data.check_linear_cost(p.g)?;
+        data.check_eq(p.a_eq, p.b_eq)?;
+        data.check_ineq_matrix(p.c)?;
+        data.check_ineq_bounds(p.lo, p.hi)?;
+        data.check_simple_bounds(p.lb, p.ub)?;
+        let isa = Isa::detect();
+        let mut factor = HessianFactor::new(dims.n);
+        factorize(isa, &mut factor, p.h, &settings)?;
+        data.set_hessian(p.h);
+        data.g.copy_from_slice(p.g);
+        data.set_eq_matrix(p.a_eq, |_| {});
+        data.b_eq.copy_from_slice(p.b_eq);
+        data.set_ineq_matrix(p.c, |_, _| {});
+        data.set_ineq_bounds(p.lo, p.hi);
+        data.set_simple_bounds(p.lb, p.ub);
+        let n_con = data.n_con();
+        Ok(Self {
+            settings,
+            isa,
+            factor,
+            asw: ActiveSetWorkspace::new(dims.n, n_con),
+            admm: AdmmWorkspace::new(dims.n, dims.m_eq, dims.m),
+            out: Output::new(dims),
+            info: SolveInfo::default(),
+            hx: vec![0.0; dims.n],
+            r: vec![0.0; dims.n],
+            data,
+        })
+    }
+
+    /// Set-up for dimensions only: $H = I$, $g = 0$, $A_{eq} = 0$, $b_{eq} = 0$, $C = 0$, every
+    /// bound infinite. Fill in the data with the `update_*` calls.
+    ///
+    /// # Errors
+    /// [`SetupError::Settings`] for settings out of range.
+    pub fn with_dims(dims: QpDims, settings: QpSettings) -> Result<Self, SetupError> {
+        let QpDims { n, m_eq, m } = dims;
+        let mut h = vec![0.0; n * n];
+        for j in 0..n {
+            h[j * n + j] = 1.0;
+        }
+        let (g, a_eq, b_eq, c) = (
+            vec![0.0; n],
+            vec![0.0; m_eq * n],
+            vec![0.0; m_eq],
+            vec![0.0; m * n],
+        );
+        let (lo, hi) = (vec![f64::NEG_INFINITY; m], vec![f64::INFINITY; m]);
+        let p = QpProblem {
+            h: &h,
+            g: &g,
+            a_eq: &a_eq,
+            b_eq: &b_eq,
+            c: &c,
+            lo: &lo,
+            hi: &hi,
+            lb: &[],
+            ub: &[],
+        };
+        Self::setup(&p, settings)
+    }
+
+    /// Dimensions fixed at set-up.
+    pub fn dims(&self) -> QpDims {
+        QpDims {
+            n: self.data.n,
+            m_eq: self.data.m_eq,
+            m: self.data.m,
+        }
+    }
+
+    /// Current settings.
+    pub fn settings(&self) -> &QpSettings {
+        &self.settings
+    }
+
+    /// Replaces the settings. A change of `prox_eps` or `pd_tol` refactorises $H$.
+    ///
+    /// # Errors
+    /// [`SettingsError::OutOfRange`] for a bad field (or a `prox_eps`/`pd_tol` under which the
+    /// current $H$ is no longer accepted); the solver is then unchanged.
+    ///
+    /// # Allocation
+    /// None.
+    pub fn update_settings(&mut self, settings: QpSettings) -> Result<(), SettingsError> {
+        settings.validate()?;
+        if settings.prox_eps != self.settings.prox_eps || settings.pd_tol != self.settings.pd_tol {
+            factorize(self.isa, &mut self.factor, &self.data.h, &settings)
+                .map_err(|_| SettingsError::OutOfRange { name: "prox_eps" })?;
+            self.asw.rows_valid = false;
+        }
+        self.settings = settings;
+        Ok(())
+    }
+
+    fn mark_updated(&mut self) {
+        self.out.status = SolveStatus::Unsolved;
+    }
+
+    /// Replaces $H$ (column-major `n×n`, symmetric, positive semidefinite) and refactorises it,
+    /// unless it is unchanged.
+    ///
+    /// # Errors
+    /// [`UpdateError`] for a wrong length, a non-finite entry, asymmetry, or an $H$ that is not
+    /// positive semidefinite within `prox_eps`; the solver is then unchanged.
+    ///
+    /// # Allocation
+    /// None.
+    pub fn update_hessian(&mut self, h: &[f64]) -> Result<(), UpdateError> {
+        self.data.check_hessian(h, self.settings.symmetry_tol)?;
+        let n = self.data.n;
+        let same = (0..n).all(|j| (j..n).all(|i| self.data.h[j * n + i] == h[j * n + i]));
+        if same {
+            return Ok(());
+        }
+        factorize(self.isa, &mut self.factor, h, &self.settings)?;
+        self.data.set_hessian(h);
+        self.asw.rows_valid = false;
+        self.admm.kkt_valid = false;
+        self.mark_updated();
+        Ok(())
+    }
+
+    /// Replaces $g$ (length $n$).
+    ///
+    /// # Errors
+    /// [`UpdateError`] for a wrong length or a non-finite entry; the solver is then unchanged.
+    ///
+    /// # Allocation
+    /// None.
+    pub fn update_linear_cost(&mut self, g: &[f64]) -> Result<(), UpdateError> {
+        self.data.check_linear_cost(g)?;
+        self.data.g.copy_from_slice(g);
+        self.mark_updated();
+        Ok(())
+    }
+
+    /// Replaces $A_{eq}$ (column-major $m_{eq} \times n$) and $b_{eq}$.
+    ///
+    /// # Errors
+    /// [`UpdateError`] for a wrong length or a non-finite entry; the solver is then unchanged.
+    ///
+    /// # Allocation
+    /// None.
+    pub fn update_eq(&mut self, a_eq: &[f64], b_eq: &[f64]) -> Result<(), UpdateError> {
+        self.data.check_eq(a_eq, b_eq)?;
+        let pos_of = &self.asw.ws.pos_of;
+        let (mut rows_invalid, mut structural, mut any) = (false, false, false);
+        let kinds = self.data.set_eq_matrix(a_eq, |i| {
+            any = true;
+            if pos_of[i] != NONE {
+                rows_invalid = true;
+            } else {
+                structural = true;
+            }
+        });
+        self.data.b_eq.copy_from_slice(b_eq);
+        self.asw.rows_valid &= !rows_invalid;
+        self.asw.structure_changed |= structural || kinds;
+        self.admm.kkt_valid &= !any;
+        self.mark_updated();
+        Ok(())
+    }
+
+    /// Replaces $b_{eq}$ only.
+    ///
+    /// # Errors
+    /// [`UpdateError`] for a wrong length or a non-finite entry; the solver is then unchanged.
+    ///
+    /// # Allocation
+    /// None.
+    pub fn update_eq_rhs(&mut self, b_eq: &[f64]) -> Result<(), UpdateError> {
+        self.data.check_eq_rhs(b_eq)?;
+        self.data.b_eq.copy_from_slice(b_eq);
+        self.mark_updated();
+        Ok(())
+    }
+
+    /// Replaces $C$ (column-major $m \times n$). Only rows that changed and are in the working
+    /// set invalidate its factorisation.
+    ///
+    /// # Errors
+    /// [`UpdateError`] for a wrong length or a non-finite entry; the solver is then unchanged.
+    ///
+    /// # Allocation
+    /// None.
+    pub fn update_ineq_matrix(&mut self, c: &[f64]) -> Result<(), UpdateError> {
+        self.data.check_ineq_matrix(c)?;
+        let pos_of = &self.asw.ws.pos_of;
+        let m_eq = self.data.m_eq;
+        let (mut rows_invalid, mut structural, mut any) = (false, false, false);
+        let kinds = self.data.set_ineq_matrix(c, |i, kind| {
+            any = true;
+            if pos_of[m_eq + i] != NONE {
+                rows_invalid = true;
+            } else if kind == Kind::Equality {
+                // A redundant equality row changed: it may have become independent.
+                structural = true;
+            }
+        });
+        self.asw.rows_valid &= !rows_invalid;
+        self.asw.structure_changed |= structural || kinds;
+        self.admm.kkt_valid &= !any;
+        self.mark_updated();
+        Ok(())
+    }
+
+    /// Replaces $lo$ and $hi$ (length $m$; $\pm\infty$ allowed; `lo[i] == hi[i]` is an
+    /// equality; both infinite switches the row off).
+    ///
+    /// # Errors
+    /// [`UpdateError`] for a wrong length, NaN, or `lo > hi`; the solver is then unchanged.
+    ///
+    /// # Allocation
+    /// None.
+    pub fn update_ineq_bounds(&mut self, lo: &[f64], hi: &[f64]) -> Result<(), UpdateError> {
+        self.data.check_ineq_bounds(lo, hi)?;
+        self.asw.structure_changed |= self.data.set_ineq_bounds(lo, hi);
+        self.mark_updated();
+        Ok(())
+    }
+
+    /// Replaces the simple bounds $lb$, $ub$ (length $n$, or both empty for none).
+    ///
+    /// # Errors
+    /// [`UpdateError`] for a wrong length, NaN, or `lb > ub`; the solver is then unchanged.
+    ///
+    /// # Allocation
+    /// None.
+    pub fn update_bounds(&mut self, lb: &[f64], ub: &[f64]) -> Result<(), UpdateError> {
+        self.data.check_simple_bounds(lb, ub)?;
+        self.asw.structure_changed |= self.data.set_simple_bounds(lb, ub);
+        self.mark_updated();
+        Ok(())
+    }
+
+    /// Warm start from a primal point and, optionally, multipliers: the next solve starts from
+    /// the active set they imply (constraints with a non-zero multiplier, or, without
+    /// multipliers, constraints that `x` meets within $10^{-7}\max(1, |b|)$), the proximal
+    /// rounds from `x`, and ADMM from $(x, y)$. Applies to the next solve even when
+    /// [`QpSettings::warm_start`] is off.
+    ///
+    /// # Errors
+    /// [`UpdateError`] for a wrong length or a non-finite entry; the solver is then unchanged.
+    ///
+    /// # Allocation
+    /// None.
+    pub fn warm_start(
+        &mut self,
+        x: &[f64],
+        duals: Option<WarmDuals<'_>>,
+    ) -> Result<(), UpdateError> {
+        let d = &self.data;
+        check_len("x", x, d.n)?;
+        check_finite("x", x)?;
+        if let Some(y) = duals {
+            for (name, v, len) in [
+                ("y_eq", y.y_eq, d.m_eq),
+                ("y_ineq", y.y_ineq, d.m),
+                ("y_bounds", y.y_bounds, d.n),
+            ] {
+                if !v.is_empty() {
+                    check_len(name, v, len)?;
+                    check_finite(name, v)?;
+                }
+            }
+        }
+        let (m_eq, m, n) = (d.m_eq, d.m, d.n);
+        self.asw.warm_len = 0;
+        match duals {
+            Some(y) if !y.y_ineq.is_empty() || !y.y_bounds.is_empty() => {
+                for (i, &v) in y.y_ineq.iter().enumerate() {
+                    if v != 0.0 {
+                        self.asw.push_guess(m_eq + i, v.signum(), v.abs());
+                    }
+                }
+                for (j, &v) in y.y_bounds.iter().enumerate() {
+                    if v != 0.0 {
+                        self.asw.push_guess(m_eq + m + j, v.signum(), v.abs());
+                    }
+                }
+            }
+            _ => {
+                let near = |a: f64, b: f64| (a - b).abs() <= 1e-7 * b.abs().max(1.0);
+                for &i in &d.ineq_check {
+                    let ax: f64 = (0..n).map(|j| d.c[i * n + j] * x[j]).sum();
+                    if d.hi[i].is_finite() && near(ax, d.hi[i]) {
+                        self.asw.push_guess(m_eq + i, 1.0, 0.0);
+                    } else if d.lo[i].is_finite() && near(ax, d.lo[i]) {
+                        self.asw.push_guess(m_eq + i, -1.0, 0.0);
+                    }
+                }
+                for &j in &d.bound_check {
+                    if d.ub[j].is_finite() && near(x[j], d.ub[j]) {
+                        self.asw.push_guess(m_eq + m + j, 1.0, 0.0);
+                    } else if d.lb[j].is_finite() && near(x[j], d.lb[j]) {
+                        self.asw.push_guess(m_eq + m + j, -1.0, 0.0);
+                    }
+                }
+            }
+        }
+        self.asw.guess_pending = true;
+        self.asw.x_prox.copy_from_slice(x);
+        self.asw.have_x = true;
+        let y = duals.unwrap_or_default();
+        self.admm.set_warm(x, y.y_eq, y.y_ineq, y.y_bounds);
+        Ok(())
+    }
+
+    /// Starts the next solve from the given active set (for instance a previous
+    /// [`Solution`]'s states, shifted by one knot of a horizon). `AtLower`/`AtUpper` entries
+    /// are guessed active; the others are ignored (equalities always enter).
+    ///
+    /// # Errors
+    /// [`UpdateError::DimensionMismatch`] for slices of the wrong length; the solver is then
+    /// unchanged.
+    ///
+    /// # Allocation
+    /// None.
+    pub fn set_active_set(
+        &mut self,
+        ineq: &[ConstraintState],
+        bounds: &[ConstraintState],
+    ) -> Result<(), UpdateError> {
+        let (m_eq, m, n) = (self.data.m_eq, self.data.m, self.data.n);
+        if ineq.len() != m {
+            return Err(UpdateError::DimensionMismatch {
+                name: "ineq",
+                expected: m,
+                found: ineq.len(),
+            });
+        }
+        if bounds.len() != n {
+            return Err(UpdateError::DimensionMismatch {
+                name: "bounds",
+                expected: n,
+                found: bounds.len(),
+            });
+        }
+        self.asw.warm_len = 0;
+        for (base, states) in [(m_eq, ineq), (m_eq + m, bounds)] {
+            for (i, st) in states.iter().enumerate() {
+                match st {
+                    ConstraintState::AtLower => self.asw.push_guess(base + i, -1.0, 0.0),
+                    ConstraintState::AtUpper => self.asw.push_guess(base + i, 1.0, 0.0),
+                    _ => {}
+                }
+            }
+        }
+        self.asw.guess_pending = true;
+        Ok(())
+    }
+
+    /// Forgets the previous active set, iterates and any pending warm start: the next solve is
+    /// cold.
+    pub fn reset_warm_start(&mut self) {
+        self.asw.have_warm = false;
+        self.asw.guess_pending = false;
+        self.asw.have_x = false;
+        self.asw.warm_len = 0;
+        self.admm.have_warm = false;
+    }
+
+    /// Solves the QP with the current data.
+    ///
+    /// The active-set method runs first (unless [`QpSettings::method`] is
+    /// [`QpMethod::Admm`]); if it hits its iteration cap, cycles or meets numerical trouble and
+    /// [`QpSettings::fallback_to_admm`] is set, ADMM runs (and is polished). The returned
+    /// status is also in [`Self::solution`] and [`Self::info`].
+    ///
+    /// # Panics
+    /// Never.
+    ///
+    /// # Allocation
+    /// None.
+    pub fn solve(&mut self) -> SolveStatus {
+        let isa = self.isa;
+        let this = self;
+        dispatch!(isa, (this: &mut QpSolver) -> SolveStatus, |arch| { this.solve_with(arch) })
+    }
+
+    /// The last solve's solution (finite numbers whatever the status).
+    pub fn solution(&self) -> Solution<'_> {
+        let o = &self.out;
+        Solution {
+            status: o.status,
+            x: &o.x,
+            y_eq: &o.y_eq,
+            y_ineq: &o.y_ineq,
+            y_bounds: &o.y_bounds,
+            eq_state: &o.eq_state,
+            ineq_state: &o.ineq_state,
+            bound_state: &o.bound_state,
+            iterations: o.iterations,
+            objective: o.objective,
+        }
+    }
+
+    /// Statistics and residuals of the last solve.
+    pub fn info(&self) -> &SolveInfo {
+        &self.info
+    }
+
+    #[inline(always)]
+    fn solve_with<A: Arch>(&mut self, arch: A) -> SolveStatus {
+        let deadline = self.settings.time_limit.map(|t| Instant::now() + t);
+        let mut info = SolveInfo {
+            proximal: self.factor.eps > 0.0,
+            ..Default::default()
+        };
+        let status = match self.settings.method {
+            QpMethod::ActiveSet => {
+                let mut budget = Budget {
+                    iter: 0,
+                    max: self.settings.max_iter,
+                    deadline,
+                };
+                let rep = active_set::solve(
+                    arch,
+                    &self.data,
+                    &self.factor,
+                    &self.settings,
+                    &mut self.asw,
+                    &mut budget,
+                );
+                info.iterations = budget.iter;
+                info.prox_rounds = rep.prox_rounds;
+                info.warm_started = rep.warm_started;
+                info.factorization_reused = rep.reused;
+                info.method = QpMethod::ActiveSet;
+                let st = if rep.status == SolveStatus::Solved {
+                    self.finish_active_set(arch, rep.max_viol, &mut info)
+                } else {
+                    rep.status
+                };
+                if st.is_failure() && st != SolveStatus::TimeLimit && self.settings.fallback_to_admm
+                {
+                    info.active_set_status = st;
+                    info.fallback_used = true;
+                    if !self.admm.have_warm && self.out.x.iter().all(|v| v.is_finite()) {
+                        let o = &self.out;
+                        self.admm.set_warm(&o.x, &o.y_eq, &o.y_ineq, &o.y_bounds);
+                    }
+                    self.run_admm(arch, deadline, &mut info)
+                } else {
+                    if !st.is_usable() {
+                        self.write_unusable(arch, &mut info, false);
+                    }
+                    st
+                }
+            }
+            QpMethod::Admm => self.run_admm(arch, deadline, &mut info),
+        };
+        info.status = status;
+        self.out.status = status;
+        self.out.iterations = info.iterations + info.admm_iterations;
+        self.out.objective = info.objective;
+        self.info = info;
+        status
+    }
+
+    /// Writes the working set's solution to the output, refines it once if the stationarity
+    /// residual is too large, and classifies it.
+    #[inline(always)]
+    fn finish_active_set<A: Arch>(
+        &mut self,
+        arch: A,
+        max_viol: f64,
+        info: &mut SolveInfo,
+    ) -> SolveStatus {
+        self.write_working_set();
+        let mut res = self.residuals(arch, Some(max_viol));
+        let gscale = crate::linalg::vecops::norm_inf(&self.data.g).max(1.0);
+        let eps = self.factor.eps;
+        for _ in 0..2 {
+            let good = res.dual <= self.settings.stationarity_tol * gscale
+                && res.primal <= self.settings.primal_tol;
+            if good || !(res.dual.is_finite() && res.primal.is_finite()) {
+                break;
+            }
+            if eps > 0.0 {
+                // The factor is of H + εI: refine the proximal subproblem, whose residual is
+                // r + ε (x − x_k).
+                for ((r, x), xp) in self.r.iter_mut().zip(&self.out.x).zip(&self.asw.x_prox) {
+                    *r += eps * (x - xp);
+                }
+            }
+            active_set::refine(arch, &self.data, &self.factor, &mut self.asw, &self.r);
+            self.write_working_set();
+            res = self.residuals(arch, None);
+        }
+        self.asw.x_prox.copy_from_slice(&self.out.x);
+        info.active_constraints = self.asw.ws.k;
+        self.set_residuals(info, &res);
+        self.classify(&res)
+    }
+
+    /// Solved / SolvedInaccurate / NumericalError from the residuals.
+    fn classify(&self, res: &Residuals) -> SolveStatus {
+        let s = &self.settings;
+        let gscale = crate::linalg::vecops::norm_inf(&self.data.g).max(1.0);
+        let pscale = self.bound_scale();
+        let finite = res.primal.is_finite()
+            && res.dual.is_finite()
+            && self.out.x.iter().all(|v| v.is_finite());
+        if !finite {
+            SolveStatus::NumericalError
+        } else if res.dual <= s.stationarity_tol * gscale
+            && res.primal <= 10.0 * s.primal_tol * pscale
+        {
+            SolveStatus::Solved
+        } else if res.dual <= s.inaccurate_tol * gscale && res.primal <= s.inaccurate_tol * pscale {
+            SolveStatus::SolvedInaccurate
+        } else {
+            SolveStatus::NumericalError
+        }
+    }
+
+    /// $\max(1, |b|)$ over every finite bound and right-hand side.
+    fn bound_scale(&self) -> f64 {
+        let d = &self.data;
+        let mut s = 1.0f64;
+        for v in d
+            .b_eq
+            .iter()
+            .chain(&d.lo)
+            .chain(&d.hi)
+            .chain(&d.lb)
+            .chain(&d.ub)
+        {
+            if v.is_finite() {
+                s = s.max(v.abs());
+            }
+        }
+        s
+    }
+
+    fn set_residuals(&self, info: &mut SolveInfo, res: &Residuals) {
+        info.objective = res.objective;
+        info.primal_residual = res.primal;
+        info.dual_residual = res.dual;
+        info.complementarity = res.complementarity;
+    }
+
+    #[inline(always)]
+    fn residuals<A: Arch>(&mut self, arch: A, primal: Option<f64>) -> Residuals {
+        let o = &self.out;
+        kkt_residuals(
+            arch,
+            &self.data,
+            &o.x,
+            &o.y_eq,
+            &o.y_ineq,
+            &o.y_bounds,
+            &mut self.hx,
+            &mut self.r,
+            primal,
+        )
+    }
+
+    /// $x$, $y$ and the states from the working set.
+    fn write_working_set(&mut self) {
+        let (d, ws, o) = (&self.data, &self.asw.ws, &mut self.out);
+        o.x.copy_from_slice(&self.asw.x);
+        o.clear_duals();
+        // Equalities outside the working set are redundant; those inside are overwritten below.
+        o.eq_state.fill(ConstraintState::Redundant);
+        for (i, k) in d.ineq_kind.iter().enumerate() {
+            if *k == Kind::Equality {
+                o.ineq_state[i] = ConstraintState::Redundant;
+            }
+        }
+        for (j, k) in d.bound_kind.iter().enumerate() {
+            if *k == Kind::Equality {
+                o.bound_state[j] = ConstraintState::Redundant;
+            }
+        }
+        for pos in 0..ws.k {
+            let idx = ws.con[pos];
+            let sign = ws.sign[pos];
+            // y = s λ (OSQP's sign: positive at the upper bound)
+            let y = sign * ws.lambda[pos];
+            let state = if ws.fixed[pos] {
+                ConstraintState::Equality
+            } else if sign > 0.0 {
+                ConstraintState::AtUpper
+            } else {
+                ConstraintState::AtLower
+            };
+            match d.con(idx) {
+                crate::problem::Con::Eq(i) => {
+                    o.y_eq[i] = y;
+                    o.eq_state[i] = state;
+                }
+                crate::problem::Con::Ineq(i) => {
+                    o.y_ineq[i] = y;
+                    o.ineq_state[i] = state;
+                }
+                crate::problem::Con::Bound(j) => {
+                    o.y_bounds[j] = y;
+                    o.bound_state[j] = state;
+                }
+            }
+        }
+    }
+
+    /// A finite point for a status that is not usable: the method's iterate if it is finite,
+    /// else the origin clipped to the bounds; multipliers zero.
+    #[inline(always)]
+    fn write_unusable<A: Arch>(&mut self, arch: A, info: &mut SolveInfo, from_admm: bool) {
+        let src = if from_admm { &self.admm.x } else { &self.asw.x };
+        if src.iter().all(|v| v.is_finite()) {
+            self.out.x.copy_from_slice(src);
+        } else {
+            for j in 0..self.data.n {
+                self.out.x[j] = 0.0f64.max(self.data.lb[j]).min(self.data.ub[j]);
+            }
+        }
+        self.out.clear_duals();
+        let res = self.residuals(arch, None);
+        self.set_residuals(info, &res);
+        if !info.objective.is_finite() {
+            info.objective = 0.0;
+        }
+        info.active_constraints = 0;
+    }
+
+    /// ADMM, then (when it converged and polishing is on) the active-set method from the
+    /// active set ADMM's multipliers imply.
+    #[inline(always)]
+    fn run_admm<A: Arch>(
+        &mut self,
+        arch: A,
+        deadline: Option<Instant>,
+        info: &mut SolveInfo,
+    ) -> SolveStatus {
+        let rep = admm::solve(
+            arch,
+            &self.data,
+            &self.settings.admm,
+            &mut self.admm,
+            deadline,
+        );
+        info.admm_iterations = rep.iterations;
+        info.method = QpMethod::Admm;
+        if rep.status == SolveStatus::Solved && self.settings.admm.polish {
+            self.guess_from_admm();
+            let mut budget = Budget {
+                iter: 0,
+                max: self.settings.max_iter,
+                deadline,
+            };
+            let polish = active_set::solve(
+                arch,
+                &self.data,
+                &self.factor,
+                &self.settings,
+                &mut self.asw,
+                &mut budget,
+            );
+            info.iterations += budget.iter;
+            if polish.status == SolveStatus::Solved {
+                let st = self.finish_active_set(arch, polish.max_viol, info);
+                if st == SolveStatus::Solved {
+                    info.polished = true;
+                    return st;
+                }
+            }
+        }
+        match rep.status {
+            SolveStatus::Solved | SolveStatus::MaxIterations | SolveStatus::TimeLimit => {
+                if !self.admm.x.iter().all(|v| v.is_finite()) {
+                    self.write_unusable(arch, info, true);
+                    return SolveStatus::NumericalError;
+                }
+                self.write_admm();
+                let res = self.residuals(arch, None);
+                self.set_residuals(info, &res);
+                info.active_constraints = self
+                    .out
+                    .ineq_state
+                    .iter()
+                    .chain(&self.out.bound_state)
+                    .filter(|s| s.is_active())
+                    .count()
+                    + self.data.m_eq;
+                let accurate = self.classify(&res);
+                if rep.status == SolveStatus::Solved {
+                    // Converged to ADMM's own tolerances.
+                    if accurate == SolveStatus::NumericalError {
+                        SolveStatus::SolvedInaccurate
+                    } else {
+                        SolveStatus::Solved
+                    }
+                } else if accurate.is_usable() {
+                    SolveStatus::SolvedInaccurate
+                } else {
+                    self.write_unusable(arch, info, true);
+                    rep.status
+                }
+            }
+            st => {
+                self.write_unusable(arch, info, true);
+                st
+            }
+        }
+    }
+
+    /// OSQP's polish guess: lower active if $z_i - l_i < -y_i$, upper if $u_i - z_i < y_i$.
+    fn guess_from_admm(&mut self) {
+        let (d, w) = (&self.data, &self.admm);
+        self.asw.warm_len = 0;
+        for i in 0..d.m {
+            if matches!(d.ineq_kind[i], Kind::Free | Kind::Zero | Kind::Equality) {
+                continue;
+            }
+            let (z, y) = (w.z_c[i], w.y_c[i]);
+            if d.lo[i].is_finite() && z - d.lo[i] < -y {
+                self.asw.push_guess(d.m_eq + i, -1.0, -y);
+            } else if d.hi[i].is_finite() && d.hi[i] - z < y {
+                self.asw.push_guess(d.m_eq + i, 1.0, y);
+            }
+        }
+        for j in 0..d.n {
+            if matches!(d.bound_kind[j], Kind::Free | Kind::Equality) {
+                continue;
+            }
+            let (z, y) = (w.z_b[j], w.y_b[j]);
+            if d.lb[j].is_finite() && z - d.lb[j] < -y {
+                self.asw.push_guess(d.m_eq + d.m + j, -1.0, -y);
+            } else if d.ub[j].is_finite() && d.ub[j] - z < y {
+                self.asw.push_guess(d.m_eq + d.m + j, 1.0, y);
+            }
+        }
+        self.asw.guess_pending = true;
+        self.asw.x_prox.copy_from_slice(&w.x);
+        self.asw.have_x = true;
+    }
+
+    fn write_admm(&mut self) {
+        let (d, w, o) = (&self.data, &self.admm, &mut self.out);
+        o.x.copy_from_slice(&w.x);
+        o.y_eq.copy_from_slice(&w.y_eq);
+        o.y_ineq.copy_from_slice(&w.y_c);
+        o.y_bounds.copy_from_slice(&w.y_b);
+        let state = |kind: Kind, y: f64| match kind {
+            Kind::Equality => ConstraintState::Equality,
+            _ if y > 0.0 => ConstraintState::AtUpper,
+            _ if y < 0.0 => ConstraintState::AtLower,
+            _ => ConstraintState::Inactive,
+        };
+        for i in 0..d.m_eq {
+            o.eq_state[i] = ConstraintState::Equality;
+        }
+        for i in 0..d.m {
+            o.ineq_state[i] = state(d.ineq_kind[i], w.y_c[i]);
+        }
+        for j in 0..d.n {
+            o.bound_state[j] = state(d.bound_kind[j], w.y_b[j]);
+        }
+    }
+}
