@@ -7,4 +7,6 @@
 
 pub mod com_mpc;
 
+pub mod estimator;
+
 pub mod footstep;

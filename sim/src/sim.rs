@@ -262,7 +262,7 @@ impl Sim {
     }
 
     /// Base height that puts the lowest wheel rim point of configuration `q` (hylo convention) on
-    /// the floor (z = 0), with 0.5 mm clearance; `q[2]` is ignored.
+    /// the floor (z = 0), just touching; `q[2]` is ignored.
     ///
     /// # Errors
     /// [`InputError`] for a `q` of the wrong length, non-finite or with a non-unit quaternion.
@@ -282,11 +282,7 @@ impl Sim {
             // Lowest rim point of a disc of radius r about the unit axis a: z_c - r sqrt(1 - a_z^2).
             lowest = lowest.min(c[2] - w.radius * (1.0 - a[2] * a[2]).max(0.0).sqrt());
         }
-        Ok(if lowest.is_finite() {
-            -lowest + 5e-4
-        } else {
-            q[2]
-        })
+        Ok(if lowest.is_finite() { -lowest } else { q[2] })
     }
 
     /// Puts the robot at configuration `q` (hylo convention), at rest, holding it (position targets

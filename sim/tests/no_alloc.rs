@@ -83,3 +83,57 @@ fn a_control_loop_over_the_simulator_allocates_nothing() {
     assert!(checksum.is_finite());
     assert_eq!(n, 0, "{n} allocations in 400 control ticks");
 }
+
+#[test]
+fn the_state_estimator_update_allocates_nothing() {
+    use hylo_locomotion::estimator as est;
+    use hylo_robot::Kinematics;
+    let model = common::pholus_model();
+    let legs: Vec<est::OdometryLeg> = ["lf", "rf", "lh", "rh"]
+        .iter()
+        .map(|l| est::OdometryLeg {
+            hub_frame: model.frame_id(&format!("wheel_hub_{l}")).unwrap(),
+            wheel_joint: model.joint_id(&format!("wheel_{l}")).unwrap(),
+            wheel_radius: 0.078,
+        })
+        .collect();
+    let em = est::StateEstimatorModel::new(
+        &model,
+        &legs,
+        model.frame_id("imu").unwrap(),
+        est::EstimatorSettings::default(),
+    )
+    .unwrap();
+    let mut estimator = est::StateEstimator::new(&model, em);
+    let mut sim = common::pholus(&Scene::flat(), &SimSettings::default());
+    let mut joint_position = vec![0.0; sim.dof()];
+    let mut joint_velocity = vec![0.0; sim.dof()];
+    let support = [true, true, false, true];
+    let ground = [0.0; 4];
+    let mut checksum = 0.0;
+    COUNTING.with(|c| c.set(true));
+    for _ in 0..1000 {
+        sim.step();
+        let s = sim.sensors();
+        joint_position.copy_from_slice(&s.joint_position);
+        joint_velocity.copy_from_slice(&s.joint_velocity);
+        let imu = est::ImuMeasurement {
+            orientation: s.imu.orientation,
+            angular_velocity: s.imu.angular_velocity,
+            linear_acceleration: s.imu.linear_acceleration,
+        };
+        let input = est::EstimatorInput {
+            dt: 0.001,
+            imu: &imu,
+            joint_position: &joint_position,
+            joint_velocity: &joint_velocity,
+            support: &support,
+            ground_height: &ground,
+        };
+        checksum += estimator.update(&model, &input).unwrap().q[2];
+    }
+    COUNTING.with(|c| c.set(false));
+    let n = ALLOCATIONS.with(Cell::get);
+    assert!(checksum.is_finite());
+    assert_eq!(n, 0, "{n} allocations in 1000 estimator updates");
+}
