@@ -74,11 +74,13 @@
 mod algorithms;
 mod configuration;
 mod error;
+mod generated;
 mod kinematics;
 
 pub use algorithms::{KinematicsWorkspace, RuntimePlacements};
 pub use configuration::{difference, integrate, neutral_configuration, QUATERNION_NORM_TOLERANCE};
 pub use error::StateError;
+pub use generated::{pholus, GeneratedJoint, PholusModel, PholusPlacements, PholusWorkspace};
 pub use hylo_robot_model::{
     BaseKind, Body, BodyId, BodyInertia, Frame, FrameId, Joint, JointId, JointKind, JointLimits,
     LoadSettings, ModelError, RobotModel,

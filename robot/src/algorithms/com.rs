@@ -3,7 +3,7 @@
 use nalgebra::DMatrixViewMut;
 
 use super::kinematics::KinematicsWorkspace;
-use crate::{BaseKind, JointKind, RobotModel};
+use crate::{JointKind, RobotModel};
 
 /// Writes into `out` (3×nv) the CoM Jacobian
 /// $J_c = \frac{1}{M} \sum_b m_b J_{c_b}$, column by column: floating base $[I,\ -[c - p]_\times]$;
@@ -20,35 +20,38 @@ pub(crate) fn com_jacobian(
         (3, model.nv()),
         "the CoM Jacobian must be 3 x nv"
     );
-    out.fill(0.0);
     let mass = model.total_mass();
-    if model.base() == BaseKind::Floating {
+    let nb = model.base().nv();
+    if nb > 0 {
         let r = ws.com - ws.world_from_body[0].translation.vector;
-        for i in 0..3 {
-            out[(i, i)] = 1.0;
+        let base = [
+            [1.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [0.0, 0.0, 1.0],
+            [0.0, -r.z, r.y],
+            [r.z, 0.0, -r.x],
+            [-r.y, r.x, 0.0],
+        ];
+        for (c, value) in base.iter().enumerate() {
+            out.column_mut(c).as_mut_slice().copy_from_slice(value);
         }
-        out[(0, 4)] = r.z;
-        out[(0, 5)] = -r.y;
-        out[(1, 3)] = -r.z;
-        out[(1, 5)] = r.x;
-        out[(2, 3)] = r.y;
-        out[(2, 4)] = -r.x;
-    }
-    if mass <= 0.0 {
-        return;
     }
     for joint in model.joints() {
         let body = model.body(joint.body);
-        let a = ws.axis[joint.idx_v - model.base().nv()];
-        let col = match joint.kind {
-            JointKind::Revolute | JointKind::Continuous => {
-                let o = ws.world_from_body[joint.body.0].translation.vector;
-                a.cross(&(ws.subtree_mc[joint.body.0] - o * body.subtree_mass)) / mass
+        let a = ws.axis[joint.idx_v - nb];
+        let col = if mass <= 0.0 {
+            nalgebra::Vector3::zeros()
+        } else {
+            match joint.kind {
+                JointKind::Revolute | JointKind::Continuous => {
+                    let o = ws.world_from_body[joint.body.0].translation.vector;
+                    a.cross(&(ws.subtree_mc[joint.body.0] - o * body.subtree_mass)) / mass
+                }
+                JointKind::Prismatic => a.into_inner() * (body.subtree_mass / mass),
             }
-            JointKind::Prismatic => a.into_inner() * (body.subtree_mass / mass),
         };
-        for i in 0..3 {
-            out[(i, joint.idx_v)] = col[i];
-        }
+        out.column_mut(joint.idx_v)
+            .as_mut_slice()
+            .copy_from_slice(col.as_slice());
     }
 }

@@ -22,39 +22,38 @@ pub(crate) fn point_jacobian(
         (6, model.nv()),
         "the frame Jacobian must be 6 x nv"
     );
-    out.fill(0.0);
+    // Columns are contiguous in a column-major view: write each as a slice.
+    for mut column in out.column_iter_mut() {
+        column.as_mut_slice().fill(0.0);
+    }
     if model.base() == BaseKind::Floating {
         // v = ṗ + ω × (x − p)  ⇒  columns [I, −[r]×] with r = x − p.
         let r = point - ws.world_from_body[0].translation.vector;
-        for i in 0..3 {
-            out[(i, i)] = 1.0;
-            out[(3 + i, 3 + i)] = 1.0;
+        let base = [
+            [1.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0, 0.0, 0.0, 0.0],
+            [0.0, 0.0, 1.0, 0.0, 0.0, 0.0],
+            [0.0, -r.z, r.y, 1.0, 0.0, 0.0],
+            [r.z, 0.0, -r.x, 0.0, 1.0, 0.0],
+            [-r.y, r.x, 0.0, 0.0, 0.0, 1.0],
+        ];
+        for (c, value) in base.iter().enumerate() {
+            out.column_mut(c).as_mut_slice().copy_from_slice(value);
         }
-        out[(0, 4)] = r.z;
-        out[(0, 5)] = -r.y;
-        out[(1, 3)] = -r.z;
-        out[(1, 5)] = r.x;
-        out[(2, 3)] = r.y;
-        out[(2, 4)] = -r.x;
     }
     for j in model.support(body) {
         let joint = model.joint(j);
         let a = ws.axis[j.index()];
-        let col = joint.idx_v;
-        match joint.kind {
+        let value = match joint.kind {
             JointKind::Revolute | JointKind::Continuous => {
                 let o = ws.world_from_body[joint.body.0].translation.vector;
                 let lin = a.cross(&(point - o));
-                for i in 0..3 {
-                    out[(i, col)] = lin[i];
-                    out[(3 + i, col)] = a[i];
-                }
+                [lin.x, lin.y, lin.z, a.x, a.y, a.z]
             }
-            JointKind::Prismatic => {
-                for i in 0..3 {
-                    out[(i, col)] = a[i];
-                }
-            }
-        }
+            JointKind::Prismatic => [a.x, a.y, a.z, 0.0, 0.0, 0.0],
+        };
+        out.column_mut(joint.idx_v)
+            .as_mut_slice()
+            .copy_from_slice(&value);
     }
 }

@@ -14,7 +14,7 @@ use super::placements::RuntimePlacements;
 /// [`Kinematics::new_workspace`]. Nothing in it is meaningful until forward kinematics has run, and
 /// the types make sure nobody reads it before: its contents are only reachable through the
 /// [`RuntimePlacements`] that forward kinematics returns.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct KinematicsWorkspace {
     /// Configuration of the last forward kinematics (quaternion normalised).
     pub(crate) q: Vec<f64>,

@@ -97,3 +97,71 @@ pub fn rotation_log(r: &Matrix3<f64>) -> Vector3<f64> {
     }
     v * (2.0 * s.atan2(w) / s)
 }
+
+/// Checks every frame Jacobian and the CoM Jacobian of `model` at `q` against central finite
+/// differences along each velocity coordinate (q ⊕ ±h e_k, the crate's integration rule).
+/// Returns the largest error seen.
+pub fn check_jacobians_fd<K: Kinematics + ?Sized>(model: &K, q: &DVector<f64>, tol: f64) -> f64 {
+    use hylo_robot::{FrameId, Placements};
+    use nalgebra::DMatrix;
+    let h = 1e-6;
+    let (nv, nf) = (model.nv(), model.frame_count());
+    let mut ws = model.new_workspace();
+    let mut jac = vec![DMatrix::zeros(6, nv); nf];
+    let mut jcom = DMatrix::zeros(3, nv);
+    {
+        let fk = model.forward_kinematics(&mut ws, q.as_slice()).unwrap();
+        for (f, j) in jac.iter_mut().enumerate() {
+            fk.frame_jacobian(FrameId::new(f), j.as_view_mut());
+        }
+        fk.com_jacobian(jcom.as_view_mut());
+    }
+    let mut worst: f64 = 0.0;
+    let mut ws_plus = model.new_workspace();
+    let mut ws_minus = model.new_workspace();
+    for k in 0..nv {
+        let qp = step(model, q, k, h);
+        let qm = step(model, q, k, -h);
+        let fp = model
+            .forward_kinematics(&mut ws_plus, qp.as_slice())
+            .unwrap();
+        let fm = model
+            .forward_kinematics(&mut ws_minus, qm.as_slice())
+            .unwrap();
+        for (f, j) in jac.iter().enumerate() {
+            let (tp, tm) = (
+                fp.frame_pose(FrameId::new(f)),
+                fm.frame_pose(FrameId::new(f)),
+            );
+            let dp = (tp.translation.vector - tm.translation.vector) / (2.0 * h);
+            let rel = tp.rotation.matrix() * tm.rotation.matrix().transpose();
+            let dw = rotation_log(&rel) / (2.0 * h);
+            for i in 0..3 {
+                let e_lin = (dp[i] - j[(i, k)]).abs();
+                let e_ang = (dw[i] - j[(3 + i, k)]).abs();
+                worst = worst.max(e_lin).max(e_ang);
+                assert!(
+                    e_lin <= tol && e_ang <= tol,
+                    "frame {} column {k}: fd ({}, {}) vs J ({}, {})",
+                    model.frame_name(FrameId::new(f)),
+                    dp[i],
+                    dw[i],
+                    j[(i, k)],
+                    j[(3 + i, k)]
+                );
+            }
+        }
+        let dc = (fp.com() - fm.com()) / (2.0 * h);
+        for i in 0..3 {
+            let e = (dc[i] - jcom[(i, k)]).abs();
+            worst = worst.max(e);
+            assert!(
+                e <= tol,
+                "CoM column {k}: fd {} vs J {}",
+                dc[i],
+                jcom[(i, k)]
+            );
+        }
+    }
+    worst
+}
