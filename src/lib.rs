@@ -11,3 +11,6 @@ pub use hylo_robot as robot;
 pub use hylo_solver as solver;
 
 pub mod cli;
+#[cfg(feature = "plots")]
+pub mod plot;
+pub mod scenario;

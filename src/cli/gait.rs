@@ -1,19 +1,118 @@
-//! `hylo gait SCENARIO --out FILE` (issue #5).
+//! `hylo gait SCENARIO --out FILE` (issue #5): runs the foot placement planner open loop on a
+//! scenario (its virtual centre integrated from its own command) and renders the extended gait
+//! graph of paper Fig. 2.
 
+use crate::scenario::Scenario;
+use hylo_locomotion::footstep::{CrossingPattern, PlannerModel};
 use std::path::PathBuf;
 
 /// Arguments of `hylo gait`.
 #[derive(Debug, clap::Args)]
 pub struct GaitArgs {
-    /// The scenario.
+    /// A scenario file (TOML) or the name of a shipped scenario (thin-plane, long-bricks,
+    /// moonwalk, bound, drive, walk).
     pub scenario: String,
     /// Output file (.svg or .png).
     #[arg(long)]
     pub out: PathBuf,
+    /// Planner rate (Hz).
+    #[arg(long, default_value_t = 200.0)]
+    pub rate: f64,
 }
 
 /// Runs `hylo gait`; returns the exit status.
 pub fn run(args: &GaitArgs) -> i32 {
-    eprintln!("hylo gait {}: not implemented yet", args.scenario);
-    2
+    match run_inner(args) {
+        Ok(()) => 0,
+        Err(e) => {
+            eprintln!("hylo gait: {e}");
+            1
+        }
+    }
+}
+
+fn run_inner(args: &GaitArgs) -> Result<(), String> {
+    if !(args.rate.is_finite() && args.rate >= 10.0 && args.rate <= 10_000.0) {
+        return Err(format!("--rate {} must be within 10..10000 Hz", args.rate));
+    }
+    let scenario = Scenario::resolve(&args.scenario).map_err(|e| e.to_string())?;
+    let model = PlannerModel::pholus();
+    let mut reactions = Vec::new();
+    let mut last = None;
+    let graph = scenario
+        .run_planner(&model, args.rate, |out| {
+            let r = out.status.reactions;
+            for (flag, name) in [
+                (r.slowed_for_pattern, "slowed down to keep the swings apart"),
+                (r.slowed_to_lift, "slowed down to lift in time (Eq. 7)"),
+                (r.stopped_before_obstacle.is_some(), "stopped before an obstacle"),
+                (r.emergency_brake, "emergency brake"),
+                (r.held_to_avoid_contact, "held to avoid contact"),
+                (r.command_clamped, "command clamped to the limits"),
+                (r.stance_rejected, "stance or foothold kept within Eq. 2"),
+                (!out.status.kinematics.holds(), "Eq. 2-3 violation"),
+            ] {
+                if flag && !reactions.contains(&name) {
+                    reactions.push(name);
+                }
+            }
+            last = Some((out.centre.position, out.centre.yaw));
+        })
+        .map_err(|e| e.to_string())?;
+    render(&graph, &scenario, args)?;
+    let patterns: Vec<&str> = graph
+        .patterns()
+        .iter()
+        .map(|p| match p {
+            CrossingPattern::None => "none",
+            CrossingPattern::Single => "single legs (Fig. 3 a)",
+            CrossingPattern::Pace => "pace-like (Fig. 3 b)",
+            CrossingPattern::Bound => "bounding-like (Fig. 3 c)",
+            CrossingPattern::Mixed => "mixed",
+            CrossingPattern::Jump => "jump-like (Fig. 3 d)",
+        })
+        .collect();
+    println!("{}: {}", scenario.name, scenario.description);
+    for (i, name) in graph.leg_names().iter().enumerate() {
+        println!(
+            "  {name}: {} swings{}",
+            graph.swing_count(i),
+            if graph.stood_on_obstacle(i) { ", stood on an obstacle" } else { "" }
+        );
+    }
+    println!(
+        "  swing patterns: {}",
+        if patterns.is_empty() { "none".to_string() } else { patterns.join(", ") }
+    );
+    println!(
+        "  reactions: {}",
+        if reactions.is_empty() { "none".to_string() } else { reactions.join("; ") }
+    );
+    if let Some((p, yaw)) = last {
+        println!("  end: x {:.3} m, y {:.3} m, yaw {:.3} rad", p.x, p.y, yaw);
+    }
+    println!("  wrote {}", args.out.display());
+    Ok(())
+}
+
+#[cfg(feature = "plots")]
+fn render(
+    graph: &hylo_locomotion::footstep::GaitGraph,
+    scenario: &Scenario,
+    args: &GaitArgs,
+) -> Result<(), String> {
+    let style = crate::plot::GaitGraphStyle {
+        title: format!("{}: extended gait graph", scenario.name),
+        ..Default::default()
+    };
+    crate::plot::render_gait_graph(graph, &args.out, &style).map_err(|e| e.to_string())
+}
+
+#[cfg(not(feature = "plots"))]
+fn render(
+    _graph: &hylo_locomotion::footstep::GaitGraph,
+    _scenario: &Scenario,
+    _args: &GaitArgs,
+) -> Result<(), String> {
+    Err("this build has no plots (enable the `plots` feature)".to_string())
 }

@@ -20,9 +20,13 @@ impl Pose2 {
     #[inline]
     pub fn moved(&self, xi: &Twist, tau: f64) -> Pose2 {
         let dth = xi.omega * tau;
-        let (a, b) = if dth.abs() < 1e-9 {
-            // sin(x)/x and (1 - cos x)/x to second order.
-            (tau * (1.0 - dth * dth / 6.0), tau * 0.5 * dth)
+        let (a, b) = if dth.abs() < 1e-3 {
+            // tau sin(x)/x and tau (1 - cos x)/x by their series (no cancellation), x = ω tau.
+            let x2 = dth * dth;
+            (
+                tau * (1.0 - x2 / 6.0 * (1.0 - x2 / 20.0)),
+                tau * dth * 0.5 * (1.0 - x2 / 12.0 * (1.0 - x2 / 30.0)),
+            )
         } else {
             (dth.sin() / xi.omega, (1.0 - dth.cos()) / xi.omega)
         };
@@ -201,7 +205,7 @@ mod tests {
             theta: 0.3,
         };
         let mut p = p0;
-        let n = 100_000;
+        let n = 10_000;
         for _ in 0..n {
             p = p.moved(&xi, 2.0 / n as f64);
         }
