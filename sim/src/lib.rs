@@ -6,19 +6,7 @@
 //! robot (IMU and joint encoders, with optional seeded noise), and scored from MuJoCo's ground
 //! truth (base pose and velocity in hylo's conventions, contacts with named geoms, wheel slip).
 //!
-//! ```no_run
-//! use hylo_sim::{Scene, Sim, SimSettings};
-//! # fn joint_names() -> Vec<&'static str> { vec![] }
-//! let order = joint_names(); // hylo-robot's joint order
-//! let mut sim = Sim::new("robot/urdf/pholus.urdf".as_ref(), &order, &Scene::flat(), &SimSettings::default())?;
-//! let hold: Vec<f64> = sim.ground_truth().q[7..].to_vec();
-//! let zero = vec![0.0; sim.dof()];
-//! let _ = sim.set_command(&hold, &zero)?;
-//! sim.step_n(1000);
-//! let (roll, pitch) = sim.ground_truth().roll_pitch();
-//! # let _ = (roll, pitch);
-//! # Ok::<(), Box<dyn std::error::Error>>(())
-//! ```
+//! See [`Sim`] for an example.
 //!
 //! The MuJoCo library itself is fetched by the build script (see the README's "MuJoCo" section).
 //! Without the default `mujoco` feature the crate is empty.

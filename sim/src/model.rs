@@ -278,6 +278,7 @@ pub(crate) fn build(
             .add_geom()
             .with_type(MjtGeomBase::mjGEOM_PLANE)
             .with_size([0.0, 0.0, 0.05])
+            .with_pos([0.0, 0.0, scene.ground_height])
             .with_contype(ENV_BIT)
             .with_conaffinity(ROBOT_BIT);
         floor.set_name(FLOOR_GEOM).map_err(edit_err)?;

@@ -1,6 +1,8 @@
-//! The world the robot moves in: flat ground at height 0 and box obstacles.
+//! The world the robot moves in: flat ground and box obstacles, convertible to and from
+//! hylo-dynamics' [`Terrain`] (what the planner is given).
 
 use crate::error::SettingsError;
+use hylo_dynamics::terrain::{Obstacle, Terrain, TerrainError};
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 
 /// A rigid box fixed in the world (a brick, a plank, a step), as a perception module reports it.
@@ -43,6 +45,14 @@ impl BoxObstacle {
         }
     }
 
+    /// The same box as a hylo-dynamics [`Obstacle`] (without its name).
+    pub fn obstacle(&self) -> Obstacle {
+        Obstacle {
+            world_from_box: self.pose,
+            size: self.size,
+        }
+    }
+
     /// Height of the highest point of the box, m.
     pub fn top_height(&self) -> f64 {
         let r = self.pose.rotation.to_rotation_matrix();
@@ -53,17 +63,59 @@ impl BoxObstacle {
     }
 }
 
-/// Flat ground at z = 0 plus static box obstacles.
+/// Flat ground plus static box obstacles.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Scene {
+    /// Height of the ground plane, m. Default 0.
+    pub ground_height: f64,
     /// The obstacles, in the order contact reports index them.
     pub obstacles: Vec<BoxObstacle>,
 }
 
 impl Scene {
-    /// Flat ground, no obstacles.
+    /// Flat ground at z = 0, no obstacles.
     pub fn flat() -> Self {
         Self::default()
+    }
+
+    /// Flat ground at z = 0 with `obstacles`.
+    pub fn with_obstacles(obstacles: Vec<BoxObstacle>) -> Self {
+        Self {
+            ground_height: 0.0,
+            obstacles,
+        }
+    }
+
+    /// The ground and obstacles of a hylo-dynamics [`Terrain`]; obstacle `i` is named
+    /// `obstacle_<i>`.
+    pub fn from_terrain(terrain: &Terrain) -> Self {
+        Self {
+            ground_height: terrain.ground_height(),
+            obstacles: terrain
+                .obstacles()
+                .iter()
+                .enumerate()
+                .map(|(i, o)| BoxObstacle {
+                    name: format!("obstacle_{i}"),
+                    pose: o.world_from_box,
+                    size: o.size,
+                })
+                .collect(),
+        }
+    }
+
+    /// This scene as a hylo-dynamics [`Terrain`] with room for `capacity` obstacles (what a
+    /// perfect perception module would report).
+    ///
+    /// # Errors
+    /// [`TerrainError`] when the obstacles exceed `capacity` or one is invalid.
+    pub fn terrain(&self, capacity: usize) -> Result<Terrain, TerrainError> {
+        let mut t = Terrain::new(self.ground_height, capacity);
+        t.set_ground_height(self.ground_height)?;
+        for o in &self.obstacles {
+            t.push(o.obstacle())?;
+        }
+        Ok(t)
     }
 
     /// Checks every obstacle.
@@ -71,6 +123,12 @@ impl Scene {
     /// # Errors
     /// [`SettingsError::BadObstacle`] for a non-finite pose or a size that is not positive.
     pub fn validate(&self) -> Result<(), SettingsError> {
+        if !self.ground_height.is_finite() {
+            return Err(SettingsError::OutOfRange {
+                field: "ground_height",
+                expected: "finite",
+            });
+        }
         for (index, o) in self.obstacles.iter().enumerate() {
             let t = o.pose.translation.vector;
             let q = o.pose.rotation.coords;

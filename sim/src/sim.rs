@@ -37,10 +37,35 @@ pub struct CommandStatus {
 ///   its time. After [`reset`](Self::reset) they describe the reset state.
 ///
 /// Set-up allocates; `set_command`, `step` and the observation calls do not.
+///
+/// ```
+/// use hylo_robot::RobotModel;
+/// use hylo_sim::{BoxObstacle, Scene, Sim, SimSettings};
+/// let urdf = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../robot/urdf/pholus.urdf"));
+/// let model = RobotModel::from_urdf_file(urdf)?; // the controller's joint order
+/// let scene = Scene::with_obstacles(vec![BoxObstacle::on_ground("brick", 2.0, 0.2, 0.0, 1.2, 0.3, 0.15)]);
+/// let mut sim = Sim::for_model(urdf, &model, &scene, &SimSettings::default())?;
+/// // Hold the neutral pose and roll forward at 2 rad/s: position targets and velocity targets,
+/// // both in the joint order (wheels read the velocity).
+/// let position: Vec<f64> = sim.ground_truth().q[7..].to_vec();
+/// let mut velocity = vec![0.0; sim.dof()];
+/// for w in 0..sim.wheel_count() {
+///     velocity[sim.wheel_joint(w)] = 2.0;
+/// }
+/// let _ = sim.set_command(&position, &velocity)?;
+/// sim.step_n(1000); // 1 s at 1 kHz
+/// let imu = &sim.sensors().imu; // what the robot's computer sees
+/// assert!((imu.linear_acceleration.z - 9.81).abs() < 0.5);
+/// let truth = sim.ground_truth(); // for scoring only
+/// assert!(truth.q[0] > 0.05);
+/// assert!(sim.wheels().iter().all(|w| w.in_contact));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub struct Sim {
     data: MjData<Box<MjModel>>,
     layout: Layout,
     settings: SimSettings,
+    ground_height: f64,
     /// qpos/qvel of the observed state (before the last step's integration).
     obs_qpos: Vec<f64>,
     obs_qvel: Vec<f64>,
@@ -121,6 +146,7 @@ impl Sim {
         let mut sim = Self {
             data,
             settings: settings.clone(),
+            ground_height: scene.ground_height,
             obs_qpos: vec![0.0; nq],
             obs_qvel: vec![0.0; nv],
             obs_time: 0.0,
@@ -262,7 +288,7 @@ impl Sim {
     }
 
     /// Base height that puts the lowest wheel rim point of configuration `q` (hylo convention) on
-    /// the floor (z = 0), just touching; `q[2]` is ignored.
+    /// the floor (at the scene's ground height), just touching; `q[2]` is ignored.
     ///
     /// # Errors
     /// [`InputError`] for a `q` of the wrong length, non-finite or with a non-unit quaternion.
@@ -282,7 +308,11 @@ impl Sim {
             // Lowest rim point of a disc of radius r about the unit axis a: z_c - r sqrt(1 - a_z^2).
             lowest = lowest.min(c[2] - w.radius * (1.0 - a[2] * a[2]).max(0.0).sqrt());
         }
-        Ok(if lowest.is_finite() { -lowest } else { q[2] })
+        Ok(if lowest.is_finite() {
+            self.ground_height - lowest
+        } else {
+            q[2]
+        })
     }
 
     /// Puts the robot at configuration `q` (hylo convention), at rest, holding it (position targets

@@ -61,21 +61,12 @@ fn ground_truth_poses_com_and_velocities_match_hylo_kinematics() {
         let (q, v) = random_state(&model, &mut rng);
         sim.set_state(&q, &v).unwrap();
         let gt = sim.ground_truth().clone();
-        // Round trip in hylo's conventions.
-        for i in 0..q.len() {
-            assert!(
-                (gt.q[i] - q[i]).abs() < 1e-12
-                    || (i >= 3 && i < 7 && (gt.q[i] + q[i]).abs() < 1e-12),
-                "q[{i}]"
-            );
+        // Round trip in hylo's conventions (the quaternion exactly, not just up to sign).
+        for (i, (a, b)) in gt.q.iter().zip(&q).enumerate() {
+            assert!((a - b).abs() < 1e-12, "q[{i}]: {a} vs {b}");
         }
-        for i in 0..v.len() {
-            assert!(
-                (gt.v[i] - v[i]).abs() < 1e-12,
-                "v[{i}]: {} vs {}",
-                gt.v[i],
-                v[i]
-            );
+        for (i, (a, b)) in gt.v.iter().zip(&v).enumerate() {
+            assert!((a - b).abs() < 1e-12, "v[{i}]: {a} vs {b}");
         }
 
         let fk = model.forward_kinematics(&mut ws, &q).unwrap();

@@ -42,11 +42,9 @@ static GLOBAL: Counting = Counting;
 
 #[test]
 fn a_control_loop_over_the_simulator_allocates_nothing() {
-    let scene = Scene {
-        obstacles: vec![BoxObstacle::on_ground(
-            "brick", 0.9, 0.2, 0.0, 0.3, 0.4, 0.1,
-        )],
-    };
+    let scene = Scene::with_obstacles(vec![BoxObstacle::on_ground(
+        "brick", 0.9, 0.2, 0.0, 0.3, 0.4, 0.1,
+    )]);
     let settings = SimSettings {
         noise: hylo_sim::SensorNoise::typical(),
         ..Default::default()
@@ -87,7 +85,6 @@ fn a_control_loop_over_the_simulator_allocates_nothing() {
 #[test]
 fn the_state_estimator_update_allocates_nothing() {
     use hylo_locomotion::estimator as est;
-    use hylo_robot::Kinematics;
     let model = common::pholus_model();
     let legs: Vec<est::OdometryLeg> = ["lf", "rf", "lh", "rh"]
         .iter()

@@ -32,11 +32,9 @@ fn drive_into(sim: &mut Sim, omega: f64, steps: usize) -> Vec<(String, hylo_sim:
 #[test]
 fn a_low_brick_is_hit_by_the_front_wheels_on_its_side() {
     // 10 cm brick across the path, its near face 0.3 m ahead of the front wheels' rims.
-    let scene = Scene {
-        obstacles: vec![BoxObstacle::on_ground(
-            "brick", 0.78, 0.0, 0.0, 0.3, 1.2, 0.10,
-        )],
-    };
+    let scene = Scene::with_obstacles(vec![BoxObstacle::on_ground(
+        "brick", 0.78, 0.0, 0.0, 0.3, 1.2, 0.10,
+    )]);
     let mut sim = common::pholus(&scene, &SimSettings::default());
     let seen = drive_into(&mut sim, 4.0, 2500);
     assert!(!seen.is_empty(), "nothing touched the brick");
@@ -68,9 +66,9 @@ fn a_low_brick_is_hit_by_the_front_wheels_on_its_side() {
 
 #[test]
 fn a_wall_is_hit_by_a_leg_and_reported_with_the_link_name() {
-    let scene = Scene {
-        obstacles: vec![BoxObstacle::on_ground("wall", 0.9, 0.0, 0.0, 0.2, 2.0, 1.0)],
-    };
+    let scene = Scene::with_obstacles(vec![BoxObstacle::on_ground(
+        "wall", 0.9, 0.0, 0.0, 0.2, 2.0, 1.0,
+    )]);
     let mut sim = common::pholus(&scene, &SimSettings::default());
     let seen = drive_into(&mut sim, 4.0, 2500);
     let legs: Vec<&String> = seen
@@ -94,11 +92,9 @@ fn a_wall_is_hit_by_a_leg_and_reported_with_the_link_name() {
 
 #[test]
 fn standing_on_a_platform_reports_the_wheels_on_its_top() {
-    let scene = Scene {
-        obstacles: vec![BoxObstacle::on_ground(
-            "platform", 0.0, 0.0, 0.0, 1.5, 1.0, 0.15,
-        )],
-    };
+    let scene = Scene::with_obstacles(vec![BoxObstacle::on_ground(
+        "platform", 0.0, 0.0, 0.0, 1.5, 1.0, 0.15,
+    )]);
     let mut sim = common::pholus(&scene, &SimSettings::default());
     let mut q = sim.ground_truth().q.clone();
     q[2] += 0.15;
@@ -122,4 +118,48 @@ fn standing_on_a_platform_reports_the_wheels_on_its_top() {
         );
     }
     assert!(sim.contacts().iter().all(|c| c.wheel.is_some()));
+}
+
+#[test]
+fn a_planner_terrain_becomes_the_same_scene_and_back() {
+    use hylo_dynamics::terrain::{Obstacle, Terrain};
+    use nalgebra::Vector3;
+    let mut terrain = Terrain::new(0.05, 4);
+    terrain
+        .push(Obstacle::resting(
+            1.2,
+            0.3,
+            0.05,
+            0.2,
+            Vector3::new(1.2, 0.3, 0.15),
+        ))
+        .unwrap();
+    let scene = Scene::from_terrain(&terrain);
+    assert_eq!(scene.ground_height, 0.05);
+    assert_eq!(scene.obstacles[0].name, "obstacle_0");
+    assert!((scene.obstacles[0].top_height() - 0.20).abs() < 1e-12);
+    let back = scene.terrain(4).unwrap();
+    assert_eq!(back.obstacles(), terrain.obstacles());
+    assert_eq!(back.ground_height(), 0.05);
+
+    // The robot stands on the raised ground, and MuJoCo's box is where the terrain says.
+    let mut sim = common::pholus(&scene, &SimSettings::default());
+    sim.step_n(500);
+    let wheels = sim.wheels().to_vec();
+    for w in &wheels {
+        assert_eq!(w.partner, Some(ContactPartner::Floor));
+        assert!(
+            (w.position.z - 0.05).abs() < 2e-3,
+            "contact at z = {}",
+            w.position.z
+        );
+    }
+    let model = sim.mj_model();
+    let g = (0..model.ffi().ngeom as usize)
+        .find(|&g| sim.geom_name(g) == "obstacle_0")
+        .unwrap();
+    let p = sim.mj_data().geom_xpos()[g];
+    let c = terrain.obstacles()[0].world_from_box.translation.vector;
+    assert!((Vector3::new(p[0], p[1], p[2]) - c).norm() < 1e-12);
+    assert!((terrain.height_at(1.2, 0.3) - 0.20).abs() < 1e-9);
 }

@@ -101,7 +101,7 @@ impl BaseFilter {
         // y = z - p_z,  S = P_zz + r
         let y = z - self.x[2];
         let S = self.P[(2, 2)] + r;
-        if !(S > 0.0) || y * y / S > gate {
+        if S.is_nan() || S <= 0.0 || y * y / S > gate {
             return false;
         }
         // K = P e3 / S
