@@ -248,7 +248,9 @@ impl Lookahead {
             let r_top = reach + infl;
             leg.len = 0;
             let mut cur: Option<Stretch> = None;
-            for k in 0..n_samples {
+            let foot_step = leg.foot_rate * dtau;
+            let mut k = 0;
+            while k < n_samples {
                 let (p, c, s) = self.poses[k];
                 let q = p + Vector2::new(c * l.x - s * l.y, s * l.x + c * l.y);
                 let tau = k as f64 * dtau;
@@ -256,9 +258,11 @@ impl Lookahead {
                 let mut top_max = f64::NEG_INFINITY;
                 let mut top_idx = usize::MAX;
                 let mut inside: Option<usize> = None;
+                let mut slack = f64::INFINITY;
                 for &j in &self.relevant {
                     let pr = &prisms[j];
                     let d = pr.signed_distance(&q);
+                    slack = slack.min(d - r_conf);
                     if d < r_conf {
                         if pr.top > top_max {
                             top_max = pr.top;
@@ -317,6 +321,18 @@ impl Lookahead {
                             end: tau,
                         });
                     }
+                }
+                // Far from every obstacle: the signed distance is 1-Lipschitz in foot travel, so
+                // the next ⌊slack / step⌋ − 1 samples are ground too and need no test.
+                k += if top_idx == usize::MAX && foot_step > 0.0 && slack.is_finite() {
+                    ((slack / foot_step).floor() as usize).max(1)
+                } else if self.relevant.is_empty() {
+                    n_samples
+                } else {
+                    1
+                };
+                if let Some(st) = &mut cur {
+                    st.end = st.end.max(((k.min(n_samples) - 1) as f64) * dtau);
                 }
             }
             if let Some(mut st) = cur.take() {
