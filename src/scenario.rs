@@ -300,7 +300,9 @@ impl Scenario {
             let field = message
                 .split('`')
                 .nth(1)
-                .filter(|_| message.starts_with("unknown field") || message.starts_with("missing field"))
+                .filter(|_| {
+                    message.starts_with("unknown field") || message.starts_with("missing field")
+                })
                 .map(str::to_string)
                 .unwrap_or_else(|| key_on_line(text, line));
             ScenarioError::Parse {
@@ -349,7 +351,11 @@ impl Scenario {
         Self::shipped(arg).unwrap_or_else(|| {
             Err(ScenarioError::NotFound(
                 arg.to_string(),
-                SHIPPED.iter().map(|(n, _)| *n).collect::<Vec<_>>().join(", "),
+                SHIPPED
+                    .iter()
+                    .map(|(n, _)| *n)
+                    .collect::<Vec<_>>()
+                    .join(", "),
             ))
         })
     }
@@ -366,7 +372,11 @@ impl Scenario {
     fn validate(&self) -> Result<(), ScenarioError> {
         let d = *self.duration.get_ref();
         if !(d.is_finite() && d > 0.0) {
-            return Err(self.invalid(self.duration.span(), "duration".into(), "must be finite and positive"));
+            return Err(self.invalid(
+                self.duration.span(),
+                "duration".into(),
+                "must be finite and positive",
+            ));
         }
         if self.timeline.is_empty() {
             return Err(ScenarioError::Invalid {
@@ -379,14 +389,26 @@ impl Scenario {
         for (k, seg) in self.timeline.iter().enumerate() {
             let s = seg.get_ref();
             if !(s.duration.is_finite() && s.duration > 0.0) {
-                return Err(self.invalid(seg.span(), format!("timeline[{k}].duration"), "must be finite and positive"));
+                return Err(self.invalid(
+                    seg.span(),
+                    format!("timeline[{k}].duration"),
+                    "must be finite and positive",
+                ));
             }
             if !s.velocity.iter().all(|v| v.is_finite()) {
-                return Err(self.invalid(seg.span(), format!("timeline[{k}].velocity"), "must be finite"));
+                return Err(self.invalid(
+                    seg.span(),
+                    format!("timeline[{k}].velocity"),
+                    "must be finite",
+                ));
             }
             if let Some(st) = s.stance {
                 if !st.iter().all(|v| v.is_finite() && *v > 0.0) {
-                    return Err(self.invalid(seg.span(), format!("timeline[{k}].stance"), "scales must be finite and positive"));
+                    return Err(self.invalid(
+                        seg.span(),
+                        format!("timeline[{k}].stance"),
+                        "scales must be finite and positive",
+                    ));
                 }
             }
         }
@@ -395,7 +417,11 @@ impl Scenario {
                 file: self.origin.clone(),
                 line: 1,
                 field: "terrain.obstacles".into(),
-                message: format!("{} obstacles exceed max_obstacles = {}", self.terrain.obstacles.len(), self.terrain.max_obstacles),
+                message: format!(
+                    "{} obstacles exceed max_obstacles = {}",
+                    self.terrain.obstacles.len(),
+                    self.terrain.max_obstacles
+                ),
             });
         }
         for (k, o) in self.terrain.obstacles.iter().enumerate() {
@@ -403,13 +429,25 @@ impl Scenario {
             let field = |f: &str| format!("terrain.obstacles[{k}].{f}");
             match (spec.position, spec.centre) {
                 (Some(_), Some(_)) | (None, None) => {
-                    return Err(self.invalid(o.span(), field("position"), "give exactly one of `position` (resting on the ground) and `centre`"));
+                    return Err(self.invalid(
+                        o.span(),
+                        field("position"),
+                        "give exactly one of `position` (resting on the ground) and `centre`",
+                    ));
                 }
                 (Some(_), None) if spec.rpy.is_some() => {
-                    return Err(self.invalid(o.span(), field("rpy"), "`rpy` goes with `centre`; use `yaw` with `position`"));
+                    return Err(self.invalid(
+                        o.span(),
+                        field("rpy"),
+                        "`rpy` goes with `centre`; use `yaw` with `position`",
+                    ));
                 }
                 (None, Some(_)) if spec.yaw.is_some() => {
-                    return Err(self.invalid(o.span(), field("yaw"), "`yaw` goes with `position`; use `rpy` with `centre`"));
+                    return Err(self.invalid(
+                        o.span(),
+                        field("yaw"),
+                        "`yaw` goes with `position`; use `rpy` with `centre`",
+                    ));
                 }
                 _ => {}
             }
@@ -447,8 +485,18 @@ impl Scenario {
         let spec = self.terrain.obstacles[k].get_ref();
         let size = Vector3::from(spec.size);
         match (spec.position, spec.centre) {
-            (Some(p), _) => Obstacle::resting(p[0], p[1], self.terrain.ground_height, spec.yaw.unwrap_or(0.0), size),
-            (None, Some(c)) => Obstacle::from_centre_rpy(Vector3::from(c), Vector3::from(spec.rpy.unwrap_or([0.0; 3])), size),
+            (Some(p), _) => Obstacle::resting(
+                p[0],
+                p[1],
+                self.terrain.ground_height,
+                spec.yaw.unwrap_or(0.0),
+                size,
+            ),
+            (None, Some(c)) => Obstacle::from_centre_rpy(
+                Vector3::from(c),
+                Vector3::from(spec.rpy.unwrap_or([0.0; 3])),
+                size,
+            ),
             (None, None) => Obstacle::resting(0.0, 0.0, 0.0, 0.0, size),
         }
     }
@@ -461,7 +509,11 @@ impl Scenario {
         let mut t = Terrain::new(self.terrain.ground_height, self.terrain.max_obstacles);
         for k in 0..self.terrain.obstacles.len() {
             t.push(self.obstacle(k)).map_err(|e| {
-                self.invalid(self.terrain.obstacles[k].span(), format!("terrain.obstacles[{k}]"), &e.to_string())
+                self.invalid(
+                    self.terrain.obstacles[k].span(),
+                    format!("terrain.obstacles[{k}]"),
+                    &e.to_string(),
+                )
             })?;
         }
         Ok(t)
@@ -482,7 +534,9 @@ impl Scenario {
             horizontal_margin: o.horizontal_margin.unwrap_or(d.horizontal_margin),
             step_on_min_length: o.step_on_min_length.unwrap_or(d.step_on_min_length),
             min_support_legs: o.min_support_legs.unwrap_or(d.min_support_legs),
-            min_support_legs_forced: o.min_support_legs_forced.unwrap_or(d.min_support_legs_forced),
+            min_support_legs_forced: o
+                .min_support_legs_forced
+                .unwrap_or(d.min_support_legs_forced),
             allow_pace: o.allow_pace.unwrap_or(d.allow_pace),
             preview_distance: o.preview_distance.unwrap_or(d.preview_distance),
             preview_step: o.preview_step.unwrap_or(d.preview_step),
@@ -542,8 +596,12 @@ impl Scenario {
             field: "planner".into(),
             message: e.to_string(),
         };
-        let mut planner = HybridPlanner::with_capacity(model, &self.planner_settings(), self.terrain.max_obstacles)
-            .map_err(bad)?;
+        let mut planner = HybridPlanner::with_capacity(
+            model,
+            &self.planner_settings(),
+            self.terrain.max_obstacles,
+        )
+        .map_err(bad)?;
         planner.reset_nominal(0.0, self.start.x, self.start.y, self.start.yaw, &terrain);
         let mut graph = GaitGraph::new(&model.leg_names, self.terrain.ground_height);
         graph.record(planner.output());
@@ -552,7 +610,9 @@ impl Scenario {
         let n = (self.duration() / dt).round() as usize;
         for k in 1..=n {
             let t = k as f64 * dt;
-            let out = planner.tick(t, &self.command_at(t), &terrain).map_err(bad)?;
+            let out = planner
+                .tick(t, &self.command_at(t), &terrain)
+                .map_err(bad)?;
             graph.record(out);
             each(out);
         }
@@ -579,18 +639,25 @@ mod tests {
         let e = Scenario::parse(text, "my.toml").unwrap_err().to_string();
         assert!(e.starts_with("my.toml:5:"), "{e}");
         assert!(e.contains("velocty"), "{e}");
-        let text = "name = \"x\"\nduration = \"long\"\n[[timeline]]\nmode = \"drive\"\nduration = 1.0\n";
+        let text =
+            "name = \"x\"\nduration = \"long\"\n[[timeline]]\nmode = \"drive\"\nduration = 1.0\n";
         let e = Scenario::parse(text, "my.toml").unwrap_err().to_string();
         assert!(e.starts_with("my.toml:2:") && e.contains("duration"), "{e}");
         let text = "name = \"x\"\nduration = 5.0\n[[terrain.obstacles]]\nposition = [1.0, 0.0]\nsize = [0.1, -0.2, 0.1]\n[[timeline]]\nmode = \"walk\"\nduration = 1.0\n";
         let e = Scenario::parse(text, "my.toml").unwrap_err().to_string();
-        assert!(e.starts_with("my.toml:3:") && e.contains("terrain.obstacles[0].size"), "{e}");
+        assert!(
+            e.starts_with("my.toml:3:") && e.contains("terrain.obstacles[0].size"),
+            "{e}"
+        );
         let text = "name = \"x\"\nduration = 5.0\n[[timeline]]\nmode = \"fly\"\nduration = 1.0\n";
         let e = Scenario::parse(text, "my.toml").unwrap_err().to_string();
         assert!(e.starts_with("my.toml:4:") && e.contains("mode"), "{e}");
         let text = "name = \"x\"\nduration = 5.0\n[planner]\nswing_time = -1.0\n[[timeline]]\nmode = \"walk\"\nduration = 1.0\n";
         let e = Scenario::parse(text, "my.toml").unwrap_err().to_string();
-        assert!(e.starts_with("my.toml:4:") && e.contains("planner.swing_time"), "{e}");
+        assert!(
+            e.starts_with("my.toml:4:") && e.contains("planner.swing_time"),
+            "{e}"
+        );
     }
 
     #[test]

@@ -45,7 +45,10 @@ fn run_inner(args: &GaitArgs) -> Result<(), String> {
             for (flag, name) in [
                 (r.slowed_for_pattern, "slowed down to keep the swings apart"),
                 (r.slowed_to_lift, "slowed down to lift in time (Eq. 7)"),
-                (r.stopped_before_obstacle.is_some(), "stopped before an obstacle"),
+                (
+                    r.stopped_before_obstacle.is_some(),
+                    "stopped before an obstacle",
+                ),
                 (r.emergency_brake, "emergency brake"),
                 (r.held_to_avoid_contact, "held to avoid contact"),
                 (r.command_clamped, "command clamped to the limits"),
@@ -77,16 +80,28 @@ fn run_inner(args: &GaitArgs) -> Result<(), String> {
         println!(
             "  {name}: {} swings{}",
             graph.swing_count(i),
-            if graph.stood_on_obstacle(i) { ", stood on an obstacle" } else { "" }
+            if graph.stood_on_obstacle(i) {
+                ", stood on an obstacle"
+            } else {
+                ""
+            }
         );
     }
     println!(
         "  swing patterns: {}",
-        if patterns.is_empty() { "none".to_string() } else { patterns.join(", ") }
+        if patterns.is_empty() {
+            "none".to_string()
+        } else {
+            patterns.join(", ")
+        }
     );
     println!(
         "  reactions: {}",
-        if reactions.is_empty() { "none".to_string() } else { reactions.join("; ") }
+        if reactions.is_empty() {
+            "none".to_string()
+        } else {
+            reactions.join("; ")
+        }
     );
     if let Some((p, yaw)) = last {
         println!("  end: x {:.3} m, y {:.3} m, yaw {:.3} rad", p.x, p.y, yaw);

@@ -62,7 +62,11 @@ pub enum PlotError {
 ///
 /// # Errors
 /// [`PlotError`].
-pub fn render_gait_graph(graph: &GaitGraph, path: &Path, style: &GaitGraphStyle) -> Result<(), PlotError> {
+pub fn render_gait_graph(
+    graph: &GaitGraph,
+    path: &Path,
+    style: &GaitGraphStyle,
+) -> Result<(), PlotError> {
     if graph.samples().is_empty() {
         return Err(PlotError::Empty);
     }
@@ -77,12 +81,14 @@ pub fn render_gait_graph(graph: &GaitGraph, path: &Path, style: &GaitGraphStyle)
             Some("svg") => {
                 let root = SVGBackend::new(path, size).into_drawing_area();
                 draw_graph(&root, graph, style, labels)?;
-                root.present().map_err(|e| PlotError::Backend(e.to_string()))
+                root.present()
+                    .map_err(|e| PlotError::Backend(e.to_string()))
             }
             Some("png") => {
                 let root = BitMapBackend::new(path, size).into_drawing_area();
                 draw_graph(&root, graph, style, labels)?;
-                root.present().map_err(|e| PlotError::Backend(e.to_string()))
+                root.present()
+                    .map_err(|e| PlotError::Backend(e.to_string()))
             }
             _ => Err(PlotError::Format(path.display().to_string())),
         }
@@ -106,7 +112,10 @@ fn draw_graph<DB: DrawingBackend>(
     let n = graph.leg_names().len();
     let vmax = graph.max_speed().max(1e-3);
     let mut builder = ChartBuilder::on(root);
-    builder.margin(15).x_label_area_size(if labels { 45 } else { 5 }).y_label_area_size(if labels { 60 } else { 5 });
+    builder
+        .margin(15)
+        .x_label_area_size(if labels { 45 } else { 5 })
+        .y_label_area_size(if labels { 60 } else { 5 });
     if labels && !style.title.is_empty() {
         builder.caption(&style.title, ("sans-serif", 22));
     }
@@ -144,7 +153,10 @@ fn draw_graph<DB: DrawingBackend>(
             };
             chart
                 .draw_series(std::iter::once(Rectangle::new(
-                    [(iv.start, base + 0.04), (iv.end.max(iv.start + 1e-3), base + 0.96)],
+                    [
+                        (iv.start, base + 0.04),
+                        (iv.end.max(iv.start + 1e-3), base + 0.96),
+                    ],
                     colour.filled(),
                 )))
                 .map_err(err)?;
@@ -156,7 +168,10 @@ fn draw_graph<DB: DrawingBackend>(
         while t < t1 {
             let e = (t + 0.5 * dash).min(t1);
             chart
-                .draw_series(LineSeries::new([(t, mid), (e, mid)], style.zero.stroke_width(1)))
+                .draw_series(LineSeries::new(
+                    [(t, mid), (e, mid)],
+                    style.zero.stroke_width(1),
+                ))
                 .map_err(err)?;
             t += dash;
         }
