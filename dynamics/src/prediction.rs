@@ -15,7 +15,7 @@
 
 use nalgebra::DMatrix;
 
-use crate::jerk_model::{AxisState, JerkModel};
+use crate::jerk_model::{propagate, AxisState, JerkModel};
 
 /// The condensed prediction matrices of one axis over `n` knot intervals.
 ///
@@ -160,8 +160,10 @@ impl Prediction {
         assert_eq!(jerks.len(), self.n);
         assert_eq!(out.len(), self.n + 1);
         out[0] = *x0;
+        let dt = self.model.dt();
         for (j, &u) in jerks.iter().enumerate() {
-            out[j + 1] = self.model.step(&out[j], u);
+            // X^{j+1} = A X^j + B u_j (paper Eq. 12), written out
+            out[j + 1] = propagate(&out[j], u, dt);
         }
     }
 }

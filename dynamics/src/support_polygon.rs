@@ -108,6 +108,8 @@ pub struct SupportPolygon {
     ref_contacts: Vec<bool>,
     ref_len: usize,
     ref_valid: bool,
+    /// Centroid minus vertex 0, computed at each rebuild (a translation keeps it).
+    centroid_offset: Vector2<f64>,
 }
 
 #[inline]
@@ -155,6 +157,7 @@ impl SupportPolygon {
             ref_contacts: vec![false; max_contacts],
             ref_len: 0,
             ref_valid: false,
+            centroid_offset: Vector2::zeros(),
         }
     }
 
@@ -389,6 +392,9 @@ impl SupportPolygon {
             }
         }
         self.len = len;
+        if let Some(c) = self.compute_centroid() {
+            self.centroid_offset = c - self.vertices[0];
+        }
     }
 
     /// Width of a convex polygon: the smallest, over its edges, of the largest vertex distance to
@@ -429,6 +435,13 @@ impl SupportPolygon {
     /// The reference point inside: the area centroid of a polygon, the midpoint of a segment, the
     /// point itself; `None` without contacts.
     pub fn centroid(&self) -> Option<Vector2<f64>> {
+        match self.kind {
+            SupportKind::None => None,
+            _ => Some(self.vertices[0] + self.centroid_offset),
+        }
+    }
+
+    fn compute_centroid(&self) -> Option<Vector2<f64>> {
         let v = self.vertices();
         match self.kind {
             SupportKind::None => None,

@@ -1,7 +1,7 @@
 //! Misuse of the CoM MPC: bad input is refused before anything in the workspace changes.
 
 use super::settings::SettingsError;
-use super::solver::SetupError;
+use hylo_solver::SetupError;
 
 /// Input the MPC refuses; the workspace is left as it was (its trajectory is the previous tick's).
 #[derive(Copy, Clone, Debug, PartialEq, thiserror::Error)]

@@ -54,15 +54,14 @@ mod error;
 mod model;
 mod report;
 mod settings;
-pub mod solver;
 mod trajectory;
 mod workspace;
 
 pub use error::{ComMpcError, ComMpcSetupError};
+pub use hylo_solver::{QpSettings, SolveStatus};
 pub use model::ComMpcModel;
 pub use report::{DropReason, FeedbackUsed, HardConstraints, MpcReport, TrajectorySource};
 pub use settings::{ComMpcSettings, SettingsError, StateFeedback};
-pub use solver::SolveStatus;
 pub use trajectory::{ComReference, ComState, ComTrajectory};
 pub use workspace::{ComMpcWorkspace, MpcOutput, MpcQp};
 

@@ -4,7 +4,7 @@
 use hylo_dynamics::SupportKind;
 use nalgebra::Vector2;
 
-use super::solver::SolveStatus;
+use hylo_solver::SolveStatus;
 
 /// What became of the hard ZMP constraints this tick.
 #[derive(Copy, Clone, Debug, Default, PartialEq, Eq)]

@@ -76,7 +76,7 @@ pub struct ComMpcSettings {
     /// this admits is below `k_tolerance` × $|\ddot C|$. Default 1e-9 s².
     pub k_tolerance: f64,
     /// Settings handed to the QP solver.
-    pub solver: super::solver::QpSettings,
+    pub solver: hylo_solver::QpSettings,
 }
 
 impl Default for ComMpcSettings {
@@ -99,7 +99,7 @@ impl Default for ComMpcSettings {
             reset_position: 0.05,
             reset_velocity: 0.5,
             k_tolerance: 1e-9,
-            solver: super::solver::QpSettings::default(),
+            solver: hylo_solver::QpSettings::default(),
         }
     }
 }

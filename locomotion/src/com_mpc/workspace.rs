@@ -10,8 +10,8 @@ use super::error::{ComMpcError, ComMpcSetupError};
 use super::model::ComMpcModel;
 use super::report::{DropReason, FeedbackUsed, HardConstraints, MpcReport, TrajectorySource};
 use super::settings::StateFeedback;
-use super::solver::{QpProblem, QpSolver, SolveStatus};
 use super::trajectory::{ComState, ComTrajectory};
+use hylo_solver::{QpProblem, QpSolver, SolveStatus};
 
 /// The QP of the last tick, as handed to the solver (column-major dense matrices):
 /// minimise $\tfrac12 \mathbf U^T \mathbf H \mathbf U + \mathbf g^T \mathbf U$ subject to
@@ -60,6 +60,8 @@ pub struct ComMpcWorkspace {
     /// Support polygon for the hard constraint and the reference (switch guard applied).
     guarded: Vec<SupportPolygon>,
     guard_scratch: Vec<bool>,
+    /// Whether the guard left the knot's contacts as they are (then `polygons[k]` is used).
+    guard_same: Vec<bool>,
     /// Hard rows of knots 1..=N: knot k at (k-1)*rpk; counts and collapse per knot.
     rows: Vec<ZmpRow>,
     row_count: Vec<usize>,
@@ -136,6 +138,7 @@ impl ComMpcWorkspace {
                 .map(|_| SupportPolygon::with_capacity(n_legs))
                 .collect(),
             guard_scratch: vec![false; n_legs],
+            guard_same: vec![false; n + 1],
             rows: vec![ZmpRow::FREE; n * rpk],
             row_count: vec![0; n + 1],
             collapsed: vec![false; n + 1],
@@ -249,7 +252,11 @@ impl ComMpcWorkspace {
     /// # Panics
     /// If `k > N`.
     pub fn constraint_polygon(&self, k: usize) -> &SupportPolygon {
-        &self.guarded[k]
+        if self.guard_same[k] {
+            &self.polygons[k]
+        } else {
+            &self.guarded[k]
+        }
     }
 
     /// The hard-constrained QP of the last tick (the soft one has the same $\mathbf H$ and
@@ -361,23 +368,35 @@ impl ComMpcWorkspace {
             for (leg, g) in self.guard_scratch.iter_mut().enumerate() {
                 *g = cts[leg] && (!s.guard_contact_switches || (before[leg] && after[leg]));
             }
-            self.polygons[k].update_contacts(pts, cts);
-            let update = self.guarded[k].update_contacts(pts, &self.guard_scratch);
+            let mut update = self.polygons[k].update_contacts(pts, cts);
+            // the constraint polygon is the support polygon unless the guard removed a leg
+            let same = self.guard_scratch[..] == *cts;
+            if !same {
+                update = self.guarded[k].update_contacts(pts, &self.guard_scratch);
+            }
+            if same != self.guard_same[k] {
+                self.guard_same[k] = same;
+                update = SupportUpdate::Rebuilt;
+            }
             if k == 0 || !self.hard {
                 continue;
             }
+            let poly = if same {
+                &self.polygons[k]
+            } else {
+                &self.guarded[k]
+            };
             let rows = &mut self.rows[(k - 1) * self.rpk..k * self.rpk];
             match update {
                 SupportUpdate::Unchanged => {}
                 // a translation keeps the shape: still (or still not) surviving the shrink
                 SupportUpdate::Translated => {
                     if !self.collapsed[k] {
-                        self.row_count[k] =
-                            self.guarded[k].zmp_rows(s.shrink_margin, s.band_tolerance, rows);
+                        self.row_count[k] = poly.zmp_rows(s.shrink_margin, s.band_tolerance, rows);
                     }
                 }
                 SupportUpdate::Rebuilt => {
-                    match self.guarded[k].zmp_constraints(s.shrink_margin, s.band_tolerance, rows) {
+                    match poly.zmp_constraints(s.shrink_margin, s.band_tolerance, rows) {
                         Ok(c) => {
                             self.row_count[k] = c;
                             self.collapsed[k] = false;
@@ -393,17 +412,17 @@ impl ComMpcWorkspace {
         // ZMP reference: the centroid, held over knots without support (they carry no weight).
         let mut last = None;
         for k in 0..=n {
-            if let Some(c) = self.guarded[k].centroid() {
+            if let Some(c) = self.constraint_polygon(k).centroid() {
                 last = Some(c);
                 self.zmp_ref[k] = c;
             } else if let Some(c) = last {
                 self.zmp_ref[k] = c;
             }
         }
-        let first = (0..=n).find_map(|k| self.guarded[k].centroid());
+        let first = (0..=n).find_map(|k| self.constraint_polygon(k).centroid());
         if let Some(c) = first {
             for k in 0..=n {
-                if self.guarded[k].kind() != SupportKind::None {
+                if self.constraint_polygon(k).kind() != SupportKind::None {
                     break;
                 }
                 self.zmp_ref[k] = c;
@@ -461,7 +480,7 @@ impl ComMpcWorkspace {
         }
         self.k_clamped = clamped;
         for k in 1..=n {
-            self.weight_new[k - 1] = if self.guarded[k].kind() == SupportKind::None {
+            self.weight_new[k - 1] = if self.constraint_polygon(k).kind() == SupportKind::None {
                 0.0
             } else {
                 s.zmp_weight
@@ -670,7 +689,7 @@ impl ComMpcWorkspace {
         };
         self.has_trajectory = true;
         self.last_time = Some(time);
-        self.fill_report(model, time, &x0);
+        self.fill_report(model, time, &x0, source != TrajectorySource::HeldPrevious);
         let r = &mut self.report;
         r.status = status;
         r.hard_constraints = hard_outcome;
@@ -737,7 +756,7 @@ impl ComMpcWorkspace {
         TrajectorySource::ZeroJerk
     }
 
-    fn fill_report(&mut self, model: &ComMpcModel, time: f64, x0: &ComState) {
+    fn fill_report(&mut self, model: &ComMpcModel, time: f64, x0: &ComState, exact_knots: bool) {
         let n = self.n;
         let alpha = model.settings.jerk_weight;
         let dt = model.dt();
@@ -746,7 +765,10 @@ impl ComMpcWorkspace {
             let kk = if k == 0 { self.k0 } else { self.k_used[k - 1] };
             let st = if k == 0 {
                 *x0
+            } else if exact_knots {
+                self.trajectory.knots()[k]
             } else {
+                // a held trajectory: its state at this tick's knot times
                 self.trajectory.sample(time + k as f64 * dt).state
             };
             // Z = C − K C̈ (paper Eq. 11)
