@@ -1,0 +1,157 @@
+//! Settings of the controller: its rate, the input checks, and the settings of its three layers.
+
+use hylo_solver::QpSettings;
+
+use crate::com_mpc::ComMpcSettings;
+use crate::footstep::PlannerSettings;
+use crate::wbik::WholeBodyIkSettings;
+
+/// Where the whole-body IK's configuration comes from each tick.
+#[derive(Copy, Clone, Debug, Default, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Deserialize, serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(tag = "kind", rename_all = "snake_case"))]
+pub enum BaseFeedback {
+    /// The IK integrates its own configuration from its commands, as position-controlled robots do
+    /// (paper Sec. III); the measured state is used to start, to check the robot, and nothing else.
+    OpenLoop,
+    /// As `OpenLoop`, but the IK's base position (x, y) and yaw are pulled towards the measured
+    /// (estimated) ones with a first-order filter of this time constant (s), so that the plan stays
+    /// registered to the world the obstacles are perceived in when the wheels slip.
+    Estimated {
+        /// Time constant (s).
+        time_constant: f64,
+    },
+}
+
+/// Settings of the [`Controller`](super::Controller).
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Deserialize, serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(default, deny_unknown_fields))]
+pub struct ControllerSettings {
+    /// Control rate (Hz, default 200; 1 kHz works). *Setup-only.*
+    pub rate: f64,
+    /// Oldest measured state the controller accepts, relative to its clock (s, default 0.05).
+    pub max_state_age: f64,
+    /// How far a measured joint may lie outside its URDF limits before the state is refused (rad or
+    /// m, default 0.05).
+    pub joint_limit_tolerance: f64,
+    /// Base acceleration limit of the command (m/s², default 0.5).
+    pub max_linear_acceleration: f64,
+    /// Yaw acceleration limit of the command (rad/s², default 1.0).
+    pub max_angular_acceleration: f64,
+    /// Braking deceleration (m/s², default 1.0).
+    pub max_braking_deceleration: f64,
+    /// The nominal CoM height above the supporting feet (m); `None` (default): the model's, at the
+    /// home posture. *Setup-only.*
+    pub nominal_com_height: Option<f64>,
+    /// Largest number of obstacles the terrain may hold (default 16). *Setup-only.*
+    pub max_obstacles: usize,
+    /// Where the IK's configuration comes from.
+    pub base_feedback: BaseFeedback,
+    /// The foot placement planner's settings (paper Sec. II-A).
+    pub planner: PlannerSettings,
+    /// The CoM MPC's settings (paper Sec. II-B). `n_legs` and `nominal_height` are set by the
+    /// controller from the description and the model. *Setup-only.*
+    pub mpc: ComMpcSettings,
+    /// The whole-body IK's weights and gains (paper Sec. III, Table I).
+    pub ik: WholeBodyIkSettings,
+    /// The IK's QP solver settings. *Setup-only.*
+    #[cfg_attr(feature = "serde", serde(skip))]
+    pub ik_solver: QpSettings,
+}
+
+impl Default for ControllerSettings {
+    fn default() -> Self {
+        Self {
+            rate: 200.0,
+            max_state_age: 0.05,
+            joint_limit_tolerance: 0.05,
+            max_linear_acceleration: 0.5,
+            max_angular_acceleration: 1.0,
+            max_braking_deceleration: 1.0,
+            nominal_com_height: None,
+            max_obstacles: 16,
+            base_feedback: BaseFeedback::OpenLoop,
+            planner: PlannerSettings::default(),
+            mpc: ComMpcSettings::default(),
+            ik: WholeBodyIkSettings::default(),
+            ik_solver: QpSettings::default(),
+        }
+    }
+}
+
+/// A controller setting out of range.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum ControllerSettingsError {
+    /// A scalar setting of the controller itself.
+    #[error("controller setting `{name}` {reason}")]
+    OutOfRange {
+        /// The field.
+        name: &'static str,
+        /// What is wrong.
+        reason: &'static str,
+    },
+    /// The IK's settings.
+    #[error(transparent)]
+    Ik(#[from] crate::wbik::WholeBodyIkSettingsError),
+}
+
+impl ControllerSettings {
+    /// The control period 1/rate (s).
+    pub fn dt(&self) -> f64 {
+        1.0 / self.rate
+    }
+
+    /// Checks the controller's own fields and the IK's (the planner and MPC check theirs when they
+    /// are built).
+    ///
+    /// # Errors
+    /// The first field out of range.
+    pub fn validate(&self) -> Result<(), ControllerSettingsError> {
+        let positive = [
+            ("rate", self.rate),
+            ("max_state_age", self.max_state_age),
+            ("max_linear_acceleration", self.max_linear_acceleration),
+            ("max_angular_acceleration", self.max_angular_acceleration),
+            ("max_braking_deceleration", self.max_braking_deceleration),
+        ];
+        for (name, v) in positive {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(ControllerSettingsError::OutOfRange {
+                    name,
+                    reason: "must be a finite positive number",
+                });
+            }
+        }
+        if !(self.rate >= 20.0 && self.rate <= 10_000.0) {
+            return Err(ControllerSettingsError::OutOfRange {
+                name: "rate",
+                reason: "must lie between 20 Hz and 10 kHz",
+            });
+        }
+        if !(self.joint_limit_tolerance.is_finite() && self.joint_limit_tolerance >= 0.0) {
+            return Err(ControllerSettingsError::OutOfRange {
+                name: "joint_limit_tolerance",
+                reason: "must be a finite non-negative number",
+            });
+        }
+        if let Some(h) = self.nominal_com_height {
+            if !(h.is_finite() && h > 0.0) {
+                return Err(ControllerSettingsError::OutOfRange {
+                    name: "nominal_com_height",
+                    reason: "must be a finite positive number",
+                });
+            }
+        }
+        if let BaseFeedback::Estimated { time_constant } = self.base_feedback {
+            if !(time_constant.is_finite() && time_constant > 0.0) {
+                return Err(ControllerSettingsError::OutOfRange {
+                    name: "base_feedback.time_constant",
+                    reason: "must be a finite positive number",
+                });
+            }
+        }
+        self.ik.validate()?;
+        Ok(())
+    }
+}

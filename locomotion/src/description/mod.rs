@@ -1,0 +1,120 @@
+//! What the controller must know about a robot beyond its URDF: which joints steer and spin each
+//! wheel, the wheel size, the nominal stance $\mathbf L_i$ (paper Eq. 6) and the upper-body posture
+//! (paper Table I).
+//!
+//! A [`RobotDescription`] is plain data (deserialisable from TOML with the `serde` feature; Pholus's
+//! ships as `robot/urdf/pholus.toml` next to its URDF). [`RobotDescription::resolve`] checks it against
+//! a [`Kinematics`] model and turns names into indices once, at set-up: the result,
+//! [`ResolvedDescription`], is what the planner, the MPC and the whole-body IK are built from.
+
+mod resolve;
+
+pub use resolve::{DescriptionError, ResolvedDescription, ResolvedLeg, ResolvedPostureJoint};
+
+/// A robot's description for the controller.
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Deserialize, serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+pub struct RobotDescription {
+    /// The robot's name, for messages (e.g. `"pholus"`).
+    pub name: String,
+    /// The URDF file, relative to the description file (read by front ends, not by the core).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub urdf: String,
+    /// The floating-base frame whose orientation the pelvis task regulates (paper Table I).
+    pub pelvis_frame: String,
+    /// Wheel geometry, shared by all legs.
+    pub wheel: WheelDescription,
+    /// The legs, in the planner's leg order (for Pholus LF, RF, LH, RH as in paper Fig. 1).
+    pub legs: Vec<LegDescription>,
+    /// The upper-body joints and their reference positions (paper Table I, "maintain upper body
+    /// posture").
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub upper_body: Vec<PostureJoint>,
+    /// The home posture: joint positions (rad) of the nominal stance; joints not listed are 0.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub home: Vec<PostureJoint>,
+    /// Leg-lift sequence of the periodic gaits, by leg name (for Pholus LF → RH → RF → LH, paper
+    /// Sec. II-A); empty: the leg order.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub lift_sequence: Vec<String>,
+    /// Hardware limits the planner must respect.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub limits: LocomotionLimits,
+}
+
+/// Hardware facts of a robot that bound what the foot placement planner may ask for.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Deserialize, serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(default, deny_unknown_fields))]
+pub struct LocomotionLimits {
+    /// $\underline L_{ij}$ of paper Eq. 2: the closest two feet may come (m, default 0.25).
+    pub min_foot_distance: f64,
+    /// $\bar L_{ij}$ of paper Eq. 2: the farthest two feet may be apart (m, default 1.0).
+    pub max_foot_distance: f64,
+    /// $\dot r^z_{max}$ of paper Eq. 7: largest vertical foot speed (m/s, default 0.3).
+    pub max_vertical_foot_speed: f64,
+    /// Highest a foot can be lifted above its supporting surface (m, default 0.25).
+    pub max_lift_height: f64,
+    /// Fastest the base may drive (m/s, default 1.0).
+    pub max_linear_speed: f64,
+    /// Fastest the base may turn (rad/s, default 1.0).
+    pub max_angular_speed: f64,
+    /// Fastest a wheel may be steered (rad/s, default 3).
+    pub max_steering_rate: f64,
+}
+
+impl Default for LocomotionLimits {
+    fn default() -> Self {
+        Self {
+            min_foot_distance: 0.25,
+            max_foot_distance: 1.0,
+            max_vertical_foot_speed: 0.3,
+            max_lift_height: 0.25,
+            max_linear_speed: 1.0,
+            max_angular_speed: 1.0,
+            max_steering_rate: 3.0,
+        }
+    }
+}
+
+/// Wheel geometry.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Deserialize, serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+pub struct WheelDescription {
+    /// Wheel radius r (m).
+    pub radius: f64,
+    /// Wheel width (m).
+    pub width: f64,
+}
+
+/// One leg: its wheel-hub frame, its steering and spinning joints and its nominal foot position.
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Deserialize, serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+pub struct LegDescription {
+    /// Short leg name (e.g. `"lf"`).
+    pub name: String,
+    /// The non-spinning frame at the wheel centre, turning with the steering joint.
+    pub hub_frame: String,
+    /// The joint that steers the wheel (rotation about the leg's vertical axis; ankle yaw on Pholus).
+    pub steering_joint: String,
+    /// The wheel's spin joint (continuous).
+    pub wheel_joint: String,
+    /// Nominal ground contact point $\mathbf L_i$ relative to the virtual centre, in the heading frame
+    /// (x forward, y left), m (paper Eq. 6).
+    pub nominal_foot: [f64; 2],
+}
+
+/// A joint and its reference position.
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Deserialize, serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+pub struct PostureJoint {
+    /// The joint's name in the URDF.
+    pub joint: String,
+    /// Its reference position (rad, or m for a prismatic joint).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub position: f64,
+}

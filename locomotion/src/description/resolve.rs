@@ -1,0 +1,385 @@
+//! Checking a [`RobotDescription`] against a kinematic model, once, at set-up.
+
+use hylo_robot::{BaseKind, FrameId, JointId, JointKind, Kinematics};
+use nalgebra::Vector2;
+
+use super::RobotDescription;
+
+/// Why a description does not fit its model.
+///
+/// Setup-time errors carry owned names: they are built once, when the controller is made, never in
+/// a tick.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum DescriptionError {
+    /// The model has a fixed base; the controller drives a floating-base robot.
+    #[error("robot `{robot}`: the controller needs a floating base")]
+    FixedBase {
+        /// The robot's name.
+        robot: String,
+    },
+    /// A frame the description names is not in the model.
+    #[error("{field}: the model has no frame `{name}`")]
+    UnknownFrame {
+        /// Which field of the description.
+        field: String,
+        /// The frame's name.
+        name: String,
+    },
+    /// A joint the description names is not in the model.
+    #[error("{field}: the model has no joint `{name}`")]
+    UnknownJoint {
+        /// Which field of the description.
+        field: String,
+        /// The joint's name.
+        name: String,
+    },
+    /// A joint has the wrong kind for its role (a wheel must be continuous, a steering joint
+    /// rotational).
+    #[error("{field}: joint `{name}` is {kind}, expected {expected}")]
+    WrongJointKind {
+        /// Which field of the description.
+        field: String,
+        /// The joint's name.
+        name: String,
+        /// Its kind in the model.
+        kind: &'static str,
+        /// The kind its role needs.
+        expected: &'static str,
+    },
+    /// A joint is given two roles (e.g. steering one leg and spinning another).
+    #[error("joint `{name}` appears twice in the description ({first} and {second})")]
+    DuplicateJoint {
+        /// The joint's name.
+        name: String,
+        /// Its first role.
+        first: String,
+        /// Its second role.
+        second: String,
+    },
+    /// A number is out of its range (non-positive wheel radius, NaN, a posture outside the joint's
+    /// limits, two legs at the same nominal position...).
+    #[error("{field}: {reason}")]
+    BadValue {
+        /// Which field.
+        field: String,
+        /// What is wrong with it.
+        reason: String,
+    },
+    /// The description has no legs.
+    #[error("the description has no legs")]
+    NoLegs,
+}
+
+/// A leg, with its names turned into the model's indices.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ResolvedLeg {
+    /// Short leg name.
+    pub name: String,
+    /// The wheel-hub frame.
+    pub hub: FrameId,
+    /// The steering joint.
+    pub steering: JointId,
+    /// The wheel spin joint.
+    pub wheel: JointId,
+    /// Index of the steering joint in v.
+    pub steering_v: usize,
+    /// Index of the wheel joint in v.
+    pub wheel_v: usize,
+    /// Index of the wheel joint in q.
+    pub wheel_q: usize,
+    /// Nominal contact point relative to the virtual centre, heading frame, m (paper Eq. 6's
+    /// $\mathbf L_i$).
+    pub nominal_foot: Vector2<f64>,
+}
+
+/// An upper-body joint and its reference position.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ResolvedPostureJoint {
+    /// The joint.
+    pub joint: JointId,
+    /// Its index in q.
+    pub q_index: usize,
+    /// Its index in v.
+    pub v_index: usize,
+    /// Reference position (rad or m).
+    pub position: f64,
+}
+
+/// A [`RobotDescription`] checked against a model, names resolved to indices.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ResolvedDescription {
+    /// The robot's name.
+    pub name: String,
+    /// The pelvis (floating-base) frame.
+    pub pelvis: FrameId,
+    /// Wheel radius r (m).
+    pub wheel_radius: f64,
+    /// Wheel width (m).
+    pub wheel_width: f64,
+    /// The legs, in planner order.
+    pub legs: Vec<ResolvedLeg>,
+    /// The upper-body posture joints.
+    pub upper_body: Vec<ResolvedPostureJoint>,
+    /// The home configuration (length nq): base at the origin with identity orientation, joints at
+    /// the description's home posture (0 where not listed).
+    pub home: Vec<f64>,
+    /// The lift sequence as leg indices.
+    pub lift_sequence: Vec<usize>,
+    /// Hardware limits for the planner.
+    pub limits: super::LocomotionLimits,
+}
+
+impl ResolvedDescription {
+    /// Number of legs.
+    pub fn n_legs(&self) -> usize {
+        self.legs.len()
+    }
+
+    /// Whether v-index `i` is a wheel's spin joint.
+    pub fn is_wheel_v(&self, i: usize) -> bool {
+        self.legs.iter().any(|l| l.wheel_v == i)
+    }
+}
+
+impl RobotDescription {
+    /// Checks the description against `model` and resolves its names.
+    ///
+    /// # Errors
+    /// A [`DescriptionError`] naming the offending field when a frame or joint is missing or has
+    /// the wrong kind, a joint has two roles, a number is not finite or out of range, or a posture
+    /// lies outside its joint's limits.
+    ///
+    /// # Allocation
+    /// Allocates the resolved description (set-up only).
+    pub fn resolve<K: Kinematics + ?Sized>(
+        &self,
+        model: &K,
+    ) -> Result<ResolvedDescription, DescriptionError> {
+        if model.base() != BaseKind::Floating {
+            return Err(DescriptionError::FixedBase {
+                robot: model.name().to_owned(),
+            });
+        }
+        if self.legs.is_empty() {
+            return Err(DescriptionError::NoLegs);
+        }
+        let wheel = self.wheel;
+        if !(wheel.radius.is_finite() && wheel.radius > 0.0) {
+            return Err(bad("wheel.radius", "must be a positive number of metres"));
+        }
+        if !(wheel.width.is_finite() && wheel.width > 0.0) {
+            return Err(bad("wheel.width", "must be a positive number of metres"));
+        }
+        let pelvis = frame(model, "pelvis_frame", &self.pelvis_frame)?;
+        let mut roles: Vec<(JointId, String)> = Vec::new();
+        let mut claim = |joint: JointId, role: String| -> Result<(), DescriptionError> {
+            if let Some((_, first)) = roles.iter().find(|(j, _)| *j == joint) {
+                return Err(DescriptionError::DuplicateJoint {
+                    name: model.joint_name(joint).to_owned(),
+                    first: first.clone(),
+                    second: role,
+                });
+            }
+            roles.push((joint, role));
+            Ok(())
+        };
+
+        let mut legs = Vec::with_capacity(self.legs.len());
+        for (i, leg) in self.legs.iter().enumerate() {
+            let field = |f: &str| format!("legs[{i}].{f}");
+            let hub = frame(model, &field("hub_frame"), &leg.hub_frame)?;
+            let steering = joint(model, &field("steering_joint"), &leg.steering_joint)?;
+            let spin = joint(model, &field("wheel_joint"), &leg.wheel_joint)?;
+            let kind = model.joint_kind(spin);
+            if kind != JointKind::Continuous {
+                return Err(DescriptionError::WrongJointKind {
+                    field: field("wheel_joint"),
+                    name: leg.wheel_joint.clone(),
+                    kind: kind.urdf_name(),
+                    expected: "continuous",
+                });
+            }
+            let kind = model.joint_kind(steering);
+            if !kind.is_rotational() {
+                return Err(DescriptionError::WrongJointKind {
+                    field: field("steering_joint"),
+                    name: leg.steering_joint.clone(),
+                    kind: kind.urdf_name(),
+                    expected: "revolute",
+                });
+            }
+            claim(steering, field("steering_joint"))?;
+            claim(spin, field("wheel_joint"))?;
+            let [x, y] = leg.nominal_foot;
+            if !(x.is_finite() && y.is_finite()) {
+                return Err(bad(&field("nominal_foot"), "must be finite"));
+            }
+            legs.push(ResolvedLeg {
+                name: leg.name.clone(),
+                hub,
+                steering,
+                wheel: spin,
+                steering_v: model.joint_idx_v(steering),
+                wheel_v: model.joint_idx_v(spin),
+                wheel_q: model.joint_idx_q(spin),
+                nominal_foot: Vector2::new(x, y),
+            });
+        }
+        for (i, a) in legs.iter().enumerate() {
+            for b in &legs[i + 1..] {
+                if (a.nominal_foot - b.nominal_foot).norm() < wheel.width {
+                    return Err(bad(
+                        "legs.nominal_foot",
+                        &format!(
+                            "legs `{}` and `{}` are closer than a wheel width",
+                            a.name, b.name
+                        ),
+                    ));
+                }
+            }
+        }
+
+        let mut upper_body = Vec::with_capacity(self.upper_body.len());
+        for (i, p) in self.upper_body.iter().enumerate() {
+            let field = format!("upper_body[{i}]");
+            let j = joint(model, &field, &p.joint)?;
+            claim(j, field.clone())?;
+            check_position(model, &field, j, p.position)?;
+            upper_body.push(ResolvedPostureJoint {
+                joint: j,
+                q_index: model.joint_idx_q(j),
+                v_index: model.joint_idx_v(j),
+                position: p.position,
+            });
+        }
+
+        let mut home = vec![0.0; model.nq()];
+        home[6] = 1.0;
+        for p in &upper_body {
+            home[p.q_index] = p.position;
+        }
+        for (i, p) in self.home.iter().enumerate() {
+            let field = format!("home[{i}]");
+            let j = joint(model, &field, &p.joint)?;
+            check_position(model, &field, j, p.position)?;
+            home[model.joint_idx_q(j)] = p.position;
+        }
+
+        let lift_sequence = if self.lift_sequence.is_empty() {
+            (0..legs.len()).collect()
+        } else {
+            let mut seq = Vec::with_capacity(self.lift_sequence.len());
+            for (i, name) in self.lift_sequence.iter().enumerate() {
+                let leg = legs.iter().position(|l| &l.name == name).ok_or_else(|| {
+                    bad(
+                        &format!("lift_sequence[{i}]"),
+                        &format!("no leg is named `{name}`"),
+                    )
+                })?;
+                if seq.contains(&leg) {
+                    return Err(bad(
+                        &format!("lift_sequence[{i}]"),
+                        &format!("leg `{name}` appears twice"),
+                    ));
+                }
+                seq.push(leg);
+            }
+            if seq.len() != legs.len() {
+                return Err(bad("lift_sequence", "must name every leg once"));
+            }
+            seq
+        };
+        let lim = self.limits;
+        for (name, v) in [
+            ("limits.min_foot_distance", lim.min_foot_distance),
+            ("limits.max_foot_distance", lim.max_foot_distance),
+            (
+                "limits.max_vertical_foot_speed",
+                lim.max_vertical_foot_speed,
+            ),
+            ("limits.max_lift_height", lim.max_lift_height),
+            ("limits.max_linear_speed", lim.max_linear_speed),
+            ("limits.max_angular_speed", lim.max_angular_speed),
+            ("limits.max_steering_rate", lim.max_steering_rate),
+        ] {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(bad(name, "must be a positive number"));
+            }
+        }
+        if lim.min_foot_distance >= lim.max_foot_distance {
+            return Err(bad(
+                "limits.min_foot_distance",
+                "must be less than limits.max_foot_distance",
+            ));
+        }
+
+        Ok(ResolvedDescription {
+            lift_sequence,
+            limits: lim,
+            name: self.name.clone(),
+            pelvis,
+            wheel_radius: wheel.radius,
+            wheel_width: wheel.width,
+            legs,
+            upper_body,
+            home,
+        })
+    }
+}
+
+fn bad(field: &str, reason: &str) -> DescriptionError {
+    DescriptionError::BadValue {
+        field: field.to_owned(),
+        reason: reason.to_owned(),
+    }
+}
+
+fn frame<K: Kinematics + ?Sized>(
+    model: &K,
+    field: &str,
+    name: &str,
+) -> Result<FrameId, DescriptionError> {
+    model
+        .frame_id(name)
+        .ok_or_else(|| DescriptionError::UnknownFrame {
+            field: field.to_owned(),
+            name: name.to_owned(),
+        })
+}
+
+fn joint<K: Kinematics + ?Sized>(
+    model: &K,
+    field: &str,
+    name: &str,
+) -> Result<JointId, DescriptionError> {
+    model
+        .joint_id(name)
+        .ok_or_else(|| DescriptionError::UnknownJoint {
+            field: field.to_owned(),
+            name: name.to_owned(),
+        })
+}
+
+fn check_position<K: Kinematics + ?Sized>(
+    model: &K,
+    field: &str,
+    joint: JointId,
+    position: f64,
+) -> Result<(), DescriptionError> {
+    let lim = model.joint_limits(joint);
+    if !position.is_finite() {
+        return Err(bad(field, "position must be finite"));
+    }
+    if position < lim.lower || position > lim.upper {
+        return Err(bad(
+            field,
+            &format!(
+                "position {position} of `{}` lies outside its limits [{}, {}]",
+                model.joint_name(joint),
+                lim.lower,
+                lim.upper
+            ),
+        ));
+    }
+    Ok(())
+}

@@ -1,0 +1,149 @@
+//! The fixed part of the whole-body IK: dimensions, legs, limits and settings.
+
+use hylo_robot::{FrameId, JointId, Kinematics};
+
+use super::settings::{WholeBodyIkSettings, WholeBodyIkSettingsError};
+use crate::description::{ResolvedDescription, ResolvedLeg, ResolvedPostureJoint};
+
+/// Rows of the dense (Jacobian) tasks: CoM (3), pelvis orientation (3), and per leg foot tracking
+/// (3), steering (1) and wheel upright (1).
+pub(crate) const COM_ROWS: usize = 3;
+pub(crate) const PELVIS_ROWS: usize = 3;
+pub(crate) const ROWS_PER_LEG: usize = 5;
+/// Rolling-constraint rows per supporting wheel: forward rolling and no lateral slip.
+pub(crate) const ROLLING_ROWS: usize = 2;
+
+/// The immutable model of the whole-body IK (paper Eq. 14): which coordinates are which, the joint
+/// limits and the settings. Built once from a kinematic model and a resolved robot description.
+#[derive(Clone, Debug)]
+pub struct WholeBodyIkModel {
+    pub(crate) nq: usize,
+    pub(crate) nv: usize,
+    pub(crate) pelvis: FrameId,
+    pub(crate) wheel_radius: f64,
+    pub(crate) legs: Vec<ResolvedLeg>,
+    pub(crate) upper_body: Vec<ResolvedPostureJoint>,
+    /// Per v index: position limits of the joint there (±inf for the base and continuous joints).
+    pub(crate) q_lower: Vec<f64>,
+    pub(crate) q_upper: Vec<f64>,
+    /// Per v index: the URDF velocity limit of the joint there (base: +inf; the settings'
+    /// `max_base_velocity` and `velocity_limit_scale` apply on top).
+    pub(crate) v_limit: Vec<f64>,
+    /// Per v index: whether it is a wheel's spin.
+    pub(crate) is_wheel: Vec<bool>,
+    pub(crate) settings: WholeBodyIkSettings,
+}
+
+impl WholeBodyIkModel {
+    /// Builds the model for `kin` and its resolved description.
+    ///
+    /// # Errors
+    /// If the settings do not validate.
+    pub fn new<K: Kinematics + ?Sized>(
+        kin: &K,
+        description: &ResolvedDescription,
+        settings: WholeBodyIkSettings,
+    ) -> Result<Self, WholeBodyIkSettingsError> {
+        settings.validate()?;
+        let (nq, nv) = (kin.nq(), kin.nv());
+        let base_nv = kin.base().nv();
+        let mut q_lower = vec![f64::NEG_INFINITY; nv];
+        let mut q_upper = vec![f64::INFINITY; nv];
+        let mut v_limit = vec![f64::INFINITY; nv];
+        for j in 0..kin.dof() {
+            let id = JointId::new(j);
+            let lim = kin.joint_limits(id);
+            let i = base_nv + j;
+            q_lower[i] = lim.lower;
+            q_upper[i] = lim.upper;
+            v_limit[i] = lim.velocity;
+        }
+        let mut is_wheel = vec![false; nv];
+        for leg in &description.legs {
+            is_wheel[leg.wheel_v] = true;
+        }
+        Ok(Self {
+            nq,
+            nv,
+            pelvis: description.pelvis,
+            wheel_radius: description.wheel_radius,
+            legs: description.legs.clone(),
+            upper_body: description.upper_body.clone(),
+            q_lower,
+            q_upper,
+            v_limit,
+            is_wheel,
+            settings,
+        })
+    }
+
+    /// Number of configuration coordinates.
+    pub fn nq(&self) -> usize {
+        self.nq
+    }
+
+    /// Number of velocity coordinates: the QP's variables.
+    pub fn nv(&self) -> usize {
+        self.nv
+    }
+
+    /// Number of legs.
+    pub fn n_legs(&self) -> usize {
+        self.legs.len()
+    }
+
+    /// The settings.
+    pub fn settings(&self) -> &WholeBodyIkSettings {
+        &self.settings
+    }
+
+    /// Replaces the settings (weights and gains may change between ticks).
+    ///
+    /// # Errors
+    /// If the new settings do not validate; the model keeps the old ones then.
+    pub fn set_settings(
+        &mut self,
+        settings: WholeBodyIkSettings,
+    ) -> Result<(), WholeBodyIkSettingsError> {
+        settings.validate()?;
+        self.settings = settings;
+        Ok(())
+    }
+
+    /// Rows of the dense task matrix.
+    pub(crate) fn task_rows(&self) -> usize {
+        COM_ROWS + PELVIS_ROWS + ROWS_PER_LEG * self.legs.len()
+    }
+
+    /// Equality rows (rolling constraints) at most.
+    pub(crate) fn eq_rows(&self) -> usize {
+        ROLLING_ROWS * self.legs.len()
+    }
+
+    /// Position limits of the coordinate at v index `i` (±inf for the base and wheels).
+    pub fn position_limits(&self, i: usize) -> (f64, f64) {
+        (self.q_lower[i], self.q_upper[i])
+    }
+
+    /// Velocity limit the IK applies to the coordinate at v index `i`: the URDF limit scaled by
+    /// `velocity_limit_scale` for a joint, `max_base_velocity` for a base coordinate.
+    pub fn velocity_limit(&self, i: usize) -> f64 {
+        if self.v_limit[i].is_finite() {
+            self.v_limit[i] * self.settings.velocity_limit_scale
+        } else if i < 6 {
+            self.settings.max_base_velocity
+        } else {
+            f64::INFINITY
+        }
+    }
+
+    /// The wheel radius (m).
+    pub fn wheel_radius(&self) -> f64 {
+        self.wheel_radius
+    }
+
+    /// The legs.
+    pub fn legs(&self) -> &[ResolvedLeg] {
+        &self.legs
+    }
+}

@@ -1,0 +1,138 @@
+//! Settings of the whole-body IK: the task weights of paper Table I, feedback gains, limits.
+
+/// Weights, gains and limits of the whole-body IK (paper Eq. 14, Table I).
+///
+/// Weights are the $\omega_i$ of Eq. 14 (dimensionless, relative); gains are the feedback gains of
+/// the task errors, `reference velocity + gain × position error` (1/s). All fields may be changed
+/// between ticks except where marked *setup-only*.
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Deserialize, serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(default, deny_unknown_fields))]
+pub struct WholeBodyIkSettings {
+    /// CoM tracking weight (Table I: 1).
+    pub com_weight: f64,
+    /// Foot (wheel hub) tracking weight (Table I: 1).
+    pub foot_weight: f64,
+    /// Pelvis orientation weight (Table I: 1).
+    pub pelvis_weight: f64,
+    /// Upper-body posture weight: torso, arms, neck (Table I: 0.1).
+    pub posture_weight: f64,
+    /// Joint-velocity minimisation weight (Table I: 0.1). Applied to every joint except the wheel
+    /// spins, whose rates the rolling constraint sets (a wheel spins 1/r = 12.8 times faster than
+    /// the hub moves, so penalising it would brake the robot).
+    pub joint_velocity_weight: f64,
+    /// Steering task weight: the wheel heading follows the planner's steering angle (default 1).
+    pub steering_weight: f64,
+    /// Wheel-upright task weight: spin axis parallel to the ground (default 1).
+    pub upright_weight: f64,
+    /// Weight of matching each wheel's spin to its planned rolling speed (default 0.01): a swinging
+    /// wheel touches down without slipping; for a supporting one it agrees with the rolling
+    /// constraint and keeps the QP strictly convex.
+    pub wheel_spin_weight: f64,
+    /// Tikhonov regularisation on the base and joint velocities (not the wheel spins), keeps the QP
+    /// strictly convex (default 1e-6).
+    pub regularisation: f64,
+    /// CoM feedback gain (1/s, default 40).
+    pub com_gain: f64,
+    /// Foot feedback gain (1/s, default 40).
+    pub foot_gain: f64,
+    /// Pelvis orientation feedback gain (1/s, default 20).
+    pub pelvis_gain: f64,
+    /// Upper-body posture gain (1/s, default 5).
+    pub posture_gain: f64,
+    /// Steering feedback gain (1/s, default 20).
+    pub steering_gain: f64,
+    /// Wheel-upright feedback gain (1/s, default 10).
+    pub upright_gain: f64,
+    /// Margin kept from every joint position limit (rad or m, default 0.01).
+    pub joint_limit_margin: f64,
+    /// Fraction of each joint's URDF velocity limit the IK may command (default 1).
+    pub velocity_limit_scale: f64,
+    /// Bound on the magnitude of every base velocity coordinate (m/s and rad/s, default 5); keeps a
+    /// degenerate task set from commanding an absurd base motion.
+    pub max_base_velocity: f64,
+}
+
+impl Default for WholeBodyIkSettings {
+    fn default() -> Self {
+        Self {
+            com_weight: 1.0,
+            foot_weight: 1.0,
+            pelvis_weight: 1.0,
+            posture_weight: 0.1,
+            joint_velocity_weight: 0.1,
+            steering_weight: 1.0,
+            upright_weight: 1.0,
+            wheel_spin_weight: 0.01,
+            regularisation: 1e-6,
+            com_gain: 40.0,
+            foot_gain: 40.0,
+            pelvis_gain: 20.0,
+            posture_gain: 5.0,
+            steering_gain: 20.0,
+            upright_gain: 10.0,
+            joint_limit_margin: 0.01,
+            velocity_limit_scale: 1.0,
+            max_base_velocity: 5.0,
+        }
+    }
+}
+
+/// A setting out of its range.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("whole-body IK setting `{name}` {reason}")]
+pub struct WholeBodyIkSettingsError {
+    /// The field.
+    pub name: &'static str,
+    /// What is wrong.
+    pub reason: &'static str,
+}
+
+impl WholeBodyIkSettings {
+    /// Checks every field.
+    ///
+    /// # Errors
+    /// The first field that is NaN, negative, or (for the regularisation and velocity scale) not
+    /// positive.
+    pub fn validate(&self) -> Result<(), WholeBodyIkSettingsError> {
+        let non_negative = [
+            ("com_weight", self.com_weight),
+            ("foot_weight", self.foot_weight),
+            ("pelvis_weight", self.pelvis_weight),
+            ("posture_weight", self.posture_weight),
+            ("joint_velocity_weight", self.joint_velocity_weight),
+            ("steering_weight", self.steering_weight),
+            ("upright_weight", self.upright_weight),
+            ("wheel_spin_weight", self.wheel_spin_weight),
+            ("com_gain", self.com_gain),
+            ("foot_gain", self.foot_gain),
+            ("pelvis_gain", self.pelvis_gain),
+            ("posture_gain", self.posture_gain),
+            ("steering_gain", self.steering_gain),
+            ("upright_gain", self.upright_gain),
+            ("joint_limit_margin", self.joint_limit_margin),
+        ];
+        for (name, v) in non_negative {
+            if !(v.is_finite() && v >= 0.0) {
+                return Err(WholeBodyIkSettingsError {
+                    name,
+                    reason: "must be a finite non-negative number",
+                });
+            }
+        }
+        let positive = [
+            ("regularisation", self.regularisation),
+            ("velocity_limit_scale", self.velocity_limit_scale),
+            ("max_base_velocity", self.max_base_velocity),
+        ];
+        for (name, v) in positive {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(WholeBodyIkSettingsError {
+                    name,
+                    reason: "must be a finite positive number",
+                });
+            }
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,162 @@
+//! Fixtures of the whole-body IK tests: the Pholus model and description, and clarabel as the
+//! independent reference solver.
+#![allow(dead_code)]
+
+use clarabel::algebra::CscMatrix;
+use clarabel::solver::{
+    DefaultSettingsBuilder, DefaultSolver, IPSolver, NonnegativeConeT, SolverStatus, ZeroConeT,
+};
+use hylo_locomotion::description::{
+    LegDescription, LocomotionLimits, PostureJoint, ResolvedDescription, RobotDescription,
+    WheelDescription,
+};
+use hylo_locomotion::wbik::IkProblem;
+use hylo_robot::RobotModel;
+
+/// The Pholus URDF shipped with the project.
+pub fn pholus_urdf() -> String {
+    format!("{}/../robot/urdf/pholus.urdf", env!("CARGO_MANIFEST_DIR"))
+}
+
+/// The runtime Pholus model.
+pub fn pholus() -> RobotModel {
+    RobotModel::from_urdf_file(pholus_urdf()).expect("pholus.urdf loads")
+}
+
+/// Pholus's description, as `robot/urdf/pholus.toml` states it (kept in sync by the front-end test
+/// that parses that file).
+pub fn pholus_description() -> RobotDescription {
+    let leg = |name: &str, x: f64, y: f64| LegDescription {
+        name: name.into(),
+        hub_frame: format!("wheel_hub_{name}"),
+        steering_joint: format!("ankle_yaw_{name}"),
+        wheel_joint: format!("wheel_{name}"),
+        nominal_foot: [x, y],
+    };
+    let upper = [
+        ("torso_yaw", 0.0),
+        ("neck_yaw", 0.0),
+        ("neck_pitch", 0.0),
+        ("arm_l_1", 0.0),
+        ("arm_l_2", 0.15),
+        ("arm_l_3", 0.0),
+        ("arm_l_4", -0.4),
+        ("arm_l_5", 0.0),
+        ("arm_l_6", 0.0),
+        ("arm_l_7", 0.0),
+        ("arm_r_1", 0.0),
+        ("arm_r_2", -0.15),
+        ("arm_r_3", 0.0),
+        ("arm_r_4", -0.4),
+        ("arm_r_5", 0.0),
+        ("arm_r_6", 0.0),
+        ("arm_r_7", 0.0),
+    ];
+    RobotDescription {
+        name: "pholus".into(),
+        urdf: "pholus.urdf".into(),
+        pelvis_frame: "pelvis".into(),
+        wheel: WheelDescription {
+            radius: 0.078,
+            width: 0.07,
+        },
+        legs: vec![
+            leg("lf", 0.25, 0.222),
+            leg("rf", 0.25, -0.222),
+            leg("lh", -0.25, 0.222),
+            leg("rh", -0.25, -0.222),
+        ],
+        upper_body: upper
+            .iter()
+            .map(|&(j, p)| PostureJoint {
+                joint: j.into(),
+                position: p,
+            })
+            .collect(),
+        home: vec![],
+        lift_sequence: ["lf", "rh", "rf", "lh"]
+            .iter()
+            .map(|s| s.to_string())
+            .collect(),
+        limits: LocomotionLimits::default(),
+    }
+}
+
+/// Model and resolved description.
+pub fn pholus_resolved() -> (RobotModel, ResolvedDescription) {
+    let model = pholus();
+    let resolved = pholus_description()
+        .resolve(&model)
+        .expect("description fits");
+    (model, resolved)
+}
+
+/// Solves the IK QP with clarabel at tolerances of 1e-10; returns (status ok, x).
+pub fn clarabel_solve(p: &IkProblem) -> (bool, Vec<f64>) {
+    let n = p.g.len();
+    // P: upper triangle of H
+    let (mut pi, mut pj, mut pv) = (vec![], vec![], vec![]);
+    for j in 0..n {
+        for i in 0..=j {
+            let v = p.h[(i, j)];
+            if v != 0.0 {
+                pi.push(i);
+                pj.push(j);
+                pv.push(v);
+            }
+        }
+    }
+    let pm = CscMatrix::new_from_triplets(n, n, pi, pj, pv);
+    let (mut ai, mut aj, mut av, mut b) = (vec![], vec![], vec![], vec![]);
+    let mut row = 0;
+    for r in 0..p.a_eq.nrows() {
+        if !p.eq_active[r] {
+            continue;
+        }
+        for c in 0..n {
+            let v = p.a_eq[(r, c)];
+            if v != 0.0 {
+                ai.push(row);
+                aj.push(c);
+                av.push(v);
+            }
+        }
+        b.push(p.b_eq[r]);
+        row += 1;
+    }
+    let n_eq = row;
+    for c in 0..n {
+        if p.ub[c].is_finite() {
+            ai.push(row);
+            aj.push(c);
+            av.push(1.0);
+            b.push(p.ub[c]);
+            row += 1;
+        }
+        if p.lb[c].is_finite() {
+            ai.push(row);
+            aj.push(c);
+            av.push(-1.0);
+            b.push(-p.lb[c]);
+            row += 1;
+        }
+    }
+    let am = CscMatrix::new_from_triplets(row, n, ai, aj, av);
+    let settings = DefaultSettingsBuilder::default()
+        .verbose(false)
+        .tol_gap_abs(1e-10)
+        .tol_gap_rel(1e-10)
+        .tol_feas(1e-10)
+        .tol_ktratio(1e-10)
+        .max_iter(500)
+        .build()
+        .unwrap();
+    let cones = [ZeroConeT(n_eq), NonnegativeConeT(row - n_eq)];
+    let mut solver = DefaultSolver::new(&pm, p.g.as_slice(), &am, &b, &cones, settings).unwrap();
+    solver.solve();
+    let ok = matches!(
+        solver.solution.status,
+        SolverStatus::Solved | SolverStatus::AlmostSolved
+    );
+    (ok, solver.solution.x.clone())
+}
