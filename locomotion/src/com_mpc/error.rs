@@ -45,7 +45,7 @@ pub enum ComMpcError {
 }
 
 /// Why a CoM MPC could not be set up.
-#[derive(Copy, Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[derive(Copy, Clone, Debug, PartialEq, thiserror::Error)]
 pub enum ComMpcSetupError {
     /// The settings do not validate.
     #[error(transparent)]
