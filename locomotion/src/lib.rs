@@ -10,3 +10,7 @@ pub mod com_mpc;
 pub mod estimator;
 
 pub mod footstep;
+
+pub mod controller;
+pub mod description;
+pub mod wbik;

@@ -13,6 +13,7 @@ use crate::wbik::WholeBodyIkSettings;
 pub enum BaseFeedback {
     /// The IK integrates its own configuration from its commands, as position-controlled robots do
     /// (paper Sec. III); the measured state is used to start, to check the robot, and nothing else.
+    #[default]
     OpenLoop,
     /// As `OpenLoop`, but the IK's base position (x, y) and yaw are pulled towards the measured
     /// (estimated) ones with a first-order filter of this time constant (s), so that the plan stays
