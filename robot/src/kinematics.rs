@@ -13,12 +13,13 @@ use crate::{BaseKind, FrameId, JointId, JointKind, JointLimits};
 ///
 /// Call order is enforced by the types: the only way to get frame poses, Jacobians or the CoM is
 /// the [`Placements`] value that [`forward_kinematics`](Kinematics::forward_kinematics) returns, and it
-/// borrows the workspace, so the workspace cannot change under it.
+/// borrows the workspace, so the workspace cannot change under it. Placements are `Copy` (a pair of
+/// references), so in generic code too their borrow ends at their last use.
 ///
 /// ```
-/// use hylo_robot::{Kinematics, Placements, RobotModel, neutral_configuration};
+/// use hylo_robot::{Kinematics, Placements, PholusModel, neutral_configuration};
 /// use nalgebra::{DMatrix, DVector};
-/// # let model = RobotModel::from_urdf_file(concat!(env!("CARGO_MANIFEST_DIR"), "/urdf/pholus.urdf")).unwrap();
+/// let model = PholusModel; // or RobotModel::from_urdf_file(path)? for any URDF
 /// let mut ws = model.new_workspace(); // allocates, once
 /// let mut q = DVector::zeros(model.nq());
 /// neutral_configuration(&model, q.as_mut_slice());
@@ -41,7 +42,7 @@ pub trait Kinematics {
     type Workspace: Clone + Send + Sync;
 
     /// The result of forward kinematics at one configuration.
-    type Placements<'w>: Placements
+    type Placements<'w>: Placements + Copy
     where
         Self: 'w;
 

@@ -49,11 +49,25 @@
 //! $\dot p_{hub} + \dot\theta_{wheel}\, s \times (-r\,n)$. At the neutral pose every spin axis is
 //! $+y$, so a positive wheel rate drives forward ($+x$).
 //!
+//! # API at a glance
+//!
+//! | item | what |
+//! |---|---|
+//! | [`RobotModel`] | runtime model of any URDF (`from_urdf_file`, `from_urdf_str`, `_with(&LoadSettings)` for a fixed base); every link is a frame |
+//! | [`PholusModel`] | Pholus, kinematics generated at build time; frames `pelvis`, `torso`, `wheel_hub_{lf,rf,lh,rh}` (ids 0..6); heap-free workspace |
+//! | [`Kinematics`] | `new_workspace`, `forward_kinematics(&ws, q) -> Result<Placements>`, `name`, `base`, `nq`, `nv`, `dof`, `total_mass`, `frame_count`, `frame_id`, `frame_name`, `joint_id`, `joint_name`, `joint_kind`, `joint_limits`, `joint_idx_q`, `joint_idx_v`, `joint_names` |
+//! | [`Placements`] | `q`, `frame_pose` (`world_from_frame`), `frame_jacobian` (6×nv), `com`, `com_jacobian` (3×nv), `joint_axis` (world; wheel spin axes), `joint_origin` (world) |
+//! | [`integrate`], [`difference`], [`neutral_configuration`] | the configuration-space rules above |
+//! | [`StateError`], [`ModelError`] | a refused configuration; a refused URDF |
+//!
 //! # Allocation and call order
 //!
-//! [`Kinematics::new_workspace`] allocates once; forward kinematics and everything read from its
-//! [`Placements`] never allocate. The placements borrow the workspace, so frame poses, Jacobians
-//! and the CoM can only be read after forward kinematics has run on it and before it runs again.
+//! [`Kinematics::new_workspace`] allocates once (the generated model's workspace is a fixed-size
+//! array, not even that); forward kinematics and everything read from its [`Placements`] never
+//! allocate (tested with a counting allocator). The placements borrow the workspace, so frame
+//! poses, Jacobians and the CoM can only be read after forward kinematics has run on it and before
+//! it runs again. A configuration with NaN/inf or a non-unit quaternion is refused with a
+//! [`StateError`] and leaves the workspace as it was.
 //!
 //! ```
 //! use hylo_robot::{Kinematics, Placements, RobotModel, neutral_configuration};
