@@ -66,7 +66,12 @@ fn main() {
             7 => MotionMode::Moonwalk,
             _ => MotionMode::Stop,
         };
-        let mut cmd = LocomotionCommand::new(mode, 0.1, 0.0, if t < 5.0 { 0.0 } else { 0.0 });
+        let mut cmd = LocomotionCommand::new(
+            mode,
+            0.1,
+            0.0,
+            if (5.0..10.0).contains(&t) { 0.05 } else { 0.0 },
+        );
         if (2.0..4.0).contains(&t) {
             cmd.stance = Stance {
                 length_scale: 1.1,

@@ -3,8 +3,8 @@
 use super::command::{LocomotionCommand, MotionMode, Stance, Twist};
 use super::error::PlannerError;
 use super::geometry::{
-    equivalent_heading, lift_time, point_velocity, ramp_distance, ramp_time, smooth_step, wrap_pi,
-    Move, Pose2,
+    equivalent_heading, lift_time, point_velocity, ramp_distance, ramp_time, smooth_step, Move,
+    Pose2,
 };
 use super::lookahead::{Lookahead, StretchKind, FLAT_TOLERANCE};
 use super::model::PlannerModel;
@@ -173,7 +173,6 @@ struct Gate {
     /// τ where the conflict starts and ends.
     start: f64,
     end: f64,
-    top: f64,
     obstacle: usize,
     /// Surface after the conflict.
     z_after: f64,
@@ -595,7 +594,6 @@ impl HybridPlanner {
         }
         let dir = self.dir;
         let a_norm = self.accel_lambda(&dir, self.model.max_linear_acceleration);
-        let a_brake = self.accel_lambda(&dir, self.model.max_braking_deceleration);
 
         // Support shape: l_i toward the stance target (paper Eq. 4's l̇_i).
         for i in 0..self.legs.len() {
@@ -649,7 +647,6 @@ impl HybridPlanner {
         // Gates and crossing groups.
         let mut cap = f64::INFINITY;
         let mut cap_is_gate = false;
-        let mut gate_cap_brake = f64::INFINITY;
         let n = self.legs.len();
         for i in 0..n {
             self.gate[i] = None;
@@ -707,7 +704,6 @@ impl HybridPlanner {
                                 cap = c;
                                 cap_is_gate = true;
                             }
-                            gate_cap_brake = gate_cap_brake.min((2.0 * a_brake * d).sqrt());
                             if c < lam_target {
                                 self.reactions.stopped_before_obstacle = Some(issue);
                                 self.reactions.obstacle = Some(g.obstacle);
@@ -773,7 +769,6 @@ impl HybridPlanner {
                     }
                     self.reactions.obstacle = Some(g.obstacle);
                 }
-                gate_cap_brake = gate_cap_brake.min((2.0 * a_brake * d).sqrt());
             }
             // Landing feet: stay over their landing stretch until they touch down.
             for i in 0..n {
@@ -887,7 +882,6 @@ impl HybridPlanner {
         Some(Gate {
             start: st.start,
             end: st.end,
-            top,
             obstacle,
             z_after,
             apex,
@@ -1728,10 +1722,4 @@ pub fn check_kinematics(
         }
     }
     out
-}
-
-/// Wraps the steering yaw of a [`FootReference`] into (−π, π] (the planner hands it on as a
-/// continuous angle).
-pub fn wrapped_yaw(f: &FootReference) -> f64 {
-    wrap_pi(f.steering_yaw)
 }
