@@ -159,12 +159,33 @@ fn urdf_facts(robot: &urdf_rs::Robot) -> Result<UrdfFacts, SimError> {
 }
 
 /// Builds the model. Returns it with its layout.
+/// The compiled spec as MJCF text (grows the buffer until it fits).
+fn save_mjcf(spec: &MjSpec) -> Result<String, SimError> {
+    let mut size = 1 << 18;
+    loop {
+        match spec.save_xml_string(size) {
+            Ok(xml) => return Ok(xml),
+            Err(mujoco_rs::error::MjEditError::XmlBufferTooSmall { required_size })
+                if required_size + 1 > size =>
+            {
+                size = required_size + 1;
+            }
+            Err(e) => {
+                return Err(SimError::MuJoCo {
+                    what: "the generated model (saving MJCF)",
+                    message: e.to_string(),
+                })
+            }
+        }
+    }
+}
+
 pub(crate) fn build(
     source: UrdfSource<'_>,
     joint_order: &[&str],
     scene: &Scene,
     settings: &SimSettings,
-) -> Result<(MjModel, Layout), SimError> {
+) -> Result<(MjModel, Layout, String), SimError> {
     settings.validate()?;
     scene.validate()?;
 
@@ -392,6 +413,7 @@ pub(crate) fn build(
         what: "the generated model",
         message: e.to_string(),
     })?;
+    let mjcf = save_mjcf(&spec)?;
     let layout = make_layout(
         &model,
         joint_order,
@@ -400,7 +422,7 @@ pub(crate) fn build(
         &imu_link,
         obstacle_names,
     )?;
-    Ok((model, layout))
+    Ok((model, layout, mjcf))
 }
 
 fn edit_err(e: mujoco_rs::error::MjEditError) -> SimError {

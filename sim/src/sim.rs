@@ -66,6 +66,7 @@ pub struct Sim {
     layout: Layout,
     settings: SimSettings,
     ground_height: f64,
+    mjcf: String,
     /// qpos/qvel of the observed state (before the last step's integration).
     obs_qpos: Vec<f64>,
     obs_qvel: Vec<f64>,
@@ -137,7 +138,7 @@ impl Sim {
         scene: &Scene,
         settings: &SimSettings,
     ) -> Result<Self, SimError> {
-        let (model, layout) = model::build(source, joint_order, scene, settings)?;
+        let (model, layout, mjcf) = model::build(source, joint_order, scene, settings)?;
         let nq = model.ffi().nq as usize;
         let nv = model.ffi().nv as usize;
         let dof = layout.joints.len();
@@ -147,6 +148,7 @@ impl Sim {
             data,
             settings: settings.clone(),
             ground_height: scene.ground_height,
+            mjcf,
             obs_qpos: vec![0.0; nq],
             obs_qvel: vec![0.0; nv],
             obs_time: 0.0,
@@ -256,6 +258,12 @@ impl Sim {
     /// The settings the simulation was built with.
     pub fn settings(&self) -> &SimSettings {
         &self.settings
+    }
+
+    /// The generated model as MJCF text: save it and open it in MuJoCo's viewer (`simulate`) to
+    /// look at the robot, its collision geometry and the scene.
+    pub fn mjcf(&self) -> &str {
+        &self.mjcf
     }
 
     /// The compiled MuJoCo model (read-only), for anything this API does not cover.
@@ -707,6 +715,26 @@ impl Sim {
             }
             self.wheels[k] = w;
         }
+    }
+
+    /// The measured centre of pressure of the wheels' ground contacts (the ZMP the robot realises):
+    /// $\sum_i f_i p_i / \sum_i f_i$ over the wheel contact points $p_i$ with normal forces
+    /// $f_i$, world frame, m; `None` when no wheel carries load.
+    ///
+    /// # Allocation
+    /// None.
+    pub fn center_of_pressure(&mut self) -> Option<Vector3<f64>> {
+        self.update_contacts();
+        let (mut sum_f, mut sum_fp) = (0.0, Vector3::zeros());
+        for w in self
+            .wheels
+            .iter()
+            .filter(|w| w.in_contact && w.normal_force > 0.0)
+        {
+            sum_f += w.normal_force;
+            sum_fp += w.normal_force * w.position;
+        }
+        (sum_f > 0.0).then(|| sum_fp / sum_f)
     }
 
     /// Index of a robot link (a MuJoCo body) by URDF link name.

@@ -59,6 +59,44 @@ fn neutral_pose_stands_upright_for_five_seconds() {
             w.normal_force
         );
     }
+    // Standing still, the centre of pressure lies under the centre of mass.
+    let com = sim.ground_truth().com;
+    let cop = sim
+        .center_of_pressure()
+        .expect("the wheels carry the robot");
+    assert!(
+        (cop.xy() - com.xy()).norm() < 0.01,
+        "CoP {cop} vs CoM {com}"
+    );
+    assert!(cop.z.abs() < 2e-3);
     // Only the wheels touch anything.
     assert!(sim.contacts().iter().all(|c| c.wheel.is_some()));
+}
+
+#[test]
+fn the_simulator_can_move_to_another_thread_and_its_mjcf_reloads() {
+    fn assert_send<T: Send>(_: &T) {}
+    let sim = common::pholus(&Scene::flat(), &SimSettings::default());
+    assert_send(&sim);
+    let handle = std::thread::spawn(move || {
+        let mut sim = sim;
+        sim.step_n(10);
+        sim
+    });
+    let sim = handle.join().unwrap();
+    let xml = sim.mjcf();
+    assert!(
+        xml.contains("hylo_root") && xml.contains("wheel_link_lf/0") && xml.contains("hylo_imu")
+    );
+    let reloaded =
+        hylo_sim::mujoco_rs::prelude::MjModel::from_xml_string(xml).expect("the MJCF reloads");
+    assert_eq!(reloaded.ffi().nq, sim.mj_model().ffi().nq);
+    assert_eq!(reloaded.ffi().nu, sim.mj_model().ffi().nu);
+}
+
+#[test]
+#[ignore = "prints the generated MJCF"]
+fn print_mjcf() {
+    let sim = common::pholus(&Scene::flat(), &SimSettings::default());
+    println!("{}", sim.mjcf());
 }
