@@ -21,6 +21,9 @@ pub struct SolveInfo {
     pub admm_iterations: usize,
     /// Proximal rounds (1 for a strictly convex $H$).
     pub prox_rounds: usize,
+    /// Iterative-refinement steps applied to the active-set solution (0 when the first
+    /// solution already met the tolerances).
+    pub refinement_steps: usize,
     /// Status of the active-set attempt when the ADMM fall-back ran (else `Unsolved`).
     pub active_set_status: SolveStatus,
     /// The active set failed and ADMM ran as the fall-back.

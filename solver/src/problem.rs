@@ -74,14 +74,23 @@ pub(crate) enum Kind {
 }
 
 impl Kind {
+    #[inline(always)]
     pub(crate) fn of_bounds(lo: f64, hi: f64) -> Kind {
-        match (lo > f64::NEG_INFINITY, hi < f64::INFINITY) {
-            (false, false) => Kind::Free,
-            (true, false) => Kind::Lower,
-            (false, true) => Kind::Upper,
-            (true, true) if lo == hi => Kind::Equality,
-            (true, true) => Kind::Range,
-        }
+        // Branch-free: bit 0 lower finite, bit 1 upper finite, bit 2 equal.
+        const TABLE: [Kind; 8] = [
+            Kind::Free,
+            Kind::Lower,
+            Kind::Upper,
+            Kind::Range,
+            Kind::Free,
+            Kind::Lower,
+            Kind::Upper,
+            Kind::Equality,
+        ];
+        let code = (lo > f64::NEG_INFINITY) as usize
+            | ((hi < f64::INFINITY) as usize) << 1
+            | ((lo == hi) as usize) << 2;
+        TABLE[code]
     }
 
     /// Whether the lower (`sign < 0`) or upper (`sign > 0`) side can be active.
@@ -113,7 +122,7 @@ pub(crate) struct ProblemData {
     pub n: usize,
     pub m_eq: usize,
     pub m: usize,
-    /// $H$, full symmetric, column-major `n×n` (symmetrised from the lower triangle).
+    /// $H$, column-major `n×n` as given; only the lower triangle is read.
     pub h: Vec<f64>,
     pub g: Vec<f64>,
     /// $A_{eq}$, **row-major** `m_eq×n`.
@@ -129,13 +138,28 @@ pub(crate) struct ProblemData {
     pub c_inv_norm: Vec<f64>,
     pub c_nonzero: Vec<bool>,
     pub ineq_kind: Vec<Kind>,
-    /// Rows of $C$ that need checking (kind neither `Free` nor `Zero`).
-    pub ineq_check: Vec<usize>,
+    /// Rows of $C$ that need checking (kind neither `Free` nor `Zero`): the first
+    /// `n_ineq_check` entries.
+    ineq_check: Vec<usize>,
+    n_ineq_check: usize,
     pub lb: Vec<f64>,
     pub ub: Vec<f64>,
     pub bound_kind: Vec<Kind>,
-    /// Variables with at least one finite bound.
-    pub bound_check: Vec<usize>,
+    /// Variables with at least one finite bound: the first `n_bound_check` entries.
+    bound_check: Vec<usize>,
+    n_bound_check: usize,
+    /// $\max(1, \|g\|_\infty)$.
+    pub g_scale: f64,
+    /// Rows of $A_{eq}$ or $C$ that are all zero with some finite bound (they are checked
+    /// once per solve for consistency).
+    pub n_zero_rows: usize,
+    /// Constraints of kind `Equality` (rows of $A_{eq}$, `lo == hi` rows, fixed variables).
+    pub n_equalities: usize,
+    n_eq_equalities: usize,
+    pub n_ineq_equalities: usize,
+    pub n_bound_equalities: usize,
+    n_eq_zero: usize,
+    n_ineq_zero: usize,
 }
 
 pub(crate) fn check_len(name: &'static str, v: &[f64], expected: usize) -> Result<(), UpdateError> {
@@ -157,8 +181,28 @@ pub(crate) fn check_finite(name: &'static str, v: &[f64]) -> Result<(), UpdateEr
     }
 }
 
-/// `lo ≤ hi`, no NaN, `lo < +∞`, `hi > -∞`.
+/// $\max(m, |v|)$ when $v$ is finite, else $m$.
+#[inline(always)]
+fn finite_abs_max(m: f64, v: f64) -> f64 {
+    let a = v.abs();
+    if a < f64::INFINITY && a > m {
+        a
+    } else {
+        m
+    }
+}
+
+/// `lo ≤ hi`, no NaN, `lo < +∞`, `hi > -∞` (one branch-free pass; a second one names the
+/// offending index).
 pub(crate) fn check_bounds(name: &'static str, lo: &[f64], hi: &[f64]) -> Result<(), UpdateError> {
+    let mut bad = false;
+    for (&l, &h) in lo.iter().zip(hi) {
+        // NaN makes `l <= h` false
+        bad |= !(l <= h) | (l == f64::INFINITY) | (h == f64::NEG_INFINITY);
+    }
+    if !bad {
+        return Ok(());
+    }
     for (i, (&l, &h)) in lo.iter().zip(hi).enumerate() {
         if l.is_nan() || h.is_nan() {
             return Err(UpdateError::NotFinite { name, index: i });
@@ -190,12 +234,64 @@ impl ProblemData {
             c_inv_norm: vec![0.0; m],
             c_nonzero: vec![false; m],
             ineq_kind: vec![Kind::Free; m],
-            ineq_check: Vec::with_capacity(m),
+            ineq_check: vec![0; m],
+            n_ineq_check: 0,
             lb: vec![f64::NEG_INFINITY; n],
             ub: vec![f64::INFINITY; n],
             bound_kind: vec![Kind::Free; n],
-            bound_check: Vec::with_capacity(n),
+            bound_check: vec![0; n],
+            n_bound_check: 0,
+            g_scale: 1.0,
+            n_zero_rows: m_eq,
+            n_equalities: 0,
+            n_eq_equalities: 0,
+            n_ineq_equalities: 0,
+            n_bound_equalities: 0,
+            n_eq_zero: m_eq,
+            n_ineq_zero: 0,
         }
+    }
+
+    /// Rows of $C$ with at least one finite bound and a non-zero row, ascending.
+    #[inline]
+    pub(crate) fn ineq_check(&self) -> &[usize] {
+        &self.ineq_check[..self.n_ineq_check]
+    }
+
+    /// Variables with at least one finite bound, ascending.
+    #[inline]
+    pub(crate) fn bound_check(&self) -> &[usize] {
+        &self.bound_check[..self.n_bound_check]
+    }
+
+    /// $\max(1, |b|)$ over every finite bound and right-hand side (a full pass; only needed
+    /// when a residual is above the unscaled tolerance).
+    pub(crate) fn rhs_scale(&self) -> f64 {
+        let mut s = 1.0f64;
+        for v in [&self.b_eq, &self.lo, &self.hi, &self.lb, &self.ub] {
+            for &b in v.iter() {
+                s = finite_abs_max(s, b);
+            }
+        }
+        s
+    }
+
+    fn recount(&mut self) {
+        self.n_zero_rows = self.n_eq_zero + self.n_ineq_zero;
+        self.n_equalities = self.n_eq_equalities + self.n_ineq_equalities + self.n_bound_equalities;
+    }
+
+    /// Stores `g` and its scale.
+    pub(crate) fn set_linear_cost(&mut self, g: &[f64]) {
+        self.g.copy_from_slice(g);
+        self.g_scale = g
+            .iter()
+            .fold(1.0f64, |m, v| if v.abs() > m { v.abs() } else { m });
+    }
+
+    /// Stores `b_eq`.
+    pub(crate) fn set_eq_rhs(&mut self, b_eq: &[f64]) {
+        self.b_eq.copy_from_slice(b_eq);
     }
 
     /// Total number of constraints (equality rows, inequality rows, bounds).
@@ -204,7 +300,7 @@ impl ProblemData {
         self.m_eq + self.m + self.n
     }
 
-    #[inline]
+    #[inline(always)]
     pub(crate) fn con(&self, idx: usize) -> Con {
         if idx < self.m_eq {
             Con::Eq(idx)
@@ -215,7 +311,7 @@ impl ProblemData {
         }
     }
 
-    #[inline]
+    #[inline(always)]
     pub(crate) fn kind(&self, idx: usize) -> Kind {
         match self.con(idx) {
             Con::Eq(i) => self.eq_kind[i],
@@ -225,7 +321,7 @@ impl ProblemData {
     }
 
     /// The bound on the side `sign` (+1 upper, -1 lower) of constraint `idx`.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn side_bound(&self, idx: usize, sign: f64) -> f64 {
         match self.con(idx) {
             Con::Eq(i) => self.b_eq[i],
@@ -246,38 +342,50 @@ impl ProblemData {
         }
     }
 
-    /// Validates `h` (length, finite, symmetric) without touching `self`.
+    /// Validates `h` (length, finite, symmetric within `symmetry_tol·max(1, max|H|)`) without
+    /// touching `self`: one branch-free pass over the lower triangle, and a second pass only to
+    /// name the offending entry.
     pub(crate) fn check_hessian(&self, h: &[f64], symmetry_tol: f64) -> Result<(), UpdateError> {
         let n = self.n;
         check_len("h", h, n * n)?;
-        check_finite("h", h)?;
-        let scale = h.iter().fold(1.0f64, |m, v| m.max(v.abs()));
-        let tol = symmetry_tol * scale;
+        let mut max_abs = 0.0f64;
+        let mut max_asym = 0.0f64;
+        let mut finite = true;
         for j in 0..n {
-            for i in j + 1..n {
-                if (h[j * n + i] - h[i * n + j]).abs() > tol {
-                    return Err(UpdateError::NotSymmetric { row: i, col: j });
+            for i in j..n {
+                let (lower, upper) = (h[j * n + i], h[i * n + j]);
+                finite &= lower.is_finite() & upper.is_finite();
+                let a = lower.abs();
+                max_abs = if a > max_abs { a } else { max_abs };
+                let d = (lower - upper).abs();
+                max_asym = if d > max_asym { d } else { max_asym };
+            }
+        }
+        if !finite {
+            return check_finite("h", h);
+        }
+        let tol = symmetry_tol * max_abs.max(1.0);
+        if max_asym > tol {
+            for j in 0..n {
+                for i in j + 1..n {
+                    if (h[j * n + i] - h[i * n + j]).abs() > tol {
+                        return Err(UpdateError::NotSymmetric { row: i, col: j });
+                    }
                 }
             }
         }
         Ok(())
     }
 
-    /// Stores `h` symmetrised from its lower triangle. Returns whether it changed.
-    pub(crate) fn set_hessian(&mut self, h: &[f64]) -> bool {
+    /// Whether the lower triangle of `h` equals the stored one.
+    pub(crate) fn same_hessian(&self, h: &[f64]) -> bool {
         let n = self.n;
-        let mut changed = false;
-        for j in 0..n {
-            for i in j..n {
-                let v = h[j * n + i];
-                if self.h[j * n + i] != v || self.h[i * n + j] != v {
-                    changed = true;
-                    self.h[j * n + i] = v;
-                    self.h[i * n + j] = v;
-                }
-            }
-        }
-        changed
+        (0..n).all(|j| self.h[j * n + j..(j + 1) * n] == h[j * n + j..(j + 1) * n])
+    }
+
+    /// Stores `h` (only its lower triangle is ever read).
+    pub(crate) fn set_hessian(&mut self, h: &[f64]) {
+        self.h.copy_from_slice(h);
     }
 
     pub(crate) fn check_linear_cost(&self, g: &[f64]) -> Result<(), UpdateError> {
@@ -327,6 +435,9 @@ impl ProblemData {
                 self.eq_kind[i] = kind;
             }
         }
+        self.n_eq_zero = self.eq_kind.iter().filter(|k| **k == Kind::Zero).count();
+        self.n_eq_equalities = m_eq - self.n_eq_zero;
+        self.recount();
         kind_changed
     }
 
@@ -382,25 +493,33 @@ impl ProblemData {
     /// changed between equality, zero, and inequality (the working set must then be rebuilt).
     fn classify_ineq(&mut self) -> bool {
         let mut structural = false;
-        self.ineq_check.clear();
-        for i in 0..self.m {
-            let b = Kind::of_bounds(self.lo[i], self.hi[i]);
-            let kind = if b != Kind::Free && !self.c_nonzero[i] {
-                Kind::Zero
-            } else {
-                b
-            };
-            let old = self.ineq_kind[i];
-            if (old == Kind::Equality) != (kind == Kind::Equality)
-                || (old == Kind::Zero) != (kind == Kind::Zero)
-            {
-                structural = true;
+        let (mut count, mut zeros, mut equalities) = (0usize, 0usize, 0usize);
+        let check = &mut self.ineq_check;
+        let rows = self
+            .lo
+            .iter()
+            .zip(&self.hi)
+            .zip(&self.c_nonzero)
+            .zip(self.ineq_kind.iter_mut());
+        for (i, (((&lo, &hi), &nonzero), kind)) in rows.enumerate() {
+            let b = Kind::of_bounds(lo, hi);
+            let free = b == Kind::Free;
+            let zero = !free & !nonzero;
+            let new = if zero { Kind::Zero } else { b };
+            let eq = new == Kind::Equality;
+            structural |= ((*kind == Kind::Equality) != eq) | ((*kind == Kind::Zero) != zero);
+            *kind = new;
+            if let Some(c) = check.get_mut(count) {
+                *c = i;
             }
-            self.ineq_kind[i] = kind;
-            if !matches!(kind, Kind::Free | Kind::Zero) {
-                self.ineq_check.push(i);
-            }
+            count += !(zero | free) as usize;
+            zeros += zero as usize;
+            equalities += eq as usize;
         }
+        self.n_ineq_check = count;
+        self.n_ineq_zero = zeros;
+        self.n_ineq_equalities = equalities;
+        self.recount();
         structural
     }
 
@@ -425,17 +544,23 @@ impl ProblemData {
             self.ub.copy_from_slice(ub);
         }
         let mut structural = false;
-        self.bound_check.clear();
-        for j in 0..self.n {
-            let kind = Kind::of_bounds(self.lb[j], self.ub[j]);
-            if (self.bound_kind[j] == Kind::Equality) != (kind == Kind::Equality) {
-                structural = true;
+        let (mut count, mut equalities) = (0usize, 0usize);
+        let check = &mut self.bound_check;
+        let vars = self.lb.iter().zip(&self.ub).zip(self.bound_kind.iter_mut());
+        for (j, ((&lb, &ub), kind)) in vars.enumerate() {
+            let new = Kind::of_bounds(lb, ub);
+            let eq = new == Kind::Equality;
+            structural |= (*kind == Kind::Equality) != eq;
+            *kind = new;
+            if let Some(c) = check.get_mut(count) {
+                *c = j;
             }
-            self.bound_kind[j] = kind;
-            if kind != Kind::Free {
-                self.bound_check.push(j);
-            }
+            count += (new != Kind::Free) as usize;
+            equalities += eq as usize;
         }
+        self.n_bound_check = count;
+        self.n_bound_equalities = equalities;
+        self.recount();
         structural
     }
 }

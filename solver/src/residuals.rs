@@ -30,7 +30,7 @@ pub(crate) fn primal_residual<A: Arch>(arch: A, d: &ProblemData, x: &[f64]) -> f
         let ax = dot(arch, &d.c[i * n..(i + 1) * n], x);
         r = r.max(d.lo[i] - ax).max(ax - d.hi[i]);
     }
-    for &j in &d.bound_check {
+    for &j in d.bound_check() {
         r = r.max(d.lb[j] - x[j]).max(x[j] - d.ub[j]);
     }
     r

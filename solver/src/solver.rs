@@ -35,6 +35,13 @@ struct Output {
     bound_state: Vec<ConstraintState>,
     iterations: usize,
     objective: f64,
+    /// Inequality rows and bounds whose multiplier or state may be non-zero (so that clearing
+    /// costs what the active set costs, not $m + n$), unless `all_dirty`.
+    touched_ineq: Vec<usize>,
+    n_touched_ineq: usize,
+    touched_bounds: Vec<usize>,
+    n_touched_bounds: usize,
+    all_dirty: bool,
 }
 
 impl Output {
@@ -50,16 +57,59 @@ impl Output {
             bound_state: vec![ConstraintState::Inactive; d.n],
             iterations: 0,
             objective: 0.0,
+            touched_ineq: vec![0; d.m],
+            n_touched_ineq: 0,
+            touched_bounds: vec![0; d.n],
+            n_touched_bounds: 0,
+            all_dirty: false,
+        }
+    }
+
+    #[inline]
+    fn set_ineq(&mut self, i: usize, y: f64, state: ConstraintState) {
+        self.y_ineq[i] = y;
+        self.ineq_state[i] = state;
+        if self.n_touched_ineq < self.touched_ineq.len() {
+            self.touched_ineq[self.n_touched_ineq] = i;
+            self.n_touched_ineq += 1;
+        } else {
+            self.all_dirty = true;
+        }
+    }
+
+    #[inline]
+    fn set_bound(&mut self, j: usize, y: f64, state: ConstraintState) {
+        self.y_bounds[j] = y;
+        self.bound_state[j] = state;
+        if self.n_touched_bounds < self.touched_bounds.len() {
+            self.touched_bounds[self.n_touched_bounds] = j;
+            self.n_touched_bounds += 1;
+        } else {
+            self.all_dirty = true;
         }
     }
 
     fn clear_duals(&mut self) {
         self.y_eq.fill(0.0);
-        self.y_ineq.fill(0.0);
-        self.y_bounds.fill(0.0);
         self.eq_state.fill(ConstraintState::Inactive);
-        self.ineq_state.fill(ConstraintState::Inactive);
-        self.bound_state.fill(ConstraintState::Inactive);
+        if self.all_dirty {
+            self.y_ineq.fill(0.0);
+            self.y_bounds.fill(0.0);
+            self.ineq_state.fill(ConstraintState::Inactive);
+            self.bound_state.fill(ConstraintState::Inactive);
+            self.all_dirty = false;
+        } else {
+            for &i in &self.touched_ineq[..self.n_touched_ineq] {
+                self.y_ineq[i] = 0.0;
+                self.ineq_state[i] = ConstraintState::Inactive;
+            }
+            for &j in &self.touched_bounds[..self.n_touched_bounds] {
+                self.y_bounds[j] = 0.0;
+                self.bound_state[j] = ConstraintState::Inactive;
+            }
+        }
+        self.n_touched_ineq = 0;
+        self.n_touched_bounds = 0;
     }
 }
 
@@ -132,9 +182,9 @@ impl QpSolver {
         let mut factor = HessianFactor::new(dims.n);
         factorize(isa, &mut factor, p.h, &settings)?;
         data.set_hessian(p.h);
-        data.g.copy_from_slice(p.g);
+        data.set_linear_cost(p.g);
         data.set_eq_matrix(p.a_eq, |_| {});
-        data.b_eq.copy_from_slice(p.b_eq);
+        data.set_eq_rhs(p.b_eq);
         data.set_ineq_matrix(p.c, |_, _| {});
         data.set_ineq_bounds(p.lo, p.hi);
         data.set_simple_bounds(p.lb, p.ub);
@@ -233,9 +283,7 @@ impl QpSolver {
     /// None.
     pub fn update_hessian(&mut self, h: &[f64]) -> Result<(), UpdateError> {
         self.data.check_hessian(h, self.settings.symmetry_tol)?;
-        let n = self.data.n;
-        let same = (0..n).all(|j| (j..n).all(|i| self.data.h[j * n + i] == h[j * n + i]));
-        if same {
+        if self.data.same_hessian(h) {
             return Ok(());
         }
         factorize(self.isa, &mut self.factor, h, &self.settings)?;
@@ -255,7 +303,7 @@ impl QpSolver {
     /// None.
     pub fn update_linear_cost(&mut self, g: &[f64]) -> Result<(), UpdateError> {
         self.data.check_linear_cost(g)?;
-        self.data.g.copy_from_slice(g);
+        self.data.set_linear_cost(g);
         self.mark_updated();
         Ok(())
     }
@@ -279,7 +327,7 @@ impl QpSolver {
                 structural = true;
             }
         });
-        self.data.b_eq.copy_from_slice(b_eq);
+        self.data.set_eq_rhs(b_eq);
         self.asw.rows_valid &= !rows_invalid;
         self.asw.structure_changed |= structural || kinds;
         self.admm.kkt_valid &= !any;
@@ -296,7 +344,7 @@ impl QpSolver {
     /// None.
     pub fn update_eq_rhs(&mut self, b_eq: &[f64]) -> Result<(), UpdateError> {
         self.data.check_eq_rhs(b_eq)?;
-        self.data.b_eq.copy_from_slice(b_eq);
+        self.data.set_eq_rhs(b_eq);
         self.mark_updated();
         Ok(())
     }
@@ -407,7 +455,7 @@ impl QpSolver {
             }
             _ => {
                 let near = |a: f64, b: f64| (a - b).abs() <= 1e-7 * b.abs().max(1.0);
-                for &i in &d.ineq_check {
+                for &i in d.ineq_check() {
                     let ax: f64 = (0..n).map(|j| d.c[i * n + j] * x[j]).sum();
                     if d.hi[i].is_finite() && near(ax, d.hi[i]) {
                         self.asw.push_guess(m_eq + i, 1.0, 0.0);
@@ -415,7 +463,7 @@ impl QpSolver {
                         self.asw.push_guess(m_eq + i, -1.0, 0.0);
                     }
                 }
-                for &j in &d.bound_check {
+                for &j in d.bound_check() {
                     if d.ub[j].is_finite() && near(x[j], d.ub[j]) {
                         self.asw.push_guess(m_eq + m + j, 1.0, 0.0);
                     } else if d.lb[j].is_finite() && near(x[j], d.lb[j]) {
@@ -595,7 +643,7 @@ impl QpSolver {
     ) -> SolveStatus {
         self.write_working_set();
         let mut res = self.residuals(arch, Some(max_viol));
-        let gscale = crate::linalg::vecops::norm_inf(&self.data.g).max(1.0);
+        let gscale = self.data.g_scale;
         let eps = self.factor.eps;
         for _ in 0..2 {
             let good = res.dual <= self.settings.stationarity_tol * gscale
@@ -611,6 +659,7 @@ impl QpSolver {
                 }
             }
             active_set::refine(arch, &self.data, &self.factor, &mut self.asw, &self.r);
+            info.refinement_steps += 1;
             self.write_working_set();
             res = self.residuals(arch, None);
         }
@@ -623,8 +672,12 @@ impl QpSolver {
     /// Solved / SolvedInaccurate / NumericalError from the residuals.
     fn classify(&self, res: &Residuals) -> SolveStatus {
         let s = &self.settings;
-        let gscale = crate::linalg::vecops::norm_inf(&self.data.g).max(1.0);
-        let pscale = self.bound_scale();
+        let gscale = self.data.g_scale;
+        let pscale = if res.primal > 10.0 * s.primal_tol {
+            self.data.rhs_scale()
+        } else {
+            1.0
+        };
         let finite = res.primal.is_finite()
             && res.dual.is_finite()
             && self.out.x.iter().all(|v| v.is_finite());
@@ -639,25 +692,6 @@ impl QpSolver {
         } else {
             SolveStatus::NumericalError
         }
-    }
-
-    /// $\max(1, |b|)$ over every finite bound and right-hand side.
-    fn bound_scale(&self) -> f64 {
-        let d = &self.data;
-        let mut s = 1.0f64;
-        for v in d
-            .b_eq
-            .iter()
-            .chain(&d.lo)
-            .chain(&d.hi)
-            .chain(&d.lb)
-            .chain(&d.ub)
-        {
-            if v.is_finite() {
-                s = s.max(v.abs());
-            }
-        }
-        s
     }
 
     fn set_residuals(&self, info: &mut SolveInfo, res: &Residuals) {
@@ -690,14 +724,18 @@ impl QpSolver {
         o.clear_duals();
         // Equalities outside the working set are redundant; those inside are overwritten below.
         o.eq_state.fill(ConstraintState::Redundant);
-        for (i, k) in d.ineq_kind.iter().enumerate() {
-            if *k == Kind::Equality {
-                o.ineq_state[i] = ConstraintState::Redundant;
+        if d.n_ineq_equalities > 0 {
+            for i in 0..d.m {
+                if d.ineq_kind[i] == Kind::Equality {
+                    o.set_ineq(i, 0.0, ConstraintState::Redundant);
+                }
             }
         }
-        for (j, k) in d.bound_kind.iter().enumerate() {
-            if *k == Kind::Equality {
-                o.bound_state[j] = ConstraintState::Redundant;
+        if d.n_bound_equalities > 0 {
+            for j in 0..d.n {
+                if d.bound_kind[j] == Kind::Equality {
+                    o.set_bound(j, 0.0, ConstraintState::Redundant);
+                }
             }
         }
         for pos in 0..ws.k {
@@ -717,14 +755,8 @@ impl QpSolver {
                     o.y_eq[i] = y;
                     o.eq_state[i] = state;
                 }
-                crate::problem::Con::Ineq(i) => {
-                    o.y_ineq[i] = y;
-                    o.ineq_state[i] = state;
-                }
-                crate::problem::Con::Bound(j) => {
-                    o.y_bounds[j] = y;
-                    o.bound_state[j] = state;
-                }
+                crate::problem::Con::Ineq(i) => o.set_ineq(i, y, state),
+                crate::problem::Con::Bound(j) => o.set_bound(j, y, state),
             }
         }
     }
@@ -864,6 +896,7 @@ impl QpSolver {
 
     fn write_admm(&mut self) {
         let (d, w, o) = (&self.data, &self.admm, &mut self.out);
+        o.all_dirty = true;
         o.x.copy_from_slice(&w.x);
         o.y_eq.copy_from_slice(&w.y_eq);
         o.y_ineq.copy_from_slice(&w.y_c);

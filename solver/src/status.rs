@@ -62,7 +62,7 @@ impl SolveStatus {
 
 /// Invalid problem data, refused by set-up and by the `update_*` calls (which then leave the
 /// solver exactly as it was).
-#[derive(Clone, Copy, Debug, PartialEq, Error)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Error)]
 pub enum UpdateError {
     /// A slice has the wrong length for the dimensions fixed at set-up.
     #[error("`{name}` has length {found}, expected {expected}")]
@@ -111,7 +111,7 @@ pub enum UpdateError {
 
 /// Invalid settings, refused by set-up and by
 /// [`QpSolver::update_settings`](crate::QpSolver::update_settings).
-#[derive(Clone, Copy, Debug, PartialEq, Error)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Error)]
 pub enum SettingsError {
     /// A numeric setting is out of its documented range (or NaN).
     #[error("setting `{name}` is out of range")]
@@ -122,7 +122,7 @@ pub enum SettingsError {
 }
 
 /// Set-up failed: bad settings or bad data.
-#[derive(Clone, Copy, Debug, PartialEq, Error)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Error)]
 pub enum SetupError {
     /// The settings do not validate.
     #[error("invalid settings: {0}")]

@@ -130,6 +130,9 @@ enum Ldp {
 
 /// Zero rows whose bounds exclude zero make the problem infeasible before anything else.
 fn trivially_infeasible(d: &ProblemData, s: &QpSettings) -> bool {
+    if d.n_zero_rows == 0 {
+        return false;
+    }
     for i in 0..d.m_eq {
         if d.eq_kind[i] == Kind::Zero && d.b_eq[i].abs() > s.primal_tol {
             return true;
@@ -199,19 +202,21 @@ fn prepare<A: Arch>(
     }
     let ws = &mut w.ws;
     ws.clear();
-    for i in 0..d.m_eq {
-        if d.eq_kind[i] == Kind::Equality {
-            add_equality(arch, d, f, s, ws, i);
+    if d.n_equalities > 0 {
+        for i in 0..d.m_eq {
+            if d.eq_kind[i] == Kind::Equality {
+                add_equality(arch, d, f, s, ws, i);
+            }
         }
-    }
-    for i in 0..d.m {
-        if d.ineq_kind[i] == Kind::Equality {
-            add_equality(arch, d, f, s, ws, d.m_eq + i);
+        for i in 0..d.m {
+            if d.ineq_kind[i] == Kind::Equality {
+                add_equality(arch, d, f, s, ws, d.m_eq + i);
+            }
         }
-    }
-    for j in 0..d.n {
-        if d.bound_kind[j] == Kind::Equality {
-            add_equality(arch, d, f, s, ws, d.m_eq + d.m + j);
+        for j in 0..d.n {
+            if d.bound_kind[j] == Kind::Equality {
+                add_equality(arch, d, f, s, ws, d.m_eq + d.m + j);
+            }
         }
     }
     if warm {
@@ -351,7 +356,7 @@ fn primal_scan<A: Arch>(
             return sc;
         }
     }
-    let rows = &d.ineq_check;
+    let rows = d.ineq_check();
     let mut t = 0;
     while t + 4 <= rows.len() {
         let (i0, i1, i2, i3) = (rows[t], rows[t + 1], rows[t + 2], rows[t + 3]);
@@ -383,7 +388,7 @@ fn primal_scan<A: Arch>(
         t += 1;
     }
     let base = d.m_eq + d.m;
-    for &j in &d.bound_check {
+    for &j in d.bound_check() {
         let idx = base + j;
         let xj = x[j];
         if xj > d.ub[j] {
@@ -552,9 +557,7 @@ fn load_linear_term<A: Arch>(
         w.v.copy_from_slice(&d.g);
     }
     forward_solve(arch, &f.l, f.ld, f.n, &f.inv_diag, &mut w.v, 0);
-    for pos in 0..w.ws.k {
-        w.ws.dt[pos] = w.ws.offset(arch, d, pos, &w.v);
-    }
+    w.ws.all_offsets(arch, d, &w.v);
 }
 
 /// Does `dir` certify unboundedness: $H\,dir \approx 0$, $g^\top dir < 0$, and $dir$ a
@@ -582,7 +585,7 @@ fn is_unbounded_ray<A: Arch>(arch: A, d: &ProblemData, dir: &[f64], hd: &mut [f6
             return false;
         }
     }
-    for &i in &d.ineq_check {
+    for &i in d.ineq_check() {
         let row = &d.c[i * n..(i + 1) * n];
         let a = dot(arch, row, dir);
         let t = tol * (1.0 + norm_inf(row));
@@ -590,7 +593,7 @@ fn is_unbounded_ray<A: Arch>(arch: A, d: &ProblemData, dir: &[f64], hd: &mut [f6
             return false;
         }
     }
-    for &j in &d.bound_check {
+    for &j in d.bound_check() {
         if (d.ub[j].is_finite() && dir[j] > tol) || (d.lb[j].is_finite() && dir[j] < -tol) {
             return false;
         }
@@ -621,7 +624,7 @@ pub(crate) fn solve<A: Arch>(
     if eps > 0.0 && !(w.have_x && (s.warm_start || warm)) {
         w.x_prox.fill(0.0);
     }
-    let gscale = norm_inf(&d.g).max(1.0);
+    let gscale = d.g_scale;
     let mut same_step = 0usize;
     loop {
         rep.prox_rounds += 1;

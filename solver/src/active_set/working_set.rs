@@ -9,7 +9,7 @@
 //! (Gill, Golub, Murray & Saunders 1974, method C1). Nothing is refactorised per iteration.
 use super::factor::HessianFactor;
 use crate::linalg::triangular::forward_solve;
-use crate::linalg::vecops::{axpy, dot, dot4};
+use crate::linalg::vecops::{axpy, axpy4, dot, dot4};
 use crate::linalg::Arch;
 use crate::problem::{Con, ProblemData};
 
@@ -149,6 +149,34 @@ impl WorkingSet {
         let s = self.sign[pos];
         // d̃ = s b + m̃ᵀ v
         s * d.side_bound(self.con[pos], s) + dot(arch, &row[st..], &v[st..])
+    }
+
+    /// $\tilde d$ of every position, four rows at a time.
+    #[inline(always)]
+    pub(crate) fn all_offsets<A: Arch>(&mut self, arch: A, d: &ProblemData, v: &[f64]) {
+        let (n, k) = (self.n, self.k);
+        let mut pos = 0;
+        while pos + 4 <= k {
+            let sl = [
+                self.slot[pos],
+                self.slot[pos + 1],
+                self.slot[pos + 2],
+                self.slot[pos + 3],
+            ];
+            let st = sl.iter().map(|&s| self.start[s]).min().unwrap_or(0);
+            let r = |s: usize| &self.rows[s * n + st..(s + 1) * n];
+            let mv = dot4(arch, r(sl[0]), r(sl[1]), r(sl[2]), r(sl[3]), &v[st..n]);
+            for q in 0..4 {
+                let sg = self.sign[pos + q];
+                // d̃ = s b + m̃ᵀ v
+                self.dt[pos + q] = sg * d.side_bound(self.con[pos + q], sg) + mv[q];
+            }
+            pos += 4;
+        }
+        while pos < k {
+            self.dt[pos] = self.offset(arch, d, pos, v);
+            pos += 1;
+        }
     }
 
     /// Tries to append the row in `slot` as constraint `idx`. Computes
@@ -323,13 +351,37 @@ impl WorkingSet {
         self.k = k - 1;
     }
 
-    /// $u = -\sum_i \lambda_i \tilde m_i$.
+    /// $u = -\sum_i \lambda_i \tilde m_i$, four rows per pass over $u$.
     #[inline(always)]
     pub(crate) fn primal_u<A: Arch>(&self, arch: A, u: &mut [f64]) {
+        let (n, k) = (self.n, self.k);
         u.fill(0.0);
-        for pos in 0..self.k {
+        let mut pos = 0;
+        while pos + 4 <= k {
+            let sl = [
+                self.slot[pos],
+                self.slot[pos + 1],
+                self.slot[pos + 2],
+                self.slot[pos + 3],
+            ];
+            let st = sl.iter().map(|&s| self.start[s]).min().unwrap_or(0);
+            let r = |s: usize| &self.rows[s * n + st..(s + 1) * n];
+            let l = &self.lambda[pos..pos + 4];
+            axpy4(
+                arch,
+                [-l[0], -l[1], -l[2], -l[3]],
+                r(sl[0]),
+                r(sl[1]),
+                r(sl[2]),
+                r(sl[3]),
+                &mut u[st..n],
+            );
+            pos += 4;
+        }
+        while pos < k {
             let (row, st) = self.row(pos);
             axpy(arch, -self.lambda[pos], &row[st..], &mut u[st..]);
+            pos += 1;
         }
     }
 

@@ -94,27 +94,64 @@ pub(crate) fn backward_solve<A: Arch>(
     }
 }
 
-/// $y \leftarrow S x$ for the symmetric matrix whose full column-major storage is `s` (n×n).
-/// Dot products with contiguous columns, four at a time. Allocation: none.
+/// $y \leftarrow S x$ for the symmetric matrix whose **lower triangle** is stored column-major in
+/// `s` (n×n, leading dimension n; the upper triangle is not read). By blocks of four columns
+/// $J$: the $4 \times 4$ diagonal block, then $y_J \mathrel{+}= S_{R,J}^\top x_R$ (four dot
+/// products) and $y_R \mathrel{+}= S_{R,J} x_J$ (one pass), $R$ the rows below. Allocation: none.
 #[inline(always)]
 pub(crate) fn symv<A: Arch>(arch: A, s: &[f64], n: usize, x: &[f64], y: &mut [f64]) {
     let x = &x[..n];
-    let mut i = 0;
-    while i + 4 <= n {
-        let r = dot4(
+    let y = &mut y[..n];
+    y.fill(0.0);
+    let mut j = 0;
+    while j + 4 <= n {
+        let c = [
+            &s[j * n..(j + 1) * n],
+            &s[(j + 1) * n..(j + 2) * n],
+            &s[(j + 2) * n..(j + 3) * n],
+            &s[(j + 3) * n..(j + 4) * n],
+        ];
+        // diagonal block, its upper part mirrored from the lower
+        for a in 0..4 {
+            let mut t = 0.0;
+            for b in 0..4 {
+                let v = if a >= b { c[b][j + a] } else { c[a][j + b] };
+                t = arch.fma(v, x[j + b], t);
+            }
+            y[j + a] += t;
+        }
+        let r = j + 4;
+        // y_J += S[R, J]ᵀ x_R
+        let d = dot4(
             arch,
-            &s[i * n..(i + 1) * n],
-            &s[(i + 1) * n..(i + 2) * n],
-            &s[(i + 2) * n..(i + 3) * n],
-            &s[(i + 3) * n..(i + 4) * n],
-            x,
+            &c[0][r..],
+            &c[1][r..],
+            &c[2][r..],
+            &c[3][r..],
+            &x[r..],
         );
-        y[i..i + 4].copy_from_slice(&r);
-        i += 4;
+        for a in 0..4 {
+            y[j + a] += d[a];
+        }
+        // y_R += S[R, J] x_J
+        axpy4(
+            arch,
+            [x[j], x[j + 1], x[j + 2], x[j + 3]],
+            &c[0][r..],
+            &c[1][r..],
+            &c[2][r..],
+            &c[3][r..],
+            &mut y[r..],
+        );
+        j += 4;
     }
-    while i < n {
-        y[i] = dot(arch, &s[i * n..(i + 1) * n], x);
-        i += 1;
+    while j < n {
+        let col = &s[j * n + j..(j + 1) * n];
+        // y_j += S[j.., j]ᵀ x[j..] ; y[j+1..] += x_j S[j+1.., j]
+        let d = dot(arch, col, &x[j..]);
+        y[j] += d;
+        axpy(arch, x[j], &col[1..], &mut y[j + 1..]);
+        j += 1;
     }
 }
 

@@ -32,6 +32,8 @@ pub(crate) fn dot<A: Arch>(arch: A, x: &[f64], y: &[f64]) -> f64 {
 }
 
 /// Four dot products sharing one vector: $(x_0^\top y, \dots, x_3^\top y)$, all of `y.len()`.
+/// Eight lanes per row (two AVX2 registers) so that independent FMA chains hide the latency;
+/// a four-wide step and a scalar tail finish.
 #[inline(always)]
 pub(crate) fn dot4<A: Arch>(
     arch: A,
@@ -42,28 +44,39 @@ pub(crate) fn dot4<A: Arch>(
     y: &[f64],
 ) -> [f64; 4] {
     let n = y.len();
-    let (x0, x1, x2, x3) = (&x0[..n], &x1[..n], &x2[..n], &x3[..n]);
-    let mut acc = [[0.0f64; 4]; 4];
-    let blocks = n / 4;
-    for b in 0..blocks {
-        let o = 4 * b;
-        for k in 0..4 {
-            let yk = y[o + k];
-            acc[0][k] = arch.fma(x0[o + k], yk, acc[0][k]);
-            acc[1][k] = arch.fma(x1[o + k], yk, acc[1][k]);
-            acc[2][k] = arch.fma(x2[o + k], yk, acc[2][k]);
-            acc[3][k] = arch.fma(x3[o + k], yk, acc[3][k]);
+    let xs = [&x0[..n], &x1[..n], &x2[..n], &x3[..n]];
+    let mut acc = [[0.0f64; 8]; 4];
+    let full = n - n % 8;
+    let mut o = 0;
+    while o < full {
+        let yb: &[f64; 8] = y[o..o + 8].try_into().unwrap_or(&[0.0; 8]);
+        for r in 0..4 {
+            let xb: &[f64; 8] = xs[r][o..o + 8].try_into().unwrap_or(&[0.0; 8]);
+            for k in 0..8 {
+                // acc_rk += x_r,k y_k
+                acc[r][k] = arch.fma(xb[k], yb[k], acc[r][k]);
+            }
         }
+        o += 8;
+    }
+    if n - o >= 4 {
+        let yb: &[f64; 4] = y[o..o + 4].try_into().unwrap_or(&[0.0; 4]);
+        for r in 0..4 {
+            let xb: &[f64; 4] = xs[r][o..o + 4].try_into().unwrap_or(&[0.0; 4]);
+            for k in 0..4 {
+                acc[r][k] = arch.fma(xb[k], yb[k], acc[r][k]);
+            }
+        }
+        o += 4;
     }
     let mut out = [0.0; 4];
     for r in 0..4 {
-        out[r] = (acc[r][0] + acc[r][2]) + (acc[r][1] + acc[r][3]);
-    }
-    for i in 4 * blocks..n {
-        out[0] = arch.fma(x0[i], y[i], out[0]);
-        out[1] = arch.fma(x1[i], y[i], out[1]);
-        out[2] = arch.fma(x2[i], y[i], out[2]);
-        out[3] = arch.fma(x3[i], y[i], out[3]);
+        let a = &acc[r];
+        let mut t = ((a[0] + a[4]) + (a[2] + a[6])) + ((a[1] + a[5]) + (a[3] + a[7]));
+        for i in o..n {
+            t = arch.fma(xs[r][i], y[i], t);
+        }
+        out[r] = t;
     }
     out
 }
@@ -116,17 +129,21 @@ pub(crate) fn scale(a: f64, x: &mut [f64]) {
     }
 }
 
-/// $\|x\|_\infty$ (0 for an empty slice; NaN propagates as NaN).
+/// $\|x\|_\infty$ (0 for an empty slice; NaN if an entry is NaN).
 #[inline(always)]
 pub(crate) fn norm_inf(x: &[f64]) -> f64 {
     let mut m = 0.0f64;
+    let mut nan = false;
     for &v in x {
         let a = v.abs();
-        if a > m || a.is_nan() {
-            m = a;
-        }
+        m = if a > m { a } else { m };
+        nan |= a.is_nan();
     }
-    m
+    if nan {
+        f64::NAN
+    } else {
+        m
+    }
 }
 
 #[cfg(test)]
