@@ -360,3 +360,109 @@ pub(crate) fn expand_comments(code: &str) -> String {
     }
     out
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn text(t: TokenStream) -> String {
+        t.to_string()
+            .split_whitespace()
+            .collect::<Vec<_>>()
+            .join(" ")
+    }
+
+    #[test]
+    fn snapping() {
+        assert_eq!(snap(1e-17), 0.0);
+        assert_eq!(snap(1.0 - 1e-16), 1.0);
+        assert_eq!(snap(-1.0 + 1e-15), -1.0);
+        assert_eq!(snap(0.3), 0.3);
+    }
+
+    #[test]
+    fn lincomb_folds_constants_zeros_and_unit_terms() {
+        let mut p = Program::default();
+        let x = V3::Var {
+            name: "x".into(),
+            neg: false,
+        };
+        // 1·x alone is an alias, −1·x a negated alias: no statement.
+        assert_eq!(p.lincomb("a", None, &[(Coef::Const(1.0), x.clone())]), x);
+        assert_eq!(
+            p.lincomb("b", None, &[(Coef::Const(-1.0), x.clone())]),
+            x.neg()
+        );
+        // Zero terms vanish; constants fold.
+        let c = p.lincomb(
+            "c",
+            Some(&V3::Const([1.0, 2.0, 3.0])),
+            &[
+                (Coef::Const(0.0), x.clone()),
+                (Coef::Const(2.0), V3::Const([1.0, 0.0, -1.0])),
+            ],
+        );
+        assert_eq!(c, V3::Const([3.0, 2.0, 1.0]));
+        // A real combination emits one statement without multiplications by 0 or 1.
+        let y = V3::Var {
+            name: "y".into(),
+            neg: true,
+        };
+        let d = p.lincomb(
+            "d",
+            Some(&x),
+            &[
+                (Coef::Const(0.5), y),
+                (Coef::Const(0.0), V3::Const([9.0; 3])),
+            ],
+        );
+        assert_eq!(d.var(), Some("d"));
+        let code = text(p.finish());
+        assert!(
+            code.is_empty(),
+            "nothing is stored, so everything is dead: {code}"
+        );
+    }
+
+    #[test]
+    fn dead_code_is_dropped_and_comments_follow_their_group() {
+        let mut p = Program::default();
+        let x = V3::Var {
+            name: "x".into(),
+            neg: false,
+        };
+        p.comment("dead group");
+        let _dead = p.lincomb("dead", None, &[(Coef::Const(2.0), x.clone())]);
+        p.comment("live group");
+        let live = p.lincomb("live", None, &[(Coef::Const(3.0), x)]);
+        p.store_v3(&live, |v| quote!(s.out = #v;));
+        let code = text(p.finish());
+        assert!(!code.contains("dead"), "{code}");
+        assert!(
+            code.contains("live group") && code.contains("let live = [3.0 * x [0]"),
+            "{code}"
+        );
+    }
+
+    #[test]
+    fn comment_markers_become_comments() {
+        let code = "fn f() {\n    __comment!(\"hip: revolute\");\n    __comment!(\n        \"a long one\"\n    );\n    let a = 1;\n}\n";
+        let out = expand_comments(code);
+        assert_eq!(
+            out,
+            "fn f() {\n    // hip: revolute\n    // a long one\n    let a = 1;\n}\n"
+        );
+    }
+
+    #[test]
+    fn float_literals_keep_their_value_and_sign() {
+        assert_eq!(float(-0.25).to_string().replace(' ', ""), "-0.25");
+        assert_eq!(float(2.0).to_string(), "2.0");
+        assert_eq!(
+            float(f64::INFINITY).to_string().replace(' ', ""),
+            "f64::INFINITY"
+        );
+        let x = 0.1 + 0.2;
+        assert_eq!(float(x).to_string().parse::<f64>().unwrap(), x);
+    }
+}

@@ -792,3 +792,45 @@ pub(crate) fn generate_items(
         #com_fn
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn aligned_bases_map_z_to_the_axis_and_are_rotations() {
+        let axes = [
+            Vector3::x(),
+            -Vector3::x(),
+            Vector3::y(),
+            -Vector3::y(),
+            Vector3::z(),
+            -Vector3::z(),
+            Vector3::new(0.0, 0.984807753012208, 0.17364817766693033),
+            Vector3::new(-0.3, 0.5, -0.8).normalize(),
+        ];
+        for a in axes {
+            let c = align_z_to(&a);
+            assert!((c * Vector3::z() - a).norm() < 1e-15, "{a}");
+            assert!((c.transpose() * c - Matrix3::identity()).amax() < 1e-15);
+            assert!((c.determinant() - 1.0).abs() < 1e-15);
+        }
+        // Signed basis vectors give signed permutations.
+        for a in [Vector3::x(), -Vector3::y(), -Vector3::z()] {
+            assert!(align_z_to(&a)
+                .iter()
+                .all(|&e| e == 0.0 || e == 1.0 || e == -1.0));
+        }
+    }
+
+    #[test]
+    fn identifiers_from_urdf_names() {
+        assert_eq!(fragment("FL_hip-joint.1"), "fl_hip_joint_1");
+        assert_eq!(fragment("3rd"), "_3rd");
+        assert_eq!(camel("wheel_hub_lf"), "WheelHubLf");
+        assert_eq!(camel("3rd"), "F3rd");
+        let mut names = Names::default();
+        assert_eq!(names.unique("a"), "a");
+        assert_eq!(names.unique("a"), "a_2");
+    }
+}
