@@ -65,7 +65,7 @@ fn planner(c: &mut Criterion) {
     let plane = thin_plane();
     // The same obstacles re-reported by perception (new revision): the look-ahead is rebuilt.
     let mut replane = plane.clone();
-    replane.set_obstacles(&plane.obstacles().to_vec()).unwrap();
+    replane.set_obstacles(plane.obstacles()).unwrap();
     let drive = LocomotionCommand::new(MotionMode::Drive, 0.3, 0.0, 0.2);
     let cross = LocomotionCommand::new(MotionMode::HybridCrossing, 0.1, 0.0, 0.0);
     let walk = LocomotionCommand::new(MotionMode::Walk, 0.08, 0.0, 0.0);

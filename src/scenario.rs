@@ -459,8 +459,7 @@ impl Scenario {
                 return Err(self.invalid(o.span(), field(f), &e.to_string()));
             }
         }
-        let mut s = self.planner_settings();
-        if let Err(e) = s.validate() {
+        if let Err(e) = self.planner_settings().validate() {
             let name = match e {
                 hylo_locomotion::footstep::SettingsError::OutOfRange { name, .. } => name,
             };
@@ -476,7 +475,6 @@ impl Scenario {
                 message: e.to_string(),
             });
         }
-        s.max_time_gap = s.max_time_gap.max(0.0);
         Ok(())
     }
 
@@ -667,5 +665,56 @@ mod tests {
         assert_eq!(s.command_at(5.0).twist.vy, 0.2);
         assert_eq!(s.command_at(9.0).stance.width_scale, 1.25);
         assert_eq!(s.command_at(100.0).mode, MotionMode::Stop);
+    }
+
+    /// What each shipped scenario produces open loop (the simulation crosses these with physics).
+    #[test]
+    fn shipped_scenarios_produce_the_papers_patterns() {
+        use hylo_locomotion::footstep::CrossingPattern as P;
+        let model = PlannerModel::pholus();
+        for (name, _) in SHIPPED {
+            let s = Scenario::shipped(name).unwrap().unwrap();
+            let mut end = nalgebra::Vector3::zeros();
+            let mut ok = true;
+            let g = s
+                .run_planner(&model, 200.0, |o| {
+                    end = o.centre.position;
+                    ok &= o.status.kinematics.holds() && o.is_finite();
+                })
+                .unwrap();
+            assert!(ok, "{name}: Eqs. 2-3 and finite outputs");
+            let swings: Vec<usize> = (0..4).map(|l| g.swing_count(l)).collect();
+            match *name {
+                "thin-plane" => {
+                    assert_eq!(swings, [1, 0, 1, 0]);
+                    assert_eq!(g.patterns(), [P::Single]);
+                    assert!(end.x > 2.5);
+                }
+                "long-bricks" => {
+                    assert_eq!(swings, [2, 0, 2, 0]);
+                    assert!(g.stood_on_obstacle(0) && g.stood_on_obstacle(2));
+                    assert!(end.x > 3.8);
+                }
+                "bound" => {
+                    assert_eq!(swings, [1, 1, 1, 1]);
+                    assert_eq!(g.patterns(), [P::Bound]);
+                    assert!(end.x > 2.5);
+                }
+                "moonwalk" => {
+                    assert_eq!(swings, [4, 4, 4, 4]);
+                    assert!(end.norm() < 1e-12);
+                }
+                "drive" => {
+                    assert_eq!(swings, [0, 0, 0, 0]);
+                    assert!(end.xy().norm() > 1.5);
+                }
+                "walk" => {
+                    assert!(swings.iter().all(|&n| n >= 3));
+                    assert_eq!(g.patterns(), [P::Single]);
+                    assert!(end.x >= 1.0 && end.x < 1.1, "{}", end.x);
+                }
+                other => panic!("unexpected scenario {other}"),
+            }
+        }
     }
 }

@@ -131,3 +131,51 @@ fn render(
 ) -> Result<(), String> {
     Err("this build has no plots (enable the `plots` feature)".to_string())
 }
+
+#[cfg(all(test, feature = "plots"))]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn renders_every_shipped_scenario_to_svg_and_png() {
+        let dir = std::env::temp_dir().join(format!("hylo-gait-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        for (name, _) in crate::scenario::SHIPPED {
+            for ext in ["svg", "png"] {
+                let out = dir.join(format!("{name}.{ext}"));
+                let args = GaitArgs {
+                    scenario: name.to_string(),
+                    out: out.clone(),
+                    rate: 200.0,
+                };
+                assert_eq!(run(&args), 0, "{name}");
+                let bytes = std::fs::read(&out).unwrap();
+                assert!(bytes.len() > 1000, "{name}.{ext} is {} bytes", bytes.len());
+                if ext == "svg" {
+                    let text = String::from_utf8(bytes).unwrap();
+                    assert!(
+                        text.contains("<svg") && text.contains("#1F3A93"),
+                        "support colour"
+                    );
+                }
+            }
+        }
+        std::fs::remove_dir_all(&dir).ok();
+    }
+
+    #[test]
+    fn bad_arguments_fail_with_status_1() {
+        let args = GaitArgs {
+            scenario: "no-such-scenario".into(),
+            out: "x.svg".into(),
+            rate: 200.0,
+        };
+        assert_eq!(run(&args), 1);
+        let args = GaitArgs {
+            scenario: "walk".into(),
+            out: std::env::temp_dir().join("x.pdf"),
+            rate: 200.0,
+        };
+        assert_eq!(run(&args), 1);
+    }
+}
