@@ -238,23 +238,39 @@ impl SupportPolygon {
             "more points than the capacity"
         );
         let n = points.len();
-        if !(self.ref_valid && self.ref_len == n && self.ref_contacts[..n] == *in_contact) {
+        let same_contacts = self.ref_valid
+            && self.ref_len == n
+            && self.ref_contacts[..n]
+                .iter()
+                .zip(in_contact)
+                .all(|(a, b)| a == b);
+        if !same_contacts {
             self.set_contacts(points, in_contact);
             return SupportUpdate::Rebuilt;
         }
-        let Some(first) = in_contact.iter().position(|&c| c) else {
+        // one common translation d, measured against the shape of the last rebuild
+        let mut d = None;
+        for ((p, r), &c) in points.iter().zip(&self.ref_points[..n]).zip(in_contact) {
+            if !c {
+                continue;
+            }
+            let e = Vector2::new(p.x - r.x, p.y - r.y);
+            match d {
+                None => d = Some(e),
+                Some(d) => {
+                    if (e.x - d.x).abs() > GEOMETRY_TOLERANCE
+                        || (e.y - d.y).abs() > GEOMETRY_TOLERANCE
+                    {
+                        self.set_contacts(points, in_contact);
+                        return SupportUpdate::Rebuilt;
+                    }
+                }
+            }
+        }
+        if d.is_none() {
             return SupportUpdate::Unchanged;
-        };
-        let xy = |p: &Vector3<f64>| Vector2::new(p.x, p.y);
-        let d = xy(&points[first]) - self.ref_points[first];
-        let rigid = (0..n).filter(|&i| in_contact[i]).all(|i| {
-            let e = xy(&points[i]) - self.ref_points[i] - d;
-            e.x.abs() <= GEOMETRY_TOLERANCE && e.y.abs() <= GEOMETRY_TOLERANCE
-        });
-        if !rigid {
-            self.set_contacts(points, in_contact);
-            return SupportUpdate::Rebuilt;
         }
+        let xy = |p: &Vector3<f64>| Vector2::new(p.x, p.y);
         let mut moved = false;
         for i in 0..self.len {
             let v = xy(&points[self.source[i]]);

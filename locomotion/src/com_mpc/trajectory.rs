@@ -87,12 +87,18 @@ impl ComTrajectory {
         self.start_time = t;
     }
 
+    #[cfg(test)]
     pub(crate) fn knots_mut(&mut self) -> &mut [ComState] {
         &mut self.knots
     }
 
+    #[cfg(test)]
     pub(crate) fn jerks_mut(&mut self) -> &mut [Vector3<f64>] {
         &mut self.jerks
+    }
+
+    pub(crate) fn parts_mut(&mut self) -> (&mut [ComState], &mut [Vector3<f64>]) {
+        (&mut self.knots, &mut self.jerks)
     }
 
     /// Time of knot 0: the time of the tick that produced the trajectory (s).
@@ -122,8 +128,16 @@ impl ComTrajectory {
 
     /// Whether every stored number is finite.
     pub fn is_finite(&self) -> bool {
-        self.knots.iter().all(ComState::is_finite)
-            && self.jerks.iter().all(|j| j.iter().all(|v| v.is_finite()))
+        // a NaN or an infinity anywhere makes the sum non-finite (so may an overflow of the sum,
+        // which is as bad); one pass, no branches
+        let mut sum = 0.0;
+        for k in &self.knots {
+            sum += k.position.sum() + k.velocity.sum() + k.acceleration.sum();
+        }
+        for j in &self.jerks {
+            sum += j.sum();
+        }
+        sum.is_finite()
     }
 
     /// The CoM reference at absolute time `t` (s), from the jerk model between knots (paper Eq. 12

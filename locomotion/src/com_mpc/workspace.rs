@@ -1,7 +1,7 @@
 //! The mutable part of the CoM MPC, allocated once from the model, and the per-tick step.
 #![allow(non_snake_case)]
 
-use hylo_dynamics::jerk_model::AxisState;
+use hylo_dynamics::jerk_model::{propagate, AxisState};
 use hylo_dynamics::support_polygon::mean_support_height;
 use hylo_dynamics::{ContactPlan, SupportKind, SupportPolygon, SupportUpdate, ZmpRow};
 use nalgebra::{DMatrix, DVector, Vector2, Vector3};
@@ -101,7 +101,6 @@ pub struct ComMpcWorkspace {
     soft_hessian_stale: bool,
     // ---- solution
     jerks: Vec<f64>,
-    axis_states: Vec<AxisState>,
     trajectory: ComTrajectory,
     has_trajectory: bool,
     report: MpcReport,
@@ -179,7 +178,6 @@ impl ComMpcWorkspace {
             hard_matrix_stale: false,
             soft_hessian_stale: false,
             jerks: vec![0.0; nv],
-            axis_states: vec![AxisState::zeros(); n + 1],
             trajectory: ComTrajectory::new(n, s.dt),
             has_trajectory: false,
             report: MpcReport::new(n + 1),
@@ -435,24 +433,23 @@ impl ComMpcWorkspace {
     fn update_height(&mut self, model: &ComMpcModel, plan: &ContactPlan, x0z: &AxisState) {
         let s = &model.settings;
         let n = self.n;
+        // h_k: mean height of the supporting contacts, held over knots without support
         let mut last = None;
+        let mut leading = 0;
         for k in 0..=n {
             if let Some(h) = mean_support_height(plan.points_at(k), plan.contacts_at(k)) {
+                if last.is_none() {
+                    leading = k;
+                }
                 last = Some(h);
                 self.support_height[k] = h;
             } else if let Some(h) = last {
                 self.support_height[k] = h;
             }
         }
-        let first =
-            (0..=n).find_map(|k| mean_support_height(plan.points_at(k), plan.contacts_at(k)));
-        if let Some(h) = first {
-            for k in 0..=n {
-                if plan.contacts_at(k).iter().any(|&c| c) {
-                    break;
-                }
-                self.support_height[k] = h;
-            }
+        // knots before the first support take its height (check_input ensured there is one)
+        for k in 0..leading {
+            self.support_height[k] = self.support_height[leading];
         }
         // r − P_ps X⁰_z for knots 1..=N, with r_k = h_k + nominal height
         let pps = model.prediction.pos_from_state();
@@ -707,25 +704,23 @@ impl ComMpcWorkspace {
     /// Knot states of x and y from the jerks, z from the height profile.
     fn write_trajectory(&mut self, model: &ComMpcModel, time: f64, x0: &ComState) {
         let n = self.n;
+        let dt = model.dt();
+        let (jx, jy) = self.jerks.split_at(n);
         self.trajectory.set_start_time(time);
-        for axis in 0..2 {
-            let u = &self.jerks[axis * n..(axis + 1) * n];
-            model
-                .prediction
-                .rollout(&x0.axis(axis), u, &mut self.axis_states);
-            for k in 0..=n {
-                self.trajectory.knots_mut()[k].set_axis(axis, &self.axis_states[k]);
-            }
-            for (j, &uj) in u.iter().enumerate() {
-                self.trajectory.jerks_mut()[j][axis] = uj;
-            }
-        }
-        for k in 0..=n {
-            let z = self.z_states[k];
-            self.trajectory.knots_mut()[k].set_axis(2, &z);
-        }
+        let (knots, jerks) = self.trajectory.parts_mut();
+        knots[0] = *x0;
+        knots[0].set_axis(2, &self.z_states[0]);
         for j in 0..n {
-            self.trajectory.jerks_mut()[j][2] = self.z_jerk[j];
+            let u = Vector3::new(jx[j], jy[j], self.z_jerk[j]);
+            jerks[j] = u;
+            let prev = knots[j];
+            // X^{j+1} = A X^j + B u_j per axis (paper Eq. 12); z from the height profile
+            let mut next = ComState::default();
+            for axis in 0..2 {
+                next.set_axis(axis, &propagate(&prev.axis(axis), u[axis], dt));
+            }
+            next.set_axis(2, &self.z_states[j + 1]);
+            knots[j + 1] = next;
         }
     }
 
@@ -744,14 +739,9 @@ impl ComMpcWorkspace {
         if !self.trajectory.is_finite() {
             // Only a start state near overflow gets here: hold it still.
             let hold = ComState::at_rest(measured_or_zero(x0));
-            self.trajectory
-                .knots_mut()
-                .iter_mut()
-                .for_each(|k| *k = hold);
-            self.trajectory
-                .jerks_mut()
-                .iter_mut()
-                .for_each(|j| *j = Vector3::zeros());
+            let (knots, jerks) = self.trajectory.parts_mut();
+            knots.iter_mut().for_each(|k| *k = hold);
+            jerks.iter_mut().for_each(|j| *j = Vector3::zeros());
         }
         TrajectorySource::ZeroJerk
     }
