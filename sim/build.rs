@@ -124,18 +124,16 @@ fn emit_link_dir(dir: &Path, search: bool) {
 fn fetch(lib_dir: &Path) {
     fs::create_dir_all(lib_dir)
         .unwrap_or_else(|e| fail(&format!("cannot create {}: {e}", lib_dir.display())));
-    // A private scratch directory, so that concurrent builds (other target dirs) do not collide;
-    // the results are moved into place with atomic renames.
-    let scratch = lib_dir.join(format!(".fetch-{}", std::process::id()));
-    let _ = fs::remove_dir_all(&scratch);
-    fs::create_dir_all(&scratch)
-        .unwrap_or_else(|e| fail(&format!("cannot create {}: {e}", scratch.display())));
-
     let python = find_python();
-    println!(
-        "cargo::warning=hylo-sim: fetching MuJoCo {MUJOCO_VERSION} (PyPI wheel, ~26 MB) into {}",
-        lib_dir.display()
-    );
+    // A private scratch directory, so that concurrent builds (other target dirs) do not collide;
+    // the results are moved into place with atomic renames. Removed on every exit, panics included.
+    let scratch = Scratch(lib_dir.join(format!(".fetch-{}", std::process::id())));
+    let _ = fs::remove_dir_all(&scratch.0);
+    fs::create_dir_all(&scratch.0)
+        .unwrap_or_else(|e| fail(&format!("cannot create {}: {e}", scratch.0.display())));
+    let scratch = &scratch.0;
+    // No `cargo::warning` here: cargo replays a build script's warnings on every later build
+    // while its output is cached, which would announce a download that does not happen.
     let out = Command::new(&python)
         .args([
             "-m",
@@ -160,7 +158,6 @@ fn fetch(lib_dir: &Path) {
         .output()
         .unwrap_or_else(|e| fail(&format!("cannot run `{python} -m pip`: {e}")));
     if !out.status.success() {
-        let _ = fs::remove_dir_all(&scratch);
         fail(&format!(
             "`{python} -m pip download mujoco=={MUJOCO_VERSION}` failed ({}):\n{}{}",
             out.status,
@@ -185,7 +182,6 @@ fn fetch(lib_dir: &Path) {
         .output()
         .unwrap_or_else(|e| fail(&format!("cannot run `{python}`: {e}")));
     if !out.status.success() {
-        let _ = fs::remove_dir_all(&scratch);
         fail(&format!(
             "extracting mujoco/{LIB_FILE} from {} failed:\n{}",
             wheel.display(),
@@ -193,13 +189,28 @@ fn fetch(lib_dir: &Path) {
         ));
     }
     check_sha(&tmp_lib, LIB_SHA256);
+    // Date the file before this build script started, so that cargo's rerun-if-changed check does
+    // not see it as changed and run the script (and rebuild hylo-sim) once more on the next build.
+    let earlier = std::time::SystemTime::now() - std::time::Duration::from_secs(3600);
+    let _ = fs::File::options()
+        .write(true)
+        .open(&tmp_lib)
+        .and_then(|f| f.set_modified(earlier));
     fs::rename(&tmp_lib, lib_dir.join(LIB_FILE)).unwrap_or_else(|e| {
         fail(&format!(
             "cannot move {LIB_FILE} into {}: {e}",
             lib_dir.display()
         ))
     });
-    let _ = fs::remove_dir_all(&scratch);
+}
+
+/// A directory removed when dropped (also when the build script panics).
+struct Scratch(PathBuf);
+
+impl Drop for Scratch {
+    fn drop(&mut self) {
+        let _ = fs::remove_dir_all(&self.0);
+    }
 }
 
 /// `libmujoco.so -> libmujoco.so.3.17.0`, the name a linker looks for (the committed linker script
