@@ -50,5 +50,49 @@ fn bench(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, bench);
+/// One update of hylo-locomotion's state estimator on Pholus (runtime kinematics, four legs).
+fn bench_estimator(c: &mut Criterion) {
+    use hylo_locomotion::estimator as est;
+    let urdf = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../robot/urdf/pholus.urdf");
+    let model = RobotModel::from_urdf_file(&urdf).expect("Pholus loads");
+    let legs: Vec<est::OdometryLeg> = ["lf", "rf", "lh", "rh"]
+        .iter()
+        .map(|l| est::OdometryLeg {
+            hub_frame: model.frame_id(&format!("wheel_hub_{l}")).unwrap(),
+            wheel_joint: model.joint_id(&format!("wheel_{l}")).unwrap(),
+            wheel_radius: 0.078,
+        })
+        .collect();
+    let em = est::StateEstimatorModel::new(
+        &model,
+        &legs,
+        model.frame_id("imu").unwrap(),
+        est::EstimatorSettings::default(),
+    )
+    .expect("valid estimator model");
+    let mut estimator = est::StateEstimator::new(&model, em);
+    let mut sim = driving(&SimSettings {
+        noise: hylo_sim::SensorNoise::typical(),
+        ..Default::default()
+    });
+    let s = sim.sensors().clone();
+    let imu = est::ImuMeasurement {
+        orientation: s.imu.orientation,
+        angular_velocity: s.imu.angular_velocity,
+        linear_acceleration: s.imu.linear_acceleration,
+    };
+    let input = est::EstimatorInput {
+        dt: 0.005,
+        imu: &imu,
+        joint_position: &s.joint_position,
+        joint_velocity: &s.joint_velocity,
+        support: &[true; 4],
+        ground_height: &[0.0; 4],
+    };
+    c.bench_function("state estimator update (4 supporting legs)", |b| {
+        b.iter(|| black_box(estimator.update(&model, &input).expect("valid input").q[0]))
+    });
+}
+
+criterion_group!(benches, bench, bench_estimator);
 criterion_main!(benches);
