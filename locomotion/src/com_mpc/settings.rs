@@ -72,8 +72,10 @@ pub struct ComMpcSettings {
     /// above which the MPC restarts from the measured state. Default 0.5 m/s.
     pub reset_velocity: f64,
     /// Largest change of any knot's $K$ (s²) that keeps the previous $K$ profile, and with it the
-    /// QP's Hessian and constraint matrix (so the solver's factorisation is reused). The ZMP error
-    /// this admits is below `k_tolerance` × $|\ddot C|$. Default 1e-9 s².
+    /// QP's Hessian and constraint matrix (so the solver keeps its factorisation while the height
+    /// profile drifts slowly). The ZMP error this admits is at most `k_tolerance` × $|\ddot C|$:
+    /// 10 µm per m/s² of horizontal CoM acceleration at the default 1e-5 s² ($K \approx$ 0.09 s²
+    /// for Pholus). 0 refreshes $K$ on every change.
     pub k_tolerance: f64,
     /// Settings handed to the QP solver.
     pub solver: hylo_solver::QpSettings,
@@ -98,7 +100,7 @@ impl Default for ComMpcSettings {
             feedback: StateFeedback::PreviousPlan,
             reset_position: 0.05,
             reset_velocity: 0.5,
-            k_tolerance: 1e-9,
+            k_tolerance: 1e-5,
             solver: hylo_solver::QpSettings::default(),
         }
     }
