@@ -153,7 +153,7 @@ fn fetch(lib_dir: &Path) {
             "cp311",
         ])
         .arg("--dest")
-        .arg(&scratch)
+        .arg(scratch)
         .arg(format!("mujoco=={MUJOCO_VERSION}"))
         .output()
         .unwrap_or_else(|e| fail(&format!("cannot run `{python} -m pip`: {e}")));
