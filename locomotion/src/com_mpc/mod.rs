@@ -4,7 +4,12 @@
 //! Every control tick (200 Hz to 1 kHz, independent of the knot interval $dt$):
 //!
 //! 1. the support polygon of every knot `0..=N` is the convex hull of the supporting contacts of the
-//!    [`ContactPlan`]; its centroid is the ZMP reference ${}^{ref}\mathbf Z$;
+//!    [`ContactPlan`]; its centroid is the ZMP reference ${}^{ref}\mathbf Z$. With
+//!    [`ComMpcSettings::guard_contact_switches`] (default on) the polygon used for the reference and
+//!    the hard constraint of knot $k$ keeps only the legs that support at knots $k-1$, $k$ and
+//!    $k+1$, so that a foot lifting or landing between two knots does not leave the ZMP of the
+//!    interval outside the remaining support. Feet that only roll (a common translation of the
+//!    contacts) move the polygon without recomputing its hull, and keep the QP's matrices;
 //! 2. the CoM height profile is the nominal height above the mean height of the supporting contacts,
 //!    smoothed by a jerk model (it rises when stepping onto a brick and falls when stepping off,
 //!    paper Sec. IV-B); with it, $K_k = (C_{z,k} - h_k) / (\ddot C_{z,k} + g)$ is known per knot
@@ -24,6 +29,13 @@
 //! The plan has $N + 1$ knots (knot 0 at the tick's time, knot $k$ at $t + k\,dt$), one entry per
 //! leg, and the model's $dt$: take it from [`ComMpcModel::contact_plan_template`]. Contact points are
 //! wheel hub − r·n in the world frame; only supporting legs count.
+//!
+//! # Cost of a tick
+//! Only $\mathbf g$ and the bounds change while the robot drives straight on flat ground. $\mathbf
+//! H$ changes when the $K$ profile moves by more than [`ComMpcSettings::k_tolerance`] or a knot
+//! gains or loses all support; the constraint matrix changes when an edge direction changes (a foot
+//! lifts or lands, the support turns). The report says which happened
+//! ([`MpcReport::hessian_updated`], [`MpcReport::constraint_matrix_updated`]).
 //!
 //! # State feedback
 //! See [`StateFeedback`]: by default the horizon starts from the previous plan's prediction at the
