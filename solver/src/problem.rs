@@ -1,5 +1,6 @@
 //! The problem as the caller gives it ([`QpProblem`], column-major slices) and as the solver
 //! stores it (row-major rows, classified constraints).
+use crate::linalg::Arch;
 use crate::status::UpdateError;
 
 /// A dense convex QP, borrowed from the caller. All matrices are **column-major** (so
@@ -57,20 +58,23 @@ impl QpProblem<'_> {
 }
 
 /// What a constraint row (or a simple bound) currently is, from its bounds and coefficients.
+/// The discriminants are bit patterns (bit 0: lower side finite, bit 1: upper side finite,
+/// bit 2: equality, bit 3: zero row) so that comparisons are byte compares.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(u8)]
 pub(crate) enum Kind {
     /// Both bounds infinite: never checked.
-    Free,
+    Free = 0,
     /// Only the lower bound is finite.
-    Lower,
+    Lower = 1,
     /// Only the upper bound is finite.
-    Upper,
+    Upper = 2,
     /// Both bounds finite and different.
-    Range,
+    Range = 3,
     /// Lower bound equals upper bound (or an $A_{eq}$ row).
-    Equality,
+    Equality = 7,
     /// All coefficients zero (rows only): feasible iff $lo \le 0 \le hi$.
-    Zero,
+    Zero = 8,
 }
 
 impl Kind {
@@ -343,29 +347,73 @@ impl ProblemData {
     }
 
     /// Validates `h` (length, finite, symmetric within `symmetry_tol·max(1, max|H|)`) without
-    /// touching `self`: one branch-free pass over the lower triangle, and a second pass only to
-    /// name the offending entry.
-    pub(crate) fn check_hessian(&self, h: &[f64], symmetry_tol: f64) -> Result<(), UpdateError> {
+    /// touching `self`. Finiteness and the scale in one contiguous pass ($h_{ij} \cdot 0$ is NaN
+    /// exactly for a non-finite entry), the asymmetry by tiles of four columns (each row of the
+    /// tile's upper mirror is four contiguous entries); a slow pass only names the culprit.
+    #[inline(always)]
+    pub(crate) fn check_hessian<A: Arch>(
+        &self,
+        arch: A,
+        h: &[f64],
+        symmetry_tol: f64,
+    ) -> Result<(), UpdateError> {
         let n = self.n;
         check_len("h", h, n * n)?;
-        let mut max_abs = 0.0f64;
-        let mut max_asym = 0.0f64;
-        let mut finite = true;
-        for j in 0..n {
-            for i in j..n {
-                let (lower, upper) = (h[j * n + i], h[i * n + j]);
-                finite &= lower.is_finite() & upper.is_finite();
-                let a = lower.abs();
-                max_abs = if a > max_abs { a } else { max_abs };
-                let d = (lower - upper).abs();
-                max_asym = if d > max_asym { d } else { max_asym };
-            }
+        let zero = arch.zero();
+        let (mut nan, mut big) = (zero, zero);
+        let mut o = 0;
+        while o + 4 <= h.len() {
+            // NaN lanes mark non-finite entries (v·0 is NaN for ±∞ and NaN); big = max |h|
+            let v = arch.load(&h[o..]);
+            nan = arch.vfma(v, zero, nan);
+            big = arch.vmax_abs(big, v);
+            o += 4;
         }
-        if !finite {
+        let mut bad = arch.hsum(nan).is_nan();
+        let mut big = arch.hmax(big);
+        for &v in &h[o..] {
+            bad |= !v.is_finite();
+            big = if v.abs() > big { v.abs() } else { big };
+        }
+        if bad {
             return check_finite("h", h);
         }
-        let tol = symmetry_tol * max_abs.max(1.0);
-        if max_asym > tol {
+        let tol = symmetry_tol * big.max(1.0);
+        // max |H_ij − H_ji| by 4×4 tiles: the tile of columns J = j0..j0+4, rows I = i0..i0+4
+        // against the transpose of the tile of columns I, rows J.
+        let n4 = n - n % 4;
+        let mut asym = zero;
+        let mut j0 = 0;
+        while j0 < n4 {
+            let mut i0 = j0;
+            while i0 < n4 {
+                let lower = [
+                    arch.load(&h[j0 * n + i0..]),
+                    arch.load(&h[(j0 + 1) * n + i0..]),
+                    arch.load(&h[(j0 + 2) * n + i0..]),
+                    arch.load(&h[(j0 + 3) * n + i0..]),
+                ];
+                let upper = arch.transpose4([
+                    arch.load(&h[i0 * n + j0..]),
+                    arch.load(&h[(i0 + 1) * n + j0..]),
+                    arch.load(&h[(i0 + 2) * n + j0..]),
+                    arch.load(&h[(i0 + 3) * n + j0..]),
+                ]);
+                for c in 0..4 {
+                    asym = arch.vmax_abs(asym, arch.vsub(lower[c], upper[c]));
+                }
+                i0 += 4;
+            }
+            j0 += 4;
+        }
+        let mut asym = arch.hmax(asym);
+        for i in n4..n {
+            for j in 0..i {
+                let d = (h[j * n + i] - h[i * n + j]).abs();
+                asym = if d > asym { d } else { asym };
+            }
+        }
+        if asym > tol {
             for j in 0..n {
                 for i in j + 1..n {
                     if (h[j * n + i] - h[i * n + j]).abs() > tol {

@@ -78,7 +78,8 @@ pub(crate) fn kkt_residuals<A: Arch>(
             let gap = if b.is_finite() {
                 dot(arch, row, x) - b
             } else {
-                f64::INFINITY
+                // a multiplier on an infinite side should be zero: count |y| itself
+                1.0
             };
             compl = compl.max((y * gap).abs());
         }
@@ -90,7 +91,8 @@ pub(crate) fn kkt_residuals<A: Arch>(
             let gap = if b.is_finite() {
                 x[j] - b
             } else {
-                f64::INFINITY
+                // a multiplier on an infinite side should be zero: count |y| itself
+                1.0
             };
             compl = compl.max((y * gap).abs());
         }
@@ -99,6 +101,59 @@ pub(crate) fn kkt_residuals<A: Arch>(
         Some(p) => p,
         None => primal_residual(arch, d, x),
     };
+    Residuals {
+        objective,
+        primal,
+        dual: norm_inf(r),
+        complementarity: compl,
+    }
+}
+
+/// As [`kkt_residuals`] for a solution whose only non-zero multipliers are those of the
+/// working set (`cons[p]` with multiplier `ys[p]`): costs $n^2 + k n$ instead of a pass over
+/// every constraint.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn kkt_residuals_active<A: Arch>(
+    arch: A,
+    d: &ProblemData,
+    x: &[f64],
+    cons: &[usize],
+    ys: &[f64],
+    hx: &mut [f64],
+    r: &mut [f64],
+    primal: f64,
+) -> Residuals {
+    let n = d.n;
+    // hx = H x ; objective = ½ xᵀHx + gᵀx
+    symv(arch, &d.h, n, x, hx);
+    let objective = 0.5 * dot(arch, x, hx) + dot(arch, &d.g, x);
+    // r = Hx + g + Σ_W y_i a_i
+    for j in 0..n {
+        r[j] = hx[j] + d.g[j];
+    }
+    let mut compl = 0.0f64;
+    for (&idx, &y) in cons.iter().zip(ys) {
+        let (ax, b) = match d.con(idx) {
+            crate::problem::Con::Eq(i) => {
+                let row = &d.a_eq[i * n..(i + 1) * n];
+                axpy(arch, y, row, r);
+                (dot(arch, row, x), d.b_eq[i])
+            }
+            crate::problem::Con::Ineq(i) => {
+                let row = &d.c[i * n..(i + 1) * n];
+                axpy(arch, y, row, r);
+                (dot(arch, row, x), if y > 0.0 { d.hi[i] } else { d.lo[i] })
+            }
+            crate::problem::Con::Bound(j) => {
+                r[j] += y;
+                (x[j], if y > 0.0 { d.ub[j] } else { d.lb[j] })
+            }
+        };
+        if y != 0.0 {
+            compl = compl.max((y * (ax - b)).abs());
+        }
+    }
     Residuals {
         objective,
         primal,

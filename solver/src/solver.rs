@@ -147,6 +147,8 @@ pub struct QpSolver {
     info: SolveInfo,
     hx: Vec<f64>,
     r: Vec<f64>,
+    /// Multipliers of the working set by position (scratch of the residuals).
+    y_ws: Vec<f64>,
 }
 
 fn factorize(
@@ -157,6 +159,31 @@ fn factorize(
 ) -> Result<(), UpdateError> {
     dispatch!(isa, (f: &mut HessianFactor, h: &[f64], s: &QpSettings) -> Result<(), UpdateError>, |arch| {
         f.factorize(arch, h, s)
+    })
+}
+
+/// Validates `h` and, unless it equals the stored $H$, factorises it; returns whether it
+/// changed. Compiled for the detected instruction set as one unit.
+fn check_and_factorize(
+    isa: Isa,
+    d: &ProblemData,
+    f: &mut HessianFactor,
+    h: &[f64],
+    s: &QpSettings,
+) -> Result<bool, UpdateError> {
+    dispatch!(isa, (d: &ProblemData, f: &mut HessianFactor, h: &[f64], s: &QpSettings) -> Result<bool, UpdateError>, |arch| {
+        d.check_hessian(arch, h, s.symmetry_tol)?;
+        if d.same_hessian(h) {
+            return Ok(false);
+        }
+        f.factorize(arch, h, s)?;
+        Ok(true)
+    })
+}
+
+fn check_hessian(isa: Isa, d: &ProblemData, h: &[f64], tol: f64) -> Result<(), UpdateError> {
+    dispatch!(isa, (d: &ProblemData, h: &[f64], tol: f64) -> Result<(), UpdateError>, |arch| {
+        d.check_hessian(arch, h, tol)
     })
 }
 
@@ -172,13 +199,13 @@ impl QpSolver {
         settings.validate()?;
         let dims = p.dims();
         let mut data = ProblemData::zeros(dims);
-        data.check_hessian(p.h, settings.symmetry_tol)?;
+        let isa = Isa::detect();
+        check_hessian(isa, &data, p.h, settings.symmetry_tol)?;
         data.check_linear_cost(p.g)?;
         data.check_eq(p.a_eq, p.b_eq)?;
         data.check_ineq_matrix(p.c)?;
         data.check_ineq_bounds(p.lo, p.hi)?;
         data.check_simple_bounds(p.lb, p.ub)?;
-        let isa = Isa::detect();
         let mut factor = HessianFactor::new(dims.n);
         factorize(isa, &mut factor, p.h, &settings)?;
         data.set_hessian(p.h);
@@ -199,6 +226,7 @@ impl QpSolver {
             info: SolveInfo::default(),
             hx: vec![0.0; dims.n],
             r: vec![0.0; dims.n],
+            y_ws: vec![0.0; dims.n.max(1)],
             data,
         })
     }
@@ -282,11 +310,9 @@ impl QpSolver {
     /// # Allocation
     /// None.
     pub fn update_hessian(&mut self, h: &[f64]) -> Result<(), UpdateError> {
-        self.data.check_hessian(h, self.settings.symmetry_tol)?;
-        if self.data.same_hessian(h) {
+        if !check_and_factorize(self.isa, &self.data, &mut self.factor, h, &self.settings)? {
             return Ok(());
         }
-        factorize(self.isa, &mut self.factor, h, &self.settings)?;
         self.data.set_hessian(h);
         self.asw.rows_valid = false;
         self.admm.kkt_valid = false;
@@ -642,7 +668,7 @@ impl QpSolver {
         info: &mut SolveInfo,
     ) -> SolveStatus {
         self.write_working_set();
-        let mut res = self.residuals(arch, Some(max_viol));
+        let mut res = self.residuals_active(arch, Some(max_viol));
         let gscale = self.data.g_scale;
         let eps = self.factor.eps;
         for _ in 0..2 {
@@ -661,7 +687,7 @@ impl QpSolver {
             active_set::refine(arch, &self.data, &self.factor, &mut self.asw, &self.r);
             info.refinement_steps += 1;
             self.write_working_set();
-            res = self.residuals(arch, None);
+            res = self.residuals_active(arch, None);
         }
         self.asw.x_prox.copy_from_slice(&self.out.x);
         info.active_constraints = self.asw.ws.k;
@@ -702,6 +728,29 @@ impl QpSolver {
     }
 
     #[inline(always)]
+    /// Residuals of the working set's solution (only its multipliers are non-zero).
+    fn residuals_active<A: Arch>(&mut self, arch: A, primal: Option<f64>) -> Residuals {
+        let ws = &self.asw.ws;
+        let k = ws.k;
+        for pos in 0..k {
+            self.y_ws[pos] = ws.sign[pos] * ws.lambda[pos];
+        }
+        let primal = match primal {
+            Some(p) => p,
+            None => crate::residuals::primal_residual(arch, &self.data, &self.out.x),
+        };
+        crate::residuals::kkt_residuals_active(
+            arch,
+            &self.data,
+            &self.out.x,
+            &ws.con[..k],
+            &self.y_ws[..k],
+            &mut self.hx,
+            &mut self.r,
+            primal,
+        )
+    }
+
     fn residuals<A: Arch>(&mut self, arch: A, primal: Option<f64>) -> Residuals {
         let o = &self.out;
         kkt_residuals(
@@ -717,10 +766,21 @@ impl QpSolver {
         )
     }
 
-    /// $x$, $y$ and the states from the working set.
+    /// $x$, $y$ and the states from the working set. Variables whose bound is active are set
+    /// to that bound exactly, and every variable is clipped to its bounds (the rounding of the
+    /// back substitution, at most a few ulps, is not passed on as a violation).
     fn write_working_set(&mut self) {
         let (d, ws, o) = (&self.data, &self.asw.ws, &mut self.out);
         o.x.copy_from_slice(&self.asw.x);
+        for &j in d.bound_check() {
+            o.x[j] = o.x[j].max(d.lb[j]).min(d.ub[j]);
+        }
+        let base = d.m_eq + d.m;
+        for pos in 0..ws.k {
+            if let Some(j) = ws.con[pos].checked_sub(base) {
+                o.x[j] = d.side_bound(ws.con[pos], ws.sign[pos]);
+            }
+        }
         o.clear_duals();
         // Equalities outside the working set are redundant; those inside are overwritten below.
         o.eq_state.fill(ConstraintState::Redundant);
@@ -800,7 +860,9 @@ impl QpSolver {
         );
         info.admm_iterations = rep.iterations;
         info.method = QpMethod::Admm;
-        if rep.status == SolveStatus::Solved && self.settings.admm.polish {
+        // Polish also after the iteration cap: a near solution often has the right active set.
+        let polishable = matches!(rep.status, SolveStatus::Solved | SolveStatus::MaxIterations);
+        if polishable && self.settings.admm.polish {
             self.guess_from_admm();
             let mut budget = Budget {
                 iter: 0,

@@ -654,7 +654,8 @@ pub(crate) fn solve<A: Arch>(
             change = change.max((dx - w.dx_prev[j]).abs());
             w.dx_prev[j] = dx;
         }
-        if eps * step <= s.stationarity_tol * gscale {
+        // A decade below the tolerance, so that the refined residual lands well inside it.
+        if eps * step <= 0.1 * s.stationarity_tol * gscale {
             // x_prox stays the centre of the last subproblem (the refinement needs it).
             break;
         }

@@ -14,10 +14,12 @@ pub struct NotPositiveDefinite {
     pub index: usize,
 }
 
-/// `A[i0..i0+R, j0..j0+C] -= L[i0..i0+R, 0..j0] · L[j0..j0+C, 0..j0]ᵀ`, where `left` holds
-/// columns `0..j0` and `right` columns `j0..` of the column-major buffer (leading dimension `ld`).
+/// `A[i0..i0+4V, j0..j0+C] -= L[i0..i0+4V, 0..j0] · L[j0..j0+C, 0..j0]ᵀ`, where `left` holds
+/// columns `0..j0` and `right` columns `j0..` of the column-major buffer (leading dimension
+/// `ld`): `V` vectors of four rows by `C` columns of accumulators, one broadcast per column
+/// and one load per vector for each `p`.
 #[inline(always)]
-fn panel_update<A: Arch, const R: usize, const C: usize>(
+fn panel_update<A: Arch, const V: usize, const C: usize>(
     arch: A,
     left: &[f64],
     right: &mut [f64],
@@ -25,21 +27,26 @@ fn panel_update<A: Arch, const R: usize, const C: usize>(
     i0: usize,
     j0: usize,
 ) {
-    let mut acc = [[0.0f64; R]; C];
+    let mut acc = [[arch.zero(); V]; C];
     for col in left.chunks_exact(ld) {
-        let li = &col[i0..i0 + R];
-        let lj = &col[j0..j0 + C];
+        let mut li = [arch.zero(); V];
+        for v in 0..V {
+            li[v] = arch.load(&col[i0 + 4 * v..]);
+        }
         for c in 0..C {
-            for r in 0..R {
-                // acc_rc += L_{i0+r,p} L_{j0+c,p}
-                acc[c][r] = arch.fma(li[r], lj[c], acc[c][r]);
+            // acc_c += L_{i0.., p} L_{j0+c, p}
+            let ljc = arch.splat(col[j0 + c]);
+            for v in 0..V {
+                acc[c][v] = arch.vfma(li[v], ljc, acc[c][v]);
             }
         }
     }
     for c in 0..C {
-        let col = &mut right[c * ld + i0..c * ld + i0 + R];
-        for r in 0..R {
-            col[r] -= acc[c][r];
+        let col = &mut right[c * ld..(c + 1) * ld];
+        for v in 0..V {
+            let o = i0 + 4 * v;
+            let t = arch.vsub(arch.load(&col[o..]), acc[c][v]);
+            arch.store(t, &mut col[o..]);
         }
     }
 }
@@ -50,11 +57,11 @@ fn panel_update_rows<A: Arch, const C: usize>(arch: A, a: &mut [f64], ld: usize,
     let (left, right) = a.split_at_mut(j0 * ld);
     let mut i0 = j0;
     while i0 + 8 <= ld {
-        panel_update::<A, 8, C>(arch, left, right, ld, i0, j0);
+        panel_update::<A, 2, C>(arch, left, right, ld, i0, j0);
         i0 += 8;
     }
     if i0 + 4 <= ld {
-        panel_update::<A, 4, C>(arch, left, right, ld, i0, j0);
+        panel_update::<A, 1, C>(arch, left, right, ld, i0, j0);
     }
 }
 

@@ -13,32 +13,248 @@ pub use cholesky::{padded_ld, NotPositiveDefinite};
 pub(crate) mod triangular;
 pub(crate) mod vecops;
 
-/// How `a * b + c` is evaluated inside the kernels.
+/// How the kernels do arithmetic: a scalar fused multiply-add and a four-lane vector type
+/// `V` with the few operations the kernels need.
 pub(crate) trait Arch: Copy {
+    /// Four `f64` lanes.
+    type V: Copy;
     /// `a * b + c`.
     fn fma(self, a: f64, b: f64, c: f64) -> f64;
+    /// All lanes zero.
+    fn zero(self) -> Self::V;
+    /// All lanes `a`.
+    fn splat(self, a: f64) -> Self::V;
+    /// Lanes `s[0..4]` (`s.len() >= 4`).
+    fn load(self, s: &[f64]) -> Self::V;
+    /// Writes the lanes to `s[0..4]` (`s.len() >= 4`).
+    fn store(self, v: Self::V, s: &mut [f64]);
+    /// `a * b + c` lane-wise.
+    fn vfma(self, a: Self::V, b: Self::V, c: Self::V) -> Self::V;
+    /// `a + b` lane-wise.
+    fn vadd(self, a: Self::V, b: Self::V) -> Self::V;
+    /// `a - b` lane-wise.
+    fn vsub(self, a: Self::V, b: Self::V) -> Self::V;
+    /// `max(acc, |v|)` lane-wise (for finite lanes).
+    fn vmax_abs(self, acc: Self::V, v: Self::V) -> Self::V;
+    /// Largest lane.
+    fn hmax(self, v: Self::V) -> f64;
+    /// The transpose of the 4×4 block whose rows are `r`.
+    fn transpose4(self, r: [Self::V; 4]) -> [Self::V; 4];
+    /// Sum of the lanes.
+    fn hsum(self, v: Self::V) -> f64;
+    /// Sums of the lanes of four vectors.
+    fn hsum4(self, a: Self::V, b: Self::V, c: Self::V, d: Self::V) -> [f64; 4];
 }
 
-/// Two roundings, `a * b + c`: the portable path (x86-64 without FMA).
+macro_rules! array_lanes {
+    () => {
+        type V = [f64; 4];
+        #[inline(always)]
+        fn zero(self) -> [f64; 4] {
+            [0.0; 4]
+        }
+        #[inline(always)]
+        fn splat(self, a: f64) -> [f64; 4] {
+            [a; 4]
+        }
+        #[inline(always)]
+        fn load(self, s: &[f64]) -> [f64; 4] {
+            [s[0], s[1], s[2], s[3]]
+        }
+        #[inline(always)]
+        fn store(self, v: [f64; 4], s: &mut [f64]) {
+            s[..4].copy_from_slice(&v);
+        }
+        #[inline(always)]
+        fn vfma(self, a: [f64; 4], b: [f64; 4], c: [f64; 4]) -> [f64; 4] {
+            [
+                self.fma(a[0], b[0], c[0]),
+                self.fma(a[1], b[1], c[1]),
+                self.fma(a[2], b[2], c[2]),
+                self.fma(a[3], b[3], c[3]),
+            ]
+        }
+        #[inline(always)]
+        fn vadd(self, a: [f64; 4], b: [f64; 4]) -> [f64; 4] {
+            [a[0] + b[0], a[1] + b[1], a[2] + b[2], a[3] + b[3]]
+        }
+        #[inline(always)]
+        fn vsub(self, a: [f64; 4], b: [f64; 4]) -> [f64; 4] {
+            [a[0] - b[0], a[1] - b[1], a[2] - b[2], a[3] - b[3]]
+        }
+        #[inline(always)]
+        fn vmax_abs(self, acc: [f64; 4], v: [f64; 4]) -> [f64; 4] {
+            let m = |a: f64, b: f64| if b.abs() > a { b.abs() } else { a };
+            [
+                m(acc[0], v[0]),
+                m(acc[1], v[1]),
+                m(acc[2], v[2]),
+                m(acc[3], v[3]),
+            ]
+        }
+        #[inline(always)]
+        fn hmax(self, v: [f64; 4]) -> f64 {
+            let m = |a: f64, b: f64| if b > a { b } else { a };
+            m(m(v[0], v[1]), m(v[2], v[3]))
+        }
+        #[inline(always)]
+        fn transpose4(self, r: [[f64; 4]; 4]) -> [[f64; 4]; 4] {
+            let mut t = [[0.0; 4]; 4];
+            for i in 0..4 {
+                for j in 0..4 {
+                    t[i][j] = r[j][i];
+                }
+            }
+            t
+        }
+        #[inline(always)]
+        fn hsum(self, v: [f64; 4]) -> f64 {
+            (v[0] + v[2]) + (v[1] + v[3])
+        }
+        #[inline(always)]
+        fn hsum4(self, a: [f64; 4], b: [f64; 4], c: [f64; 4], d: [f64; 4]) -> [f64; 4] {
+            [self.hsum(a), self.hsum(b), self.hsum(c), self.hsum(d)]
+        }
+    };
+}
+
+/// Two roundings, `a * b + c`, four-element arrays as vectors: the portable path (x86-64
+/// without AVX2/FMA, and any other target).
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Portable;
 
 impl Arch for Portable {
+    array_lanes!();
     #[inline(always)]
     fn fma(self, a: f64, b: f64, c: f64) -> f64 {
         a * b + c
     }
 }
 
-/// One rounding, `f64::mul_add`: only constructed where the CPU has a fused multiply-add
-/// instruction and the calling function is compiled for it.
+/// One rounding, `f64::mul_add`, four-element arrays as vectors (the compiler maps them to
+/// NEON pairs): only constructed where the CPU has a fused multiply-add and the calling
+/// function is compiled for it (aarch64).
 #[derive(Clone, Copy, Debug)]
+#[cfg_attr(not(target_arch = "aarch64"), allow(dead_code))]
 pub(crate) struct Fused;
 
 impl Arch for Fused {
+    array_lanes!();
     #[inline(always)]
     fn fma(self, a: f64, b: f64, c: f64) -> f64 {
         a.mul_add(b, c)
+    }
+}
+
+/// AVX2 + FMA with explicit 256-bit vectors. Only constructed by [`dispatch!`] after
+/// [`Isa::detect`] saw both features, inside a function compiled for them.
+#[cfg(target_arch = "x86_64")]
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Avx2 {
+    _private: (),
+}
+
+#[cfg(target_arch = "x86_64")]
+impl Avx2 {
+    /// # Safety
+    /// The CPU must support AVX2 and FMA.
+    #[inline(always)]
+    pub(crate) unsafe fn new_unchecked() -> Self {
+        Avx2 { _private: () }
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+mod avx2_impl {
+    use super::{Arch, Avx2};
+    use std::arch::x86_64::*;
+
+    // SAFETY (every method): an `Avx2` token exists only when the CPU has AVX2 and FMA; loads
+    // and stores go through slices of at least four elements (checked).
+    impl Arch for Avx2 {
+        type V = __m256d;
+        #[inline(always)]
+        fn fma(self, a: f64, b: f64, c: f64) -> f64 {
+            a.mul_add(b, c)
+        }
+        #[inline(always)]
+        fn zero(self) -> __m256d {
+            unsafe { _mm256_setzero_pd() }
+        }
+        #[inline(always)]
+        fn splat(self, a: f64) -> __m256d {
+            unsafe { _mm256_set1_pd(a) }
+        }
+        #[inline(always)]
+        fn load(self, s: &[f64]) -> __m256d {
+            let s = &s[..4];
+            unsafe { _mm256_loadu_pd(s.as_ptr()) }
+        }
+        #[inline(always)]
+        fn store(self, v: __m256d, s: &mut [f64]) {
+            let s = &mut s[..4];
+            unsafe { _mm256_storeu_pd(s.as_mut_ptr(), v) }
+        }
+        #[inline(always)]
+        fn vfma(self, a: __m256d, b: __m256d, c: __m256d) -> __m256d {
+            unsafe { _mm256_fmadd_pd(a, b, c) }
+        }
+        #[inline(always)]
+        fn vadd(self, a: __m256d, b: __m256d) -> __m256d {
+            unsafe { _mm256_add_pd(a, b) }
+        }
+        #[inline(always)]
+        fn vsub(self, a: __m256d, b: __m256d) -> __m256d {
+            unsafe { _mm256_sub_pd(a, b) }
+        }
+        #[inline(always)]
+        fn vmax_abs(self, acc: __m256d, v: __m256d) -> __m256d {
+            unsafe { _mm256_max_pd(acc, _mm256_andnot_pd(_mm256_set1_pd(-0.0), v)) }
+        }
+        #[inline(always)]
+        fn hmax(self, v: __m256d) -> f64 {
+            unsafe {
+                let m = _mm_max_pd(_mm256_castpd256_pd128(v), _mm256_extractf128_pd(v, 1));
+                _mm_cvtsd_f64(_mm_max_sd(m, _mm_unpackhi_pd(m, m)))
+            }
+        }
+        #[inline(always)]
+        fn transpose4(self, r: [__m256d; 4]) -> [__m256d; 4] {
+            unsafe {
+                let t0 = _mm256_unpacklo_pd(r[0], r[1]);
+                let t1 = _mm256_unpackhi_pd(r[0], r[1]);
+                let t2 = _mm256_unpacklo_pd(r[2], r[3]);
+                let t3 = _mm256_unpackhi_pd(r[2], r[3]);
+                [
+                    _mm256_permute2f128_pd(t0, t2, 0x20),
+                    _mm256_permute2f128_pd(t1, t3, 0x20),
+                    _mm256_permute2f128_pd(t0, t2, 0x31),
+                    _mm256_permute2f128_pd(t1, t3, 0x31),
+                ]
+            }
+        }
+        #[inline(always)]
+        fn hsum(self, v: __m256d) -> f64 {
+            unsafe {
+                let lo = _mm256_castpd256_pd128(v);
+                let hi = _mm256_extractf128_pd(v, 1);
+                let s = _mm_add_pd(lo, hi);
+                _mm_cvtsd_f64(_mm_add_sd(s, _mm_unpackhi_pd(s, s)))
+            }
+        }
+        #[inline(always)]
+        fn hsum4(self, a: __m256d, b: __m256d, c: __m256d, d: __m256d) -> [f64; 4] {
+            unsafe {
+                // [a0+a1, b0+b1, a2+a3, b2+b3] and [c0+c1, d0+d1, c2+c3, d2+d3]
+                let ab = _mm256_hadd_pd(a, b);
+                let cd = _mm256_hadd_pd(c, d);
+                let lo = _mm256_permute2f128_pd(ab, cd, 0x20);
+                let hi = _mm256_permute2f128_pd(ab, cd, 0x31);
+                let mut out = [0.0; 4];
+                _mm256_storeu_pd(out.as_mut_ptr(), _mm256_add_pd(lo, hi));
+                out
+            }
+        }
     }
 }
 
@@ -85,7 +301,8 @@ macro_rules! dispatch {
         #[cfg(target_arch = "x86_64")]
         #[target_feature(enable = "avx2,fma")]
         fn avx2($($arg: $ty),*) -> $ret {
-            body($crate::linalg::Fused, $($arg),*)
+            // SAFETY: this function is compiled for, and only called on, CPUs with AVX2 and FMA.
+            body(unsafe { $crate::linalg::Avx2::new_unchecked() }, $($arg),*)
         }
         match $isa {
             #[cfg(target_arch = "x86_64")]

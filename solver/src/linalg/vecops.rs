@@ -1,39 +1,33 @@
 //! Vector kernels: dot products, `axpy`, scaling, norms (Clarabel `algebra/math_traits.rs`).
 use super::Arch;
 
-/// $x^\top y$ over `x.len()` entries (`y` at least as long). Eight independent accumulators.
+/// $x^\top y$ over `x.len()` entries (`y` at least as long). Two vector accumulators.
 #[inline(always)]
 pub(crate) fn dot<A: Arch>(arch: A, x: &[f64], y: &[f64]) -> f64 {
     let n = x.len();
     let y = &y[..n];
-    let mut acc = [0.0f64; 8];
-    let mut xc = x.chunks_exact(8);
-    let mut yc = y.chunks_exact(8);
-    for (xs, ys) in (&mut xc).zip(&mut yc) {
-        for k in 0..8 {
-            // acc_k += x_k y_k
-            acc[k] = arch.fma(xs[k], ys[k], acc[k]);
-        }
+    let (mut a0, mut a1) = (arch.zero(), arch.zero());
+    let mut o = 0;
+    while o + 8 <= n {
+        // acc += x y, eight lanes
+        a0 = arch.vfma(arch.load(&x[o..]), arch.load(&y[o..]), a0);
+        a1 = arch.vfma(arch.load(&x[o + 4..]), arch.load(&y[o + 4..]), a1);
+        o += 8;
     }
-    let (xr, yr) = (xc.remainder(), yc.remainder());
-    let mut i = 0;
-    if xr.len() >= 4 {
-        for k in 0..4 {
-            acc[k] = arch.fma(xr[k], yr[k], acc[k]);
-        }
-        i = 4;
+    if o + 4 <= n {
+        a0 = arch.vfma(arch.load(&x[o..]), arch.load(&y[o..]), a0);
+        o += 4;
     }
-    let mut tail = 0.0;
-    while i < xr.len() {
-        tail = arch.fma(xr[i], yr[i], tail);
-        i += 1;
+    let mut t = arch.hsum(arch.vadd(a0, a1));
+    while o < n {
+        t = arch.fma(x[o], y[o], t);
+        o += 1;
     }
-    ((acc[0] + acc[4]) + (acc[2] + acc[6])) + ((acc[1] + acc[5]) + (acc[3] + acc[7])) + tail
+    t
 }
 
 /// Four dot products sharing one vector: $(x_0^\top y, \dots, x_3^\top y)$, all of `y.len()`.
-/// Eight lanes per row (two AVX2 registers) so that independent FMA chains hide the latency;
-/// a four-wide step and a scalar tail finish.
+/// Two vector accumulators per row (eight independent FMA chains), one transposing reduction.
 #[inline(always)]
 pub(crate) fn dot4<A: Arch>(
     arch: A,
@@ -45,38 +39,36 @@ pub(crate) fn dot4<A: Arch>(
 ) -> [f64; 4] {
     let n = y.len();
     let xs = [&x0[..n], &x1[..n], &x2[..n], &x3[..n]];
-    let mut acc = [[0.0f64; 8]; 4];
-    let full = n - n % 8;
+    let z = arch.zero();
+    let (mut a, mut b) = ([z; 4], [z; 4]);
     let mut o = 0;
-    while o < full {
-        let yb: &[f64; 8] = y[o..o + 8].try_into().unwrap_or(&[0.0; 8]);
+    while o + 8 <= n {
+        let (y0, y1) = (arch.load(&y[o..]), arch.load(&y[o + 4..]));
         for r in 0..4 {
-            let xb: &[f64; 8] = xs[r][o..o + 8].try_into().unwrap_or(&[0.0; 8]);
-            for k in 0..8 {
-                // acc_rk += x_r,k y_k
-                acc[r][k] = arch.fma(xb[k], yb[k], acc[r][k]);
-            }
+            // acc_r += x_r y
+            a[r] = arch.vfma(arch.load(&xs[r][o..]), y0, a[r]);
+            b[r] = arch.vfma(arch.load(&xs[r][o + 4..]), y1, b[r]);
         }
         o += 8;
     }
-    if n - o >= 4 {
-        let yb: &[f64; 4] = y[o..o + 4].try_into().unwrap_or(&[0.0; 4]);
+    if o + 4 <= n {
+        let y0 = arch.load(&y[o..]);
         for r in 0..4 {
-            let xb: &[f64; 4] = xs[r][o..o + 4].try_into().unwrap_or(&[0.0; 4]);
-            for k in 0..4 {
-                acc[r][k] = arch.fma(xb[k], yb[k], acc[r][k]);
-            }
+            a[r] = arch.vfma(arch.load(&xs[r][o..]), y0, a[r]);
         }
         o += 4;
     }
-    let mut out = [0.0; 4];
-    for r in 0..4 {
-        let a = &acc[r];
-        let mut t = ((a[0] + a[4]) + (a[2] + a[6])) + ((a[1] + a[5]) + (a[3] + a[7]));
-        for i in o..n {
-            t = arch.fma(xs[r][i], y[i], t);
+    let mut out = arch.hsum4(
+        arch.vadd(a[0], b[0]),
+        arch.vadd(a[1], b[1]),
+        arch.vadd(a[2], b[2]),
+        arch.vadd(a[3], b[3]),
+    );
+    while o < n {
+        for r in 0..4 {
+            out[r] = arch.fma(xs[r][o], y[o], out[r]);
         }
-        out[r] = t;
+        o += 1;
     }
     out
 }
@@ -86,16 +78,24 @@ pub(crate) fn dot4<A: Arch>(
 pub(crate) fn axpy<A: Arch>(arch: A, a: f64, x: &[f64], y: &mut [f64]) {
     let n = x.len();
     let y = &mut y[..n];
-    let mut xc = x.chunks_exact(8);
-    let mut yc = y.chunks_exact_mut(8);
-    for (xs, ys) in (&mut xc).zip(&mut yc) {
-        for k in 0..8 {
-            // y_k += a x_k
-            ys[k] = arch.fma(a, xs[k], ys[k]);
-        }
+    let av = arch.splat(a);
+    let mut o = 0;
+    while o + 8 <= n {
+        // y += a x
+        let y0 = arch.vfma(av, arch.load(&x[o..]), arch.load(&y[o..]));
+        let y1 = arch.vfma(av, arch.load(&x[o + 4..]), arch.load(&y[o + 4..]));
+        arch.store(y0, &mut y[o..]);
+        arch.store(y1, &mut y[o + 4..]);
+        o += 8;
     }
-    for (xv, yv) in xc.remainder().iter().zip(yc.into_remainder()) {
-        *yv = arch.fma(a, *xv, *yv);
+    if o + 4 <= n {
+        let y0 = arch.vfma(av, arch.load(&x[o..]), arch.load(&y[o..]));
+        arch.store(y0, &mut y[o..]);
+        o += 4;
+    }
+    while o < n {
+        y[o] = arch.fma(a, x[o], y[o]);
+        o += 1;
     }
 }
 
@@ -112,12 +112,29 @@ pub(crate) fn axpy4<A: Arch>(
 ) {
     let n = y.len();
     let (x0, x1, x2, x3) = (&x0[..n], &x1[..n], &x2[..n], &x3[..n]);
-    for i in 0..n {
-        // y_i += a_0 x0_i + a_1 x1_i + a_2 x2_i + a_3 x3_i
-        let mut s = arch.fma(a[0], x0[i], y[i]);
-        s = arch.fma(a[1], x1[i], s);
-        s = arch.fma(a[2], x2[i], s);
-        y[i] = arch.fma(a[3], x3[i], s);
+    let av = [
+        arch.splat(a[0]),
+        arch.splat(a[1]),
+        arch.splat(a[2]),
+        arch.splat(a[3]),
+    ];
+    let mut o = 0;
+    while o + 4 <= n {
+        // y += a_0 x0 + a_1 x1 + a_2 x2 + a_3 x3
+        let mut v = arch.load(&y[o..]);
+        v = arch.vfma(av[0], arch.load(&x0[o..]), v);
+        v = arch.vfma(av[1], arch.load(&x1[o..]), v);
+        v = arch.vfma(av[2], arch.load(&x2[o..]), v);
+        v = arch.vfma(av[3], arch.load(&x3[o..]), v);
+        arch.store(v, &mut y[o..]);
+        o += 4;
+    }
+    while o < n {
+        let mut t = arch.fma(a[0], x0[o], y[o]);
+        t = arch.fma(a[1], x1[o], t);
+        t = arch.fma(a[2], x2[o], t);
+        y[o] = arch.fma(a[3], x3[o], t);
+        o += 1;
     }
 }
 
