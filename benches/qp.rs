@@ -74,7 +74,9 @@ fn ik_sequence() -> Vec<Tick> {
     let v1: Vec<f64> = (0..rows).map(|_| randn(&mut r) * 0.3).collect();
     let a0: Vec<f64> = (0..3 * n).map(|_| randn(&mut r)).collect();
     let a1: Vec<f64> = (0..3 * n).map(|_| randn(&mut r) * 0.05).collect();
-    let phase: Vec<f64> = (0..rows * n).map(|_| r.gen_range(0.0..6.28)).collect();
+    let phase: Vec<f64> = (0..rows * n)
+        .map(|_| r.gen_range(0.0..std::f64::consts::TAU))
+        .collect();
     let build = |t: usize| -> (Vec<f64>, Vec<f64>, Vec<f64>) {
         let s = t as f64 * 0.05;
         // J(t) row-major rows×n

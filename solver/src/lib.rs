@@ -48,6 +48,9 @@
 //! The kernels ([`linalg`]) are compiled for AVX2+FMA and selected at run time on x86-64; on
 //! aarch64 they use NEON and FMA, which the baseline target has.
 #![warn(missing_docs)]
+// `!(a > b)` is deliberate throughout: it is also true when NaN is involved, which must take
+// the failure branch.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 mod active_set;
 mod admm;

@@ -1,4 +1,6 @@
 //! KKT residuals of a candidate solution, shared by both methods (Clarabel `residuals.rs`).
+// Numeric kernels index several arrays in lockstep; iterator chains would hide the formulas.
+#![allow(clippy::needless_range_loop)]
 use crate::linalg::triangular::symv;
 use crate::linalg::vecops::{axpy, dot, norm_inf};
 use crate::linalg::Arch;

@@ -1,5 +1,7 @@
 //! The dense ADMM method agrees with the active-set method; polishing makes it exact; it is the
 //! fall-back when the active set gives up; both detect infeasible and unbounded problems.
+// Test fixtures index several arrays in lockstep.
+#![allow(clippy::needless_range_loop)]
 mod common;
 
 use common::*;

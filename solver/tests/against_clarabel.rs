@@ -4,6 +4,8 @@
 //! semidefinite H, and infeasible problems. Objectives agree to 1e-6 relative, our KKT
 //! residuals (computed here, independently) are at most 1e-8, and both say "infeasible" on the
 //! infeasible ones.
+// Test fixtures index several arrays in lockstep.
+#![allow(clippy::needless_range_loop)]
 mod common;
 
 use common::*;

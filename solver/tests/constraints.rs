@@ -1,6 +1,8 @@
 //! What the callers do from tick to tick: rows switched off with infinite bounds, equalities as
 //! `lo = hi` rows, unused all-zero equality slots, fixed variables, and many constraints active
 //! at a vertex; plus the multipliers' sign convention.
+// Test fixtures index several arrays in lockstep.
+#![allow(clippy::needless_range_loop)]
 mod common;
 
 use common::*;

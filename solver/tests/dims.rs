@@ -1,5 +1,7 @@
 //! Bad dimensions and bad data are refused with typed errors, by set-up and by every
 //! `update_*` call, and a refused update leaves the solver exactly as it was.
+// Test fixtures index several arrays in lockstep.
+#![allow(clippy::needless_range_loop)]
 mod common;
 
 use common::*;
@@ -23,9 +25,7 @@ fn base() -> Qp {
 }
 
 fn setup_err(p: QpProblem<'_>) -> SetupError {
-    QpSolver::setup(&p, QpSettings::default())
-        .err()
-        .expect("set-up must refuse this problem")
+    QpSolver::setup(&p, QpSettings::default()).expect_err("set-up must refuse this problem")
 }
 
 fn dim(name: &'static str) -> impl Fn(SetupError) -> bool {
@@ -201,7 +201,7 @@ fn setup_refuses_bad_settings() {
             "singular_tol",
         ),
     ] {
-        let e = QpSolver::setup(&qp.problem(), settings).err().unwrap();
+        let e = QpSolver::setup(&qp.problem(), settings).expect_err("bad settings");
         assert_eq!(e, SetupError::Settings(SettingsError::OutOfRange { name }));
     }
     let mut s = QpSolver::setup(&qp.problem(), QpSettings::default()).unwrap();

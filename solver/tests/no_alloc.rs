@@ -4,6 +4,8 @@
 //! A counting global allocator also fills fresh memory with 0x7F (as faer's tests do), so that
 //! a buffer read before it is written shows up as garbage rather than as a lucky zero. Runs
 //! with `harness = false`: the test harness's own threads allocate.
+// Test fixtures index several arrays in lockstep.
+#![allow(clippy::needless_range_loop)]
 mod common;
 
 use common::*;

@@ -1,5 +1,7 @@
 //! Every `update_*` call leads to the same solution as a fresh set-up with the new data
 //! (Clarabel `tests/data_updating.rs`), alone and all together, warm or cold.
+// Test fixtures index several arrays in lockstep.
+#![allow(clippy::needless_range_loop)]
 mod common;
 
 use common::*;
@@ -74,13 +76,16 @@ fn assert_same(updated: &mut QpSolver, reference: &QpSolver, what: &str) {
     );
 }
 
+/// A named update, and the same change applied to the problem data.
+type Step = (&'static str, fn(&mut QpSolver, &Qp), fn(&mut Qp, &Qp));
+
 #[test]
 fn each_update_matches_a_fresh_setup() {
     for case in 0..40 {
         let a = random(1000 + case);
         let b = variant(&a, 2000 + case);
         // One part of the data at a time, from a solved (warm) workspace.
-        let steps: [(&str, fn(&mut QpSolver, &Qp), fn(&mut Qp, &Qp)); 7] = [
+        let steps: [Step; 7] = [
             (
                 "h",
                 |s, q| s.update_hessian(&q.h).unwrap(),

@@ -1,6 +1,8 @@
 //! Warm starts: sequences of 200 slowly drifting problems solved warm (the previous active
 //! set) and cold agree; warm starts take fewer iterations; the working-set factorisation is
 //! reused when only g and the bounds move; explicit warm starts and resets behave.
+// Test fixtures index several arrays in lockstep.
+#![allow(clippy::needless_range_loop)]
 mod common;
 
 use common::*;

@@ -13,6 +13,8 @@
 //! $H$ is handled by proximal rounds $g \leftarrow g - \varepsilon x_k$ that reuse the
 //! factorisation and the working set.
 #![allow(non_snake_case)]
+// Numeric kernels index several arrays in lockstep; iterator chains would hide the formulas.
+#![allow(clippy::needless_range_loop)]
 
 pub(crate) mod factor;
 pub(crate) mod working_set;
@@ -253,6 +255,7 @@ struct Scan {
 }
 
 #[inline(always)]
+#[allow(clippy::too_many_arguments)]
 fn consider(
     sc: &mut Scan,
     best: &mut f64,

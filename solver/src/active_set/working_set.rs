@@ -408,3 +408,63 @@ impl WorkingSet {
         err
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::active_set::factor::HessianFactor;
+    use crate::linalg::Portable;
+    use crate::problem::{ProblemData, QpDims};
+    use crate::settings::QpSettings;
+    use rand::{Rng, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    /// Random adds (rows and bounds) and removals keep $L D L^\top = \tilde M_W \tilde M_W^\top$
+    /// (faer `llt/update.rs`: check by reconstruction).
+    #[test]
+    fn updates_reconstruct_the_gram_matrix() {
+        let mut rng = ChaCha8Rng::seed_from_u64(3);
+        for n in 1..=24 {
+            let m = 2 * n;
+            let mut d = ProblemData::zeros(QpDims { n, m_eq: 0, m });
+            let c: Vec<f64> = (0..m * n).map(|_| rng.gen_range(-1.0..1.0)).collect();
+            d.set_ineq_matrix(&c, |_, _| {});
+            let mut h = vec![0.0; n * n];
+            for i in 0..n {
+                for j in 0..n {
+                    h[j * n + i] = if i == j {
+                        2.0 + i as f64 * 0.1
+                    } else {
+                        0.3 / (1.0 + (i + j) as f64)
+                    };
+                }
+            }
+            let mut f = HessianFactor::new(n);
+            f.factorize(Portable, &h, &QpSettings::default()).unwrap();
+            let mut ws = WorkingSet::new(n, m + n);
+            let mut worst = 0.0f64;
+            for step in 0..4 * n {
+                if ws.k > 0 && (ws.k == n || rng.gen_bool(0.4)) {
+                    let pos = rng.gen_range(0..ws.k);
+                    ws.remove(pos);
+                } else {
+                    let idx = rng.gen_range(0..m + n);
+                    if ws.pos_of[idx] != NONE {
+                        continue;
+                    }
+                    let sign = if rng.gen_bool(0.5) { 1.0 } else { -1.0 };
+                    let slot = ws.take_slot();
+                    let norm2 = ws.compute_row(Portable, &d, &f, idx, sign, slot);
+                    if !ws.try_append(Portable, idx, sign, false, slot, norm2, 1e-11) {
+                        ws.give_slot(slot);
+                    }
+                }
+                worst = worst.max(ws.gram_error());
+                assert!(worst < 1e-11, "n={n} step {step}: {worst}");
+                for pos in 0..ws.k {
+                    assert_eq!(ws.pos_of[ws.con[pos]], pos);
+                }
+            }
+        }
+    }
+}

@@ -9,6 +9,8 @@
 //! $\rho$ adapts to balance the residuals (refactorising). Termination, primal and dual
 //! infeasibility follow OSQP §3.3–3.4.
 #![allow(non_snake_case)]
+// Numeric kernels index several arrays in lockstep; iterator chains would hide the formulas.
+#![allow(clippy::needless_range_loop)]
 
 use crate::linalg::cholesky::{cholesky_in_place, padded_ld};
 use crate::linalg::triangular::{backward_solve, forward_solve, symv};
@@ -349,11 +351,9 @@ pub(crate) fn solve<A: Arch>(
     } else {
         s.rho
     };
-    if w.assign_rho(d, rho0) || !w.kkt_valid {
-        if !w.factor_kkt(arch, d, s.sigma) {
-            rep.status = SolveStatus::NumericalError;
-            return rep;
-        }
+    if (w.assign_rho(d, rho0) || !w.kkt_valid) && !w.factor_kkt(arch, d, s.sigma) {
+        rep.status = SolveStatus::NumericalError;
+        return rep;
     }
     // z = Π(A x)
     constraint_values(arch, d, &w.x, &mut w.ax_eq, &mut w.ax_c);

@@ -7,6 +7,8 @@
 //! itself is built for the baseline target. Loops are written with independent accumulators so
 //! that the compiler vectorises them without re-associating floating-point sums.
 #![allow(non_snake_case)]
+// Numeric kernels index several arrays in lockstep; iterator chains would hide the formulas.
+#![allow(clippy::needless_range_loop)]
 
 pub(crate) mod cholesky;
 pub use cholesky::{padded_ld, NotPositiveDefinite};

@@ -1,5 +1,7 @@
 //! Fixtures shared by the integration tests: random QPs of every class, the clarabel reference
 //! (tolerances tightened to 1e-10) and an independent KKT check.
+// Test fixtures index several arrays in lockstep.
+#![allow(clippy::needless_range_loop)]
 #![allow(dead_code)]
 
 use clarabel::algebra::CscMatrix;
