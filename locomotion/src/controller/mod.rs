@@ -400,11 +400,16 @@ impl<K: Kinematics> Controller<K> {
 
         // --- CoM MPC (paper Sec. II-B), from the CoM the IK realises
         fk.com_jacobian(self.com_jacobian.as_view_mut());
-        let com_velocity =
-            &self.com_jacobian * nalgebra::DVectorView::from_slice(&self.v_ref, self.v_ref.len());
+        // ċ = J_c v, without a temporary
+        let mut com_velocity = Vector3::zeros();
+        for (c, vc) in self.v_ref.iter().enumerate() {
+            for r in 0..3 {
+                com_velocity[r] += self.com_jacobian[(r, c)] * vc;
+            }
+        }
         let com_state = ComState {
             position: fk.com(),
-            velocity: Vector3::new(com_velocity[0], com_velocity[1], com_velocity[2]),
+            velocity: com_velocity,
             acceleration: self
                 .mpc
                 .workspace()

@@ -19,9 +19,13 @@ pub enum SettingsError {
 /// read at every tick unless marked *setup-only*.
 #[derive(Copy, Clone, Debug, PartialEq)]
 pub struct PlannerSettings {
-    /// $T_{sw}$ of the periodic gaits (walk, moonwalk; paper Eqs. 5, 6, 9) (s). Default 0.8.
+    /// $T_{sw}$ of the periodic gaits (walk, moonwalk; paper Eqs. 5, 6, 9) (s). Default 0.6.
     pub swing_time: f64,
-    /// $T_{st}$ of the periodic gaits (s). Default 2.4 (with 4 legs: one leg in the air at a time).
+    /// $T_{st}$ of the periodic gaits (s). Default 3.0: with 4 legs each swing is followed by
+    /// 0.3 s on all four feet, so the CoM moves from one support triangle to the next through a
+    /// quadrilateral rather than across the diagonal segment the two triangles share (with no
+    /// four-foot phase, 0.8/2.4, the MPC swings the CoM ±12 cm sideways, beyond what Pholus's legs,
+    /// which have no hip roll, can follow: 1 cm CoM RMS open loop, against 3 mm with 0.6/3.0).
     pub stance_time: f64,
     /// Height of a walking or moonwalk step above the higher of lift-off and landing surface (m).
     /// Default 0.06. Lowered automatically so the vertical speed stays within the model's limit.
@@ -89,8 +93,8 @@ pub struct PlannerSettings {
 impl Default for PlannerSettings {
     fn default() -> Self {
         Self {
-            swing_time: 0.8,
-            stance_time: 2.4,
+            swing_time: 0.6,
+            stance_time: 3.0,
             step_height: 0.06,
             foothold_phase: 0.5,
             max_stride: 0.3,

@@ -76,9 +76,20 @@ impl IkProblem {
     }
 
     /// The weighted task residual $\frac12 \dot q^\top H \dot q + g^\top \dot q + c$ of a velocity.
+    ///
+    /// # Allocation
+    /// None.
     pub fn objective(&self, v: &[f64]) -> f64 {
-        let v = nalgebra::DVectorView::from_slice(v, v.len());
-        0.5 * v.dot(&(&self.h * v)) + self.g.dot(&v) + self.cost_offset
+        let n = v.len();
+        let h = self.h.as_slice();
+        let mut quad = 0.0;
+        for j in 0..n {
+            let col = &h[j * n..(j + 1) * n];
+            let hv: f64 = col.iter().zip(v).map(|(a, b)| a * b).sum();
+            quad += v[j] * hv;
+        }
+        let lin: f64 = self.g.iter().zip(v).map(|(a, b)| a * b).sum();
+        0.5 * quad + lin + self.cost_offset
     }
 
     /// Largest violation of the active equalities (the rolling constraint residual) by `v`.
@@ -136,6 +147,8 @@ pub fn build_ik_problem<P: Placements>(
     let q = fk.q();
     let r = model.wheel_radius;
     let rows = model.task_rows();
+    // Task-space weights in the residual unit of `task_space_unit` (see its docs).
+    let ts = 1.0 / (s.task_space_unit * s.task_space_unit);
     p.task_a.fill(0.0);
     p.cost_offset = 0.0;
 
@@ -145,7 +158,7 @@ pub fn build_ik_problem<P: Placements>(
     for k in 0..COM_ROWS {
         copy_row(&p.jac3, k, &mut p.task_a[k * nv..(k + 1) * nv]);
         p.task_b[k] = targets.com_velocity[k] + s.com_gain * (targets.com_position[k] - com[k]);
-        p.task_w[k] = s.com_weight;
+        p.task_w[k] = ts * s.com_weight;
     }
 
     // --- Pelvis orientation (Table I, weight 1): J_ω v = ω_ref + K_o log(R_ref Rᵀ)
@@ -161,7 +174,7 @@ pub fn build_ik_problem<P: Placements>(
             &mut p.task_a[(row0 + k) * nv..(row0 + k + 1) * nv],
         );
         p.task_b[row0 + k] = targets.pelvis_angular_velocity[k] + s.pelvis_gain * err[k];
-        p.task_w[row0 + k] = s.pelvis_weight;
+        p.task_w[row0 + k] = ts * s.pelvis_weight;
     }
 
     // --- Per leg: foot tracking, steering, upright; rolling constraints for supporting wheels
@@ -182,7 +195,7 @@ pub fn build_ik_problem<P: Placements>(
                 &mut p.task_a[(base + k) * nv..(base + k + 1) * nv],
             );
             p.task_b[base + k] = t.velocity[k] + s.foot_gain * (t.position[k] - p_hub[k]);
-            p.task_w[base + k] = s.foot_weight;
+            p.task_w[base + k] = ts * s.foot_weight;
         }
         let n = t.ground_normal;
         let spin: Unit<Vector3<f64>> = fk.joint_axis(leg.wheel);
@@ -200,22 +213,31 @@ pub fn build_ik_problem<P: Placements>(
                     row_mut(&mut p.task_a, nv, steer_row),
                 );
                 p.task_b[steer_row] = t.heading_rate + s.steering_gain * e;
-                p.task_w[steer_row] = s.steering_weight;
+                p.task_w[steer_row] = ts * s.steering_weight;
             }
             None => {
                 p.task_w[steer_row] = 0.0;
                 p.task_b[steer_row] = 0.0;
             }
         }
-        // wheel upright: d(s·n)/dt = (s × n)·ω  →  (s×n)ᵀ J_ω v = −K_u (s·n)
-        let sxn = spin.cross(&n);
-        row_combination(
-            &p.jac6,
-            &[(3, sxn.x), (4, sxn.y), (5, sxn.z)],
-            row_mut(&mut p.task_a, nv, upright_row),
-        );
-        p.task_b[upright_row] = -s.upright_gain * spin.dot(&n);
-        p.task_w[upright_row] = s.upright_weight;
+        // Wheel upright: the steering axis a along the ground normal n. It keeps the spin axis
+        // parallel to the ground (no camber) and makes steering a pure change of heading; it also
+        // fixes the one redundant direction of a leg whose three pitch joints would otherwise
+        // drift. The tilt a × n is removed by the tangential angular velocity of the hub:
+        //   t_kᵀ J_ω v = K_u t_kᵀ (a × n),  k = 1, 2, t_k ⟂ n.
+        let a = fk.joint_axis(leg.steering).into_inner();
+        let tilt = a.cross(&n);
+        let (t1, t2) = tangent_basis(&n);
+        for (k, tk) in [t1, t2].iter().enumerate() {
+            let row = upright_row + k;
+            row_combination(
+                &p.jac6,
+                &[(3, tk.x), (4, tk.y), (5, tk.z)],
+                row_mut(&mut p.task_a, nv, row),
+            );
+            p.task_b[row] = s.upright_gain * tk.dot(&tilt);
+            p.task_w[row] = ts * s.upright_weight;
+        }
 
         if t.support {
             // Rolling without slip at the contact point c = p_hub − r n of the wheel (spin rate θ̇):
@@ -225,7 +247,7 @@ pub fn build_ik_problem<P: Placements>(
             if let Some(f) = wheel_forward(&spin, &n) {
                 let l = n.cross(&f);
                 let e0 = ROLLING_ROWS * i;
-                let sxn_norm = sxn.norm();
+                let sxn_norm = spin.cross(&n).norm();
                 for c in 0..nv {
                     let lin = Vector3::new(p.jac6[(0, c)], p.jac6[(1, c)], p.jac6[(2, c)]);
                     let ang = Vector3::new(p.jac6[(3, c)], p.jac6[(4, c)], p.jac6[(5, c)]);
@@ -251,11 +273,16 @@ pub fn build_ik_problem<P: Placements>(
             s.regularisation
         };
     }
-    for pj in &model.upper_body {
-        let target = s.posture_gain * (pj.position - q[pj.q_index]);
-        p.diag_w[pj.v_index] += s.posture_weight;
-        p.diag_wt[pj.v_index] += s.posture_weight * target;
-        p.cost_offset += 0.5 * s.posture_weight * target * target;
+    for (joints, weight) in [
+        (&model.upper_body, s.posture_weight),
+        (&model.leg_posture, s.leg_posture_weight),
+    ] {
+        for pj in joints {
+            let target = s.posture_gain * (pj.position - q[pj.q_index]);
+            p.diag_w[pj.v_index] += weight;
+            p.diag_wt[pj.v_index] += weight * target;
+            p.cost_offset += 0.5 * weight * target * target;
+        }
     }
     // Wheel spin at the planned rolling speed: for a supporting wheel this agrees with the rolling
     // constraint (and keeps H strictly convex without biasing the spin); a swinging wheel is spun
@@ -332,6 +359,18 @@ pub fn build_ik_problem<P: Placements>(
         p.lb[i] = lo;
         p.ub[i] = hi;
     }
+}
+
+/// Two unit vectors spanning the plane orthogonal to the unit vector `n` (x and y for n = z).
+fn tangent_basis(n: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
+    let seed = if n.x.abs() < 0.9 {
+        Vector3::x()
+    } else {
+        Vector3::y()
+    };
+    let t1 = (seed - n * n.dot(&seed)).normalize();
+    let t2 = n.cross(&t1);
+    (t1, t2)
 }
 
 /// The world yaw of direction `f` seen along `n` (for n = z, the usual yaw).

@@ -11,9 +11,10 @@
 //! | foot (wheel hub) tracking | $J_{hub}\dot q = \dot p_{ref} + K_f(p_{ref}-p)$ | 1 |
 //! | pelvis orientation | $J_\omega\dot q = \omega_{ref} + K_o\log(R_{ref}R^\top)$ | 1 |
 //! | upper-body posture | $\dot q_j = K_p(q_{j,ref}-q_j)$ | 0.1 |
+//! | leg posture (null space; not in Table I) | $\dot q_j = K_p(q_{j,home}-q_j)$ | 0.05 |
 //! | joint-velocity minimisation | $\dot q_j = 0$ (all joints but wheel spins) | 0.1 |
 //! | steering | $n^\top J_{\omega,hub}\dot q = \dot\psi_{ref} + K_s(\psi_{ref}-\psi)$ | 1 |
-//! | wheel upright | $(s\times n)^\top J_{\omega,hub}\dot q = -K_u\, s\cdot n$ | 1 |
+//! | wheel upright (steering axis $a$ along $n$) | $(I - nn^\top) J_{\omega,hub}\dot q = K_u\, a\times n$ | 1 |
 //!
 //! Constraints: joint position limits as velocity bounds over one tick, joint velocity limits, and
 //! for each supporting wheel two equalities at the contact point $c = p_{hub} - r n$: forward speed

@@ -6,10 +6,10 @@ use super::settings::{WholeBodyIkSettings, WholeBodyIkSettingsError};
 use crate::description::{ResolvedDescription, ResolvedLeg, ResolvedPostureJoint};
 
 /// Rows of the dense (Jacobian) tasks: CoM (3), pelvis orientation (3), and per leg foot tracking
-/// (3), steering (1) and wheel upright (1).
+/// (3), steering (1) and wheel upright (2).
 pub(crate) const COM_ROWS: usize = 3;
 pub(crate) const PELVIS_ROWS: usize = 3;
-pub(crate) const ROWS_PER_LEG: usize = 5;
+pub(crate) const ROWS_PER_LEG: usize = 6;
 /// Rolling-constraint rows per supporting wheel: forward rolling and no lateral slip.
 pub(crate) const ROLLING_ROWS: usize = 2;
 
@@ -31,6 +31,8 @@ pub struct WholeBodyIkModel {
     pub(crate) v_limit: Vec<f64>,
     /// Per v index: whether it is a wheel's spin.
     pub(crate) is_wheel: Vec<bool>,
+    /// The leg joints (neither upper body nor wheel spin) with their home positions.
+    pub(crate) leg_posture: Vec<ResolvedPostureJoint>,
     pub(crate) settings: WholeBodyIkSettings,
 }
 
@@ -62,7 +64,22 @@ impl WholeBodyIkModel {
         for leg in &description.legs {
             is_wheel[leg.wheel_v] = true;
         }
+        let mut leg_posture = Vec::new();
+        for j in 0..kin.dof() {
+            let i = base_nv + j;
+            let upper = description.upper_body.iter().any(|p| p.v_index == i);
+            if !is_wheel[i] && !upper {
+                let q_index = kin.joint_idx_q(JointId::new(j));
+                leg_posture.push(ResolvedPostureJoint {
+                    joint: JointId::new(j),
+                    q_index,
+                    v_index: i,
+                    position: description.home[q_index],
+                });
+            }
+        }
         Ok(Self {
+            leg_posture,
             nq,
             nv,
             pelvis: description.pelvis,

@@ -17,13 +17,19 @@ pub struct WholeBodyIkSettings {
     pub pelvis_weight: f64,
     /// Upper-body posture weight: torso, arms, neck (Table I: 0.1).
     pub posture_weight: f64,
+    /// Leg posture weight (default 0.05; not in Table I): every joint that is neither upper body nor
+    /// a wheel spin is drawn towards the home posture. It acts in the tasks' null space only (it is
+    /// 10⁻⁵ of a task-space weight) and stops redundant leg joints from drifting: with the leg under
+    /// the hip, hip yaw and steering turn about nearly the same axis.
+    pub leg_posture_weight: f64,
     /// Joint-velocity minimisation weight (Table I: 0.1). Applied to every joint except the wheel
     /// spins, whose rates the rolling constraint sets (a wheel spins 1/r = 12.8 times faster than
     /// the hub moves, so penalising it would brake the robot).
     pub joint_velocity_weight: f64,
     /// Steering task weight: the wheel heading follows the planner's steering angle (default 1).
     pub steering_weight: f64,
-    /// Wheel-upright task weight: spin axis parallel to the ground (default 1).
+    /// Wheel-upright task weight (default 1): the steering axis along the ground normal, so the spin
+    /// axis stays parallel to the ground and steering is a pure change of heading.
     pub upright_weight: f64,
     /// Weight of matching each wheel's spin to its planned rolling speed (default 0.01): a swinging
     /// wheel touches down without slipping; for a supporting one it agrees with the rolling
@@ -48,6 +54,17 @@ pub struct WholeBodyIkSettings {
     pub joint_limit_margin: f64,
     /// Fraction of each joint's URDF velocity limit the IK may command (default 1).
     pub velocity_limit_scale: f64,
+    /// Unit in which the task-space residuals (CoM, feet, pelvis, steering, wheel upright) are
+    /// measured against the joint-space ones (posture, joint velocity, in rad/s): m for lengths,
+    /// rad for angles (default 0.01, i.e. cm/s and 10 mrad/s).
+    ///
+    /// Table I's weights are relative, so they only mean something with the residuals' units. In SI
+    /// units the joint-velocity weight of 0.1 would cost a 92 kg robot shifting its CoM over fixed
+    /// feet about as much as it gains: the base moves at roughly a seventh of the commanded speed and
+    /// the feedback has to catch up (measured open loop: 2-3 cm CoM RMS walking). With 1 cm the
+    /// weights keep their ratios within each space, tracking is tight, and the joint-velocity term
+    /// still damps singular directions.
+    pub task_space_unit: f64,
     /// Bound on the magnitude of every base velocity coordinate (m/s and rad/s, default 5); keeps a
     /// degenerate task set from commanding an absurd base motion.
     pub max_base_velocity: f64,
@@ -60,6 +77,7 @@ impl Default for WholeBodyIkSettings {
             foot_weight: 1.0,
             pelvis_weight: 1.0,
             posture_weight: 0.1,
+            leg_posture_weight: 0.5,
             joint_velocity_weight: 0.1,
             steering_weight: 1.0,
             upright_weight: 1.0,
@@ -73,6 +91,7 @@ impl Default for WholeBodyIkSettings {
             upright_gain: 10.0,
             joint_limit_margin: 0.01,
             velocity_limit_scale: 1.0,
+            task_space_unit: 0.01,
             max_base_velocity: 5.0,
         }
     }
@@ -101,6 +120,7 @@ impl WholeBodyIkSettings {
             ("pelvis_weight", self.pelvis_weight),
             ("posture_weight", self.posture_weight),
             ("joint_velocity_weight", self.joint_velocity_weight),
+            ("leg_posture_weight", self.leg_posture_weight),
             ("steering_weight", self.steering_weight),
             ("upright_weight", self.upright_weight),
             ("wheel_spin_weight", self.wheel_spin_weight),
@@ -124,6 +144,7 @@ impl WholeBodyIkSettings {
             ("regularisation", self.regularisation),
             ("velocity_limit_scale", self.velocity_limit_scale),
             ("max_base_velocity", self.max_base_velocity),
+            ("task_space_unit", self.task_space_unit),
         ];
         for (name, v) in positive {
             if !(v.is_finite() && v > 0.0) {

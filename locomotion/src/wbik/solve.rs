@@ -53,8 +53,9 @@ pub enum IkError {
     },
 }
 
-/// Weight of the rolling constraints when they are relaxed into tasks.
-const RELAXED_ROLLING_WEIGHT: f64 = 1e4;
+/// Weight of the rolling constraints when they are relaxed into tasks, relative to the heaviest
+/// task-space weight.
+const RELAXED_ROLLING_FACTOR: f64 = 1e3;
 
 /// The whole-body IK's mutable part: the QP buffers, the solver and the last solution.
 ///
@@ -171,6 +172,14 @@ impl WholeBodyIk {
         } else {
             // Relax: rolling rows become tasks ½ w ‖A_eq v − b_eq‖² added to H and g.
             let nv = model.nv();
+            let st = model.settings();
+            let unit = st.task_space_unit;
+            let heaviest = st
+                .com_weight
+                .max(st.foot_weight)
+                .max(st.pelvis_weight)
+                .max(1.0);
+            let w_roll = RELAXED_ROLLING_FACTOR * heaviest / (unit * unit);
             self.h_relaxed.copy_from_slice(p.h.as_slice());
             self.g_relaxed.copy_from_slice(p.g.as_slice());
             for r in 0..p.a_eq.nrows() {
@@ -182,9 +191,9 @@ impl WholeBodyIk {
                     if aj == 0.0 {
                         continue;
                     }
-                    self.g_relaxed[j] -= RELAXED_ROLLING_WEIGHT * aj * p.b_eq[r];
+                    self.g_relaxed[j] -= w_roll * aj * p.b_eq[r];
                     for i in 0..nv {
-                        self.h_relaxed[j * nv + i] += RELAXED_ROLLING_WEIGHT * p.a_eq[(r, i)] * aj;
+                        self.h_relaxed[j * nv + i] += w_roll * p.a_eq[(r, i)] * aj;
                     }
                 }
             }
