@@ -18,9 +18,9 @@ fn seg(duration: f64, mode: ControlMode, vx: f64, vy: f64, w: f64) -> Segment {
 
 fn check(name: &str, s: &RunStats) {
     println!(
-        "{name}: ticks {} com {:.4} foot {:.4} (max {:.4}) rolling {:.1e} steer {:.3} limits {:.1e} swings {} pen {:.4} patterns {:?} x {:.3}",
+        "{name}: ticks {} com {:.4} foot {:.4} (max {:.4}) rolling {:.1e} steer {:.3} limits {:.1e} swings {} pen {:.4} arms {:.2} lat {:.3} patterns {:?} x {:.3}",
         s.ticks, s.com_rms, s.foot_rms, s.foot_max, s.max_rolling_residual, s.max_steering_error,
-        s.joint_limit_violation, s.swings, s.max_penetration, s.patterns, s.final_q[0]
+        s.joint_limit_violation, s.swings, s.max_penetration, s.max_upper_body_speed, s.max_lateral_com, s.patterns, s.final_q[0]
     );
     assert_eq!(s.faults, 0, "{name}: faults");
     assert!(s.com_rms < 0.01, "{name}: CoM RMS {}", s.com_rms);
@@ -96,14 +96,19 @@ fn thin_plane_crossing() {
         &terrain,
         &[
             seg(1.0, ControlMode::Stop, 0.0, 0.0, 0.0),
-            seg(16.0, ControlMode::HybridCrossing, 0.1, 0.0, 0.0),
+            seg(20.0, ControlMode::HybridCrossing, 0.1, 0.0, 0.0),
             seg(2.0, ControlMode::Stop, 0.0, 0.0, 0.0),
         ],
     );
     check("thin plane", &s);
     assert!(s.swings >= 2);
     assert!(s.max_penetration < 1e-3);
-    assert!(s.final_q[0] > 1.6);
+    // Both left wheels past the plane (it ends at x = 1.225).
+    assert!(
+        s.final_q[0] - 0.25 - 0.085 > 1.225,
+        "stopped at {}",
+        s.final_q[0]
+    );
 }
 
 #[test]

@@ -66,10 +66,13 @@ fn crossing_prediction_matches_the_executed_swings() {
     let mut terrain = Terrain::default();
     terrain.push(block(1.5, 0.222, 0.03, 0.2, 0.10)).unwrap();
     let (count, mism, worst) = compare(&terrain, MotionMode::HybridCrossing, 0.1, 30.0);
-    // Contact switches may fall a knot apart (predicted lift-off vs the tick it happens).
+    // Contact switches may fall a knot apart (predicted lift-off vs the tick it happens). The
+    // prediction holds the currently allowed speed; when the planner later slows down to keep the
+    // support gap before the next lift-off, supporting points predicted past that moment run
+    // ahead of where the feet will be, by at most the speed lost over the horizon (1 cm here).
     assert!(count > 1000);
     assert!((mism as f64) < 0.01 * count as f64, "{mism} of {count}");
-    assert!(worst < 1e-6, "{worst}");
+    assert!(worst < 0.015, "{worst}");
 }
 
 #[test]

@@ -43,6 +43,17 @@ fn overlap_speed(depth: f64, height: f64) -> f64 {
     (wheelbase - conflict) / (2.0 * t_up)
 }
 
+/// Speed below which LH lifts at least `support_gap` after LF lands, so the planner need not slow
+/// down at all (the overlap speed with the support gap added to LF's time in the air).
+fn gap_free_speed(depth: f64, height: f64) -> f64 {
+    let m = PlannerModel::pholus();
+    let s = PlannerSettings::default();
+    let rf = wheel_footprint_radius(m.wheel_radius, m.wheel_width);
+    let conflict = depth + 2.0 * (rf + s.horizontal_margin) + 3.0 * s.preview_step;
+    let t_up = lift_time(height + s.clearance, m.max_vertical_speed);
+    (0.5 - conflict) / (2.0 * t_up + s.support_gap)
+}
+
 fn min_speed_after(r: &Run, t0: f64) -> f64 {
     r.outputs
         .iter()
@@ -57,7 +68,9 @@ fn overlaps(a: &[(f64, f64)], b: &[(f64, f64)]) -> bool {
 
 #[test]
 fn thin_plane_at_slow_speed_gives_pattern_a_without_stopping() {
-    let r = run(&thin_plane(), 32.0, cross(0.1));
+    let v = 0.8 * gap_free_speed(0.03, 0.10);
+    assert!(v > 0.06, "a slow but useful speed: {v}");
+    let r = run(&thin_plane(), 40.0, cross(v));
     assert_eq!(swings(&r, LF).len(), 1);
     assert_eq!(swings(&r, LH).len(), 1);
     assert!(swings(&r, RF).is_empty() && swings(&r, RH).is_empty());
@@ -66,10 +79,7 @@ fn thin_plane_at_slow_speed_gives_pattern_a_without_stopping() {
         "LF lands before LH lifts"
     );
     assert_eq!(r.graph.patterns(), vec![CrossingPattern::Single]);
-    assert!(
-        (min_speed_after(&r, 1.0) - 0.1).abs() < 1e-9,
-        "kept driving"
-    );
+    assert!((min_speed_after(&r, 1.0) - v).abs() < 1e-9, "kept driving");
     assert!(
         r.max_penetration < 1e-9,
         "penetration {}",

@@ -720,9 +720,10 @@ impl HybridPlanner {
                         continue;
                     }
                     let other = &self.legs[j];
+                    let gap = self.settings.support_gap;
                     let Some(go) = self.gate[j] else {
                         if other.swing {
-                            // Already past its conflict: its landing time.
+                            // Already past its conflict: its landing time, then the support gap.
                             let rem = if other.descending {
                                 other.t_td - t
                             } else {
@@ -732,8 +733,11 @@ impl HybridPlanner {
                                 )
                             };
                             if !self.may_overlap(i, j) {
-                                wait = f64::max(wait, rem.max(0.0));
+                                wait = f64::max(wait, rem.max(0.0) + gap);
                             }
+                        } else if !self.may_overlap(i, j) && other.t_td > 0.0 {
+                            // Landed a moment ago: the rest of the support gap.
+                            wait = f64::max(wait, gap - (t - other.t_td));
                         }
                         continue;
                     };
@@ -745,7 +749,7 @@ impl HybridPlanner {
                         (other.t_td - t).max(0.0)
                     } else {
                         lift_time(go.apex - go.z_after, self.model.max_vertical_speed)
-                    };
+                    } + gap;
                     let d_other = (go.end - tau).max(0.0);
                     if rem + 0.0 > wait || d_other > wait_dist {
                         wait = wait.max(rem);

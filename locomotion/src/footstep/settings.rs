@@ -58,6 +58,12 @@ pub struct PlannerSettings {
     /// sides (Fig. 3 c, bounding-like). Below this an obstacle cannot be crossed by stepping over
     /// (Fig. 3 d, jump-like) and the planner stops before it. Default 2.
     pub min_support_legs_forced: usize,
+    /// Least time on all supporting feet between the touch-down of one crossing swing and the
+    /// lift-off of the next that may not overlap it (s). Default 0.3 (three MPC knots): the CoM moves
+    /// from one support triangle to the next through the quadrilateral between them; without it a
+    /// lift-off right after a touch-down leaves the MPC a two-foot segment at that knot. The planner
+    /// slows down to keep it, as for pattern (b).
+    pub support_gap: f64,
     /// Allow speed-induced overlapping swings that keep `min_support_legs_forced` supports (Fig. 3 b,
     /// pace-like), for an MPC that holds the ZMP on a segment support. Default false: slow down to
     /// Fig. 3 a instead.
@@ -105,6 +111,7 @@ impl Default for PlannerSettings {
             min_support_legs: 3,
             min_support_legs_forced: 2,
             allow_pace: false,
+            support_gap: 0.3,
             preview_distance: 2.5,
             preview_step: 0.02,
             stop_margin: 0.03,
@@ -153,6 +160,7 @@ impl PlannerSettings {
             ("gait_start_delay", self.gait_start_delay),
             ("horizontal_margin", self.horizontal_margin),
             ("stop_margin", self.stop_margin),
+            ("support_gap", self.support_gap),
         ];
         for (name, value) in nonneg {
             if !(value.is_finite() && value >= 0.0) {

@@ -268,7 +268,12 @@ pub fn build_ik_problem<P: Placements>(
         p.diag_w[i] = if model.is_wheel[i] {
             0.0
         } else if i >= 6 {
-            s.regularisation + s.joint_velocity_weight
+            s.regularisation
+                + if model.is_leg[i] {
+                    s.leg_joint_velocity_weight
+                } else {
+                    s.joint_velocity_weight
+                }
         } else {
             s.regularisation
         };

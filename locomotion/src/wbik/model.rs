@@ -33,6 +33,10 @@ pub struct WholeBodyIkModel {
     pub(crate) is_wheel: Vec<bool>,
     /// The leg joints (neither upper body nor wheel spin) with their home positions.
     pub(crate) leg_posture: Vec<ResolvedPostureJoint>,
+    /// Per v index: whether it is a leg joint (in `leg_posture`).
+    pub(crate) is_leg: Vec<bool>,
+    /// Per v index: whether it is an upper-body joint.
+    pub(crate) is_upper_body: Vec<bool>,
     pub(crate) settings: WholeBodyIkSettings,
 }
 
@@ -78,8 +82,18 @@ impl WholeBodyIkModel {
                 });
             }
         }
+        let mut is_upper_body = vec![false; nv];
+        for p in &description.upper_body {
+            is_upper_body[p.v_index] = true;
+        }
+        let mut is_leg = vec![false; nv];
+        for p in &leg_posture {
+            is_leg[p.v_index] = true;
+        }
         Ok(Self {
             leg_posture,
+            is_leg,
+            is_upper_body,
             nq,
             nv,
             pelvis: description.pelvis,
@@ -145,7 +159,10 @@ impl WholeBodyIkModel {
     /// Velocity limit the IK applies to the coordinate at v index `i`: the URDF limit scaled by
     /// `velocity_limit_scale` for a joint, `max_base_velocity` for a base coordinate.
     pub fn velocity_limit(&self, i: usize) -> f64 {
-        if self.v_limit[i].is_finite() {
+        if self.is_upper_body[i] {
+            (self.v_limit[i] * self.settings.velocity_limit_scale)
+                .min(self.settings.upper_body_velocity_limit)
+        } else if self.v_limit[i].is_finite() {
             self.v_limit[i] * self.settings.velocity_limit_scale
         } else if i < 6 {
             self.settings.max_base_velocity

@@ -22,7 +22,15 @@ pub struct WholeBodyIkSettings {
     /// 10⁻⁵ of a task-space weight) and stops redundant leg joints from drifting: with the leg under
     /// the hip, hip yaw and steering turn about nearly the same axis.
     pub leg_posture_weight: f64,
-    /// Joint-velocity minimisation weight (Table I: 0.1). Applied to every joint except the wheel
+    /// Joint-velocity minimisation weight on the leg joints (default 0.01; Table I's 0.1 is kept for
+    /// the other joints, see [`Self::joint_velocity_weight`]). The legs must move whenever the base
+    /// moves over supporting feet, so Table I's weight there costs the base's motion about as much as
+    /// the CoM task gains (measured open loop: the base lags to a seventh of its reference speed and
+    /// the CoM trails by 2-3 cm while walking). 0.01 still damps the legs' singular directions; the
+    /// velocity limits bound them.
+    pub leg_joint_velocity_weight: f64,
+    /// Joint-velocity minimisation weight (Table I: 0.1) on the upper body and any joint that is
+    /// neither a leg joint nor a wheel spin. Applied to every joint except the wheel
     /// spins, whose rates the rolling constraint sets (a wheel spins 1/r = 12.8 times faster than
     /// the hub moves, so penalising it would brake the robot).
     pub joint_velocity_weight: f64,
@@ -65,6 +73,9 @@ pub struct WholeBodyIkSettings {
     /// weights keep their ratios within each space, tracking is tight, and the joint-velocity term
     /// still damps singular directions.
     pub task_space_unit: f64,
+    /// Velocity limit of the upper-body joints in the IK (rad/s, default 1.0), below their URDF limits:
+    /// the CoM task may use the torso and arms as counterweights (paper Sec. III), but gently.
+    pub upper_body_velocity_limit: f64,
     /// Bound on the magnitude of every base velocity coordinate (m/s and rad/s, default 5); keeps a
     /// degenerate task set from commanding an absurd base motion.
     pub max_base_velocity: f64,
@@ -77,8 +88,9 @@ impl Default for WholeBodyIkSettings {
             foot_weight: 1.0,
             pelvis_weight: 1.0,
             posture_weight: 0.1,
-            leg_posture_weight: 0.5,
+            leg_posture_weight: 0.05,
             joint_velocity_weight: 0.1,
+            leg_joint_velocity_weight: 0.01,
             steering_weight: 1.0,
             upright_weight: 1.0,
             wheel_spin_weight: 0.01,
@@ -92,6 +104,7 @@ impl Default for WholeBodyIkSettings {
             joint_limit_margin: 0.01,
             velocity_limit_scale: 1.0,
             task_space_unit: 0.01,
+            upper_body_velocity_limit: 1.0,
             max_base_velocity: 5.0,
         }
     }
@@ -120,6 +133,7 @@ impl WholeBodyIkSettings {
             ("pelvis_weight", self.pelvis_weight),
             ("posture_weight", self.posture_weight),
             ("joint_velocity_weight", self.joint_velocity_weight),
+            ("leg_joint_velocity_weight", self.leg_joint_velocity_weight),
             ("leg_posture_weight", self.leg_posture_weight),
             ("steering_weight", self.steering_weight),
             ("upright_weight", self.upright_weight),
@@ -145,6 +159,7 @@ impl WholeBodyIkSettings {
             ("velocity_limit_scale", self.velocity_limit_scale),
             ("max_base_velocity", self.max_base_velocity),
             ("task_space_unit", self.task_space_unit),
+            ("upper_body_velocity_limit", self.upper_body_velocity_limit),
         ];
         for (name, v) in positive {
             if !(v.is_finite() && v > 0.0) {

@@ -35,6 +35,8 @@ pub struct RunStats {
     pub swings: usize,
     pub patterns: Vec<hylo_locomotion::footstep::CrossingPattern>,
     pub max_penetration: f64,
+    pub max_upper_body_speed: f64,
+    pub max_lateral_com: f64,
 }
 
 /// The home configuration standing on z = `ground`.
@@ -92,11 +94,19 @@ pub fn run(
                 stats.max_rolling_residual = stats.max_rolling_residual.max(ik.rolling_residual);
             }
             q.copy_from_slice(ctrl.commanded_configuration());
+            for pj in &desc.upper_body {
+                let w = ctrl.commanded_velocity()[pj.v_index].abs();
+                stats.max_upper_body_speed = stats.max_upper_body_speed.max(w);
+            }
             t += dt;
             stats.ticks += 1;
             let fk = kin.forward_kinematics(&mut ws, &q).unwrap();
             let targets = ctrl.ik_targets();
             let ce = fk.com() - targets.com_position;
+            let centre = ctrl.planner().output().centre;
+            let rel = targets.com_position - centre.position;
+            let lateral = -rel.x * centre.yaw.sin() + rel.y * centre.yaw.cos();
+            stats.max_lateral_com = stats.max_lateral_com.max(lateral.abs());
             com2 += ce.norm_squared();
             for (i, leg) in desc.legs.iter().enumerate() {
                 let hub = fk.frame_pose(leg.hub).translation.vector;

@@ -160,3 +160,66 @@ pub fn clarabel_solve(p: &IkProblem) -> (bool, Vec<f64>) {
     );
     (ok, solver.solution.x.clone())
 }
+
+/// Polishes an interior-point solution: takes the simple bounds that `x` holds within `tol` as
+/// active, fixes those variables at their bounds, and solves the remaining equality-constrained QP
+/// exactly (KKT system by LU). Interior-point solvers stop a little inside active bounds (by up to
+/// ~1e-5 here, where a weakly active bound's multiplier is tiny); the polished point is the exact
+/// optimum for the active set clarabel identified, independently of hylo-solver. Returns `None` if
+/// the KKT system is singular or the polished point violates a bound.
+pub fn polish(p: &IkProblem, x: &[f64], tol: f64) -> Option<Vec<f64>> {
+    use nalgebra::{DMatrix, DVector};
+    let n = x.len();
+    let mut fixed: Vec<Option<f64>> = vec![None; n];
+    for i in 0..n {
+        if (x[i] - p.lb[i]).abs() < tol {
+            fixed[i] = Some(p.lb[i]);
+        } else if (x[i] - p.ub[i]).abs() < tol {
+            fixed[i] = Some(p.ub[i]);
+        }
+    }
+    let free: Vec<usize> = (0..n).filter(|&i| fixed[i].is_none()).collect();
+    let rows: Vec<usize> = (0..p.a_eq.nrows()).filter(|&r| p.eq_active[r]).collect();
+    let (nf, m) = (free.len(), rows.len());
+    let mut k = DMatrix::zeros(nf + m, nf + m);
+    let mut rhs = DVector::zeros(nf + m);
+    for (a, &i) in free.iter().enumerate() {
+        let mut r = -p.g[i];
+        for (j, f) in fixed.iter().enumerate() {
+            if let Some(v) = f {
+                r -= p.h[(i, j)] * v;
+            }
+        }
+        rhs[a] = r;
+        for (b, &j) in free.iter().enumerate() {
+            k[(a, b)] = p.h[(i, j)];
+        }
+        for (c, &row) in rows.iter().enumerate() {
+            k[(a, nf + c)] = p.a_eq[(row, i)];
+            k[(nf + c, a)] = p.a_eq[(row, i)];
+        }
+    }
+    for (c, &row) in rows.iter().enumerate() {
+        let mut r = p.b_eq[row];
+        for (j, f) in fixed.iter().enumerate() {
+            if let Some(v) = f {
+                r -= p.a_eq[(row, j)] * v;
+            }
+        }
+        rhs[nf + c] = r;
+    }
+    let sol = k.lu().solve(&rhs)?;
+    let mut out = x.to_vec();
+    for (a, &i) in free.iter().enumerate() {
+        out[i] = sol[a];
+    }
+    for i in 0..n {
+        if let Some(v) = fixed[i] {
+            out[i] = v;
+        }
+        if out[i] < p.lb[i] - 1e-9 || out[i] > p.ub[i] + 1e-9 {
+            return None;
+        }
+    }
+    Some(out)
+}
