@@ -10,7 +10,6 @@ use hylo_dynamics::Terrain;
 use hylo_locomotion::controller::{
     ControlCommand, ControlMode, Controller, ControllerSettings, MeasuredState,
 };
-use hylo_robot::Kinematics;
 use nalgebra::Vector3;
 
 fn compare(mode: ControlMode, vx: f64, terrain: &Terrain, seconds: f64) -> (usize, f64, usize) {
