@@ -14,6 +14,7 @@ const FRAMES: &[&str] = &[
     "wheel_hub_rf",
     "wheel_hub_lh",
     "wheel_hub_rh",
+    "imu",
 ];
 
 fn main() {

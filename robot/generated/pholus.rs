@@ -1,6 +1,6 @@
 // @generated from urdf/pholus.urdf (sha256 a8b4e1b8a1b4b3287d3f77f3817cd2c2ab846d3fb17a15a30b296aa282ac083b). Do not edit.
 //
-// Analytic kinematics of robot 'pholus' (41 joints), frames pelvis, torso, wheel_hub_lf, wheel_hub_rf, wheel_hub_lh, wheel_hub_rh.
+// Analytic kinematics of robot 'pholus' (41 joints), frames pelvis, torso, wheel_hub_lf, wheel_hub_rf, wheel_hub_lh, wheel_hub_rh, imu.
 // Written by hylo-robot-codegen from robot/build.rs at every build where the URDF or the
 // generator changes. Body frames below are joint-aligned (the URDF link frame turned so
 // that z is the joint axis); the frames placed for the caller are the URDF ones.
@@ -17,7 +17,7 @@ pub const NV: usize = 47;
 /// Number of actuated joints.
 pub const DOF: usize = 41;
 /// Number of frames the generated kinematics place.
-pub const NFRAMES: usize = 6;
+pub const NFRAMES: usize = 7;
 /// Total mass, kg.
 pub const TOTAL_MASS: f64 = 91.99999999999999;
 /// Floating or fixed base.
@@ -610,6 +610,7 @@ pub const FRAME_NAMES: [&str; NFRAMES] = [
     "wheel_hub_rf",
     "wheel_hub_lh",
     "wheel_hub_rh",
+    "imu",
 ];
 /// The frames the generated kinematics place.
 #[derive(Copy, Clone, Debug, PartialEq, Eq, Hash)]
@@ -626,6 +627,8 @@ pub enum Frame {
     WheelHubLh = 4,
     /// Frame `wheel_hub_rh`.
     WheelHubRh = 5,
+    /// Frame `imu`.
+    Imu = 6,
 }
 impl Frame {
     /// Every frame, in index order.
@@ -636,6 +639,7 @@ impl Frame {
         Frame::WheelHubRf,
         Frame::WheelHubLh,
         Frame::WheelHubRh,
+        Frame::Imu,
     ];
     /// The frame of that index.
     pub const fn from_index(index: usize) -> Option<Frame> {
@@ -646,6 +650,7 @@ impl Frame {
             3 => Some(Frame::WheelHubRf),
             4 => Some(Frame::WheelHubLh),
             5 => Some(Frame::WheelHubRh),
+            6 => Some(Frame::Imu),
             _ => None,
         }
     }
@@ -1959,6 +1964,13 @@ pub fn forward_kinematics(q: &[f64; NQ], s: &mut State) {
         world_from_ankle_rh_x,
     ];
     s.frame_position[5] = world_from_wheel_hub_rh_p;
+    // frame imu (on body pelvis)
+    s.frame_rotation[6] = [
+        world_from_pelvis_x,
+        world_from_pelvis_y,
+        world_from_pelvis_z,
+    ];
+    s.frame_position[6] = world_from_pelvis_p;
     // centre of mass: first moments h = sum of m c over each subtree, from the leaves up
     let com_arm_r_7_link = [
         world_from_arm_r_7_p[0] - 0.095 * world_from_arm_r_7_z[0],
@@ -2447,6 +2459,7 @@ pub fn frame_jacobian(s: &State, frame: Frame, out: &mut DMatrixViewMut<'_, f64>
         Frame::WheelHubRf => frame_jacobian_wheel_hub_rf(s, out),
         Frame::WheelHubLh => frame_jacobian_wheel_hub_lh(s, out),
         Frame::WheelHubRh => frame_jacobian_wheel_hub_rh(s, out),
+        Frame::Imu => frame_jacobian_imu(s, out),
     }
 }
 /// Writes column `c` of a 6-row matrix (its rows are contiguous in a column-major view).
@@ -3157,6 +3170,65 @@ pub fn frame_jacobian_wheel_hub_rh(s: &State, out: &mut DMatrixViewMut<'_, f64>)
             ],
         );
     }
+    set_column6(out, 29, [0.0; 6]);
+    set_column6(out, 30, [0.0; 6]);
+    set_column6(out, 31, [0.0; 6]);
+    set_column6(out, 32, [0.0; 6]);
+    set_column6(out, 33, [0.0; 6]);
+    set_column6(out, 34, [0.0; 6]);
+    set_column6(out, 35, [0.0; 6]);
+    set_column6(out, 36, [0.0; 6]);
+    set_column6(out, 37, [0.0; 6]);
+    set_column6(out, 38, [0.0; 6]);
+    set_column6(out, 39, [0.0; 6]);
+    set_column6(out, 40, [0.0; 6]);
+    set_column6(out, 41, [0.0; 6]);
+    set_column6(out, 42, [0.0; 6]);
+    set_column6(out, 43, [0.0; 6]);
+    set_column6(out, 44, [0.0; 6]);
+    set_column6(out, 45, [0.0; 6]);
+    set_column6(out, 46, [0.0; 6]);
+}
+/// Jacobian of frame `imu` (6 x NV, rows [linear; angular], world-aligned at the frame origin), written into `out` in full. Does nothing if `out` is not 6 x NV.
+pub fn frame_jacobian_imu(s: &State, out: &mut DMatrixViewMut<'_, f64>) {
+    if out.nrows() != 6 || out.ncols() != NV {
+        return;
+    }
+    let p = s.frame_position[6];
+    // floating base: linear columns [I; 0], angular columns [-[x - p]x; I]
+    {
+        let x = p;
+        let r = [x[0] - s.q[0], x[1] - s.q[1], x[2] - s.q[2]];
+        set_column6(out, 0, [1.0, 0.0, 0.0, 0.0, 0.0, 0.0]);
+        set_column6(out, 1, [0.0, 1.0, 0.0, 0.0, 0.0, 0.0]);
+        set_column6(out, 2, [0.0, 0.0, 1.0, 0.0, 0.0, 0.0]);
+        set_column6(out, 3, [0.0, -r[2], r[1], 1.0, 0.0, 0.0]);
+        set_column6(out, 4, [r[2], 0.0, -r[0], 0.0, 1.0, 0.0]);
+        set_column6(out, 5, [-r[1], r[0], 0.0, 0.0, 0.0, 1.0]);
+    }
+    set_column6(out, 6, [0.0; 6]);
+    set_column6(out, 7, [0.0; 6]);
+    set_column6(out, 8, [0.0; 6]);
+    set_column6(out, 9, [0.0; 6]);
+    set_column6(out, 10, [0.0; 6]);
+    set_column6(out, 11, [0.0; 6]);
+    set_column6(out, 12, [0.0; 6]);
+    set_column6(out, 13, [0.0; 6]);
+    set_column6(out, 14, [0.0; 6]);
+    set_column6(out, 15, [0.0; 6]);
+    set_column6(out, 16, [0.0; 6]);
+    set_column6(out, 17, [0.0; 6]);
+    set_column6(out, 18, [0.0; 6]);
+    set_column6(out, 19, [0.0; 6]);
+    set_column6(out, 20, [0.0; 6]);
+    set_column6(out, 21, [0.0; 6]);
+    set_column6(out, 22, [0.0; 6]);
+    set_column6(out, 23, [0.0; 6]);
+    set_column6(out, 24, [0.0; 6]);
+    set_column6(out, 25, [0.0; 6]);
+    set_column6(out, 26, [0.0; 6]);
+    set_column6(out, 27, [0.0; 6]);
+    set_column6(out, 28, [0.0; 6]);
     set_column6(out, 29, [0.0; 6]);
     set_column6(out, 30, [0.0; 6]);
     set_column6(out, 31, [0.0; 6]);

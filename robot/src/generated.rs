@@ -31,7 +31,8 @@ pub struct GeneratedJoint {
 }
 
 /// Pholus with its kinematics generated at build time: straight-line code for the frames
-/// `pelvis`, `torso` and `wheel_hub_{lf,rf,lh,rh}` (frame ids 0..6 in that order), every joint's axis
+/// `pelvis`, `torso`, `wheel_hub_{lf,rf,lh,rh}` and `imu` (frame ids 0..7 in that order; the IMU for
+/// the state estimator), every joint's axis
 /// and origin, the CoM and its Jacobian. Agrees with the runtime [`RobotModel`](crate::RobotModel)
 /// of the same URDF to 1e-12 (tested), and needs no heap at all: its workspace is a fixed-size
 /// array of about 4 kB.

@@ -54,7 +54,7 @@
 //! | item | what |
 //! |---|---|
 //! | [`RobotModel`] | runtime model of any URDF (`from_urdf_file`, `from_urdf_str`, `_with(&LoadSettings)` for a fixed base); every link is a frame |
-//! | [`PholusModel`] | Pholus, kinematics generated at build time; frames `pelvis`, `torso`, `wheel_hub_{lf,rf,lh,rh}` (ids 0..6); heap-free workspace |
+//! | [`PholusModel`] | Pholus, kinematics generated at build time; frames `pelvis`, `torso`, `wheel_hub_{lf,rf,lh,rh}`, `imu` (ids 0..7); heap-free workspace |
 //! | [`Kinematics`] | `new_workspace`, `forward_kinematics(&ws, q) -> Result<Placements>`, `name`, `base`, `nq`, `nv`, `dof`, `total_mass`, `frame_count`, `frame_id`, `frame_name`, `joint_id`, `joint_name`, `joint_kind`, `joint_limits`, `joint_idx_q`, `joint_idx_v`, `joint_names` |
 //! | [`Placements`] | `q`, `frame_pose` (`world_from_frame`), `frame_jacobian` (6×nv), `com`, `com_jacobian` (3×nv), `joint_axis` (world; wheel spin axes), `joint_origin` (world) |
 //! | [`integrate`], [`difference`], [`neutral_configuration`] | the configuration-space rules above |

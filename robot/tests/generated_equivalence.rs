@@ -50,7 +50,8 @@ fn model_facts_match() {
             "wheel_hub_lf",
             "wheel_hub_rf",
             "wheel_hub_lh",
-            "wheel_hub_rh"
+            "wheel_hub_rh",
+            "imu"
         ]
     );
     assert_eq!(generated.frame_id("wheel_hub_rh"), Some(FrameId::new(5)));
