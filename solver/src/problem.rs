@@ -97,6 +97,18 @@ impl Kind {
         TABLE[code]
     }
 
+    /// The kind of a bound code from [`Kind::of_bounds`] (`0..=3` or `7`).
+    #[inline(always)]
+    pub(crate) fn of_code(code: u8) -> Kind {
+        match code {
+            0 => Kind::Free,
+            1 => Kind::Lower,
+            2 => Kind::Upper,
+            3 => Kind::Range,
+            _ => Kind::Equality,
+        }
+    }
+
     /// Whether the lower (`sign < 0`) or upper (`sign > 0`) side can be active.
     pub(crate) fn has_side(self, sign: f64) -> bool {
         match self {
@@ -540,35 +552,31 @@ impl ProblemData {
     /// Recomputes the kinds and the check list of the rows of $C$. Returns whether any row
     /// changed between equality, zero, and inequality (the working set must then be rebuilt).
     fn classify_ineq(&mut self) -> bool {
-        let mut structural = false;
-        let (mut count, mut zeros, mut equalities) = (0usize, 0usize, 0usize);
-        let check = &mut self.ineq_check;
-        let rows = self
-            .lo
-            .iter()
-            .zip(&self.hi)
-            .zip(&self.c_nonzero)
-            .zip(self.ineq_kind.iter_mut());
-        for (i, (((&lo, &hi), &nonzero), kind)) in rows.enumerate() {
-            let b = Kind::of_bounds(lo, hi);
-            let free = b == Kind::Free;
-            let zero = !free & !nonzero;
-            let new = if zero { Kind::Zero } else { b };
-            let eq = new == Kind::Equality;
-            structural |= ((*kind == Kind::Equality) != eq) | ((*kind == Kind::Zero) != zero);
-            *kind = new;
-            if let Some(c) = check.get_mut(count) {
-                *c = i;
-            }
-            count += !(zero | free) as usize;
+        let m = self.m;
+        let (lo, hi, nonzero) = (&self.lo[..m], &self.hi[..m], &self.c_nonzero[..m]);
+        let (kinds, check) = (&mut self.ineq_kind[..m], &mut self.ineq_check[..m]);
+        let (mut changed, mut count, mut zeros, mut equalities) = (0u8, 0usize, 0usize, 0usize);
+        for i in 0..m {
+            // Bit patterns of `Kind`: 1 lower finite, 2 upper finite, 4 equality, 8 zero row.
+            let b = Kind::of_bounds(lo[i], hi[i]) as u8;
+            let zero = ((b != 0) & !nonzero[i]) as u8;
+            let new = if zero != 0 {
+                Kind::Zero
+            } else {
+                Kind::of_code(b)
+            };
+            changed |= (kinds[i] as u8 ^ new as u8) & 0b1100;
+            kinds[i] = new;
+            check[count] = i;
+            count += ((new as u8 & 0b11) != 0) as usize;
             zeros += zero as usize;
-            equalities += eq as usize;
+            equalities += ((new as u8 >> 2) & 1) as usize;
         }
         self.n_ineq_check = count;
         self.n_ineq_zero = zeros;
         self.n_ineq_equalities = equalities;
         self.recount();
-        structural
+        changed != 0
     }
 
     /// Validates simple bounds (`lb`, `ub` of length `n`, or both empty for none).
@@ -591,21 +599,19 @@ impl ProblemData {
             self.lb.copy_from_slice(lb);
             self.ub.copy_from_slice(ub);
         }
-        let mut structural = false;
-        let (mut count, mut equalities) = (0usize, 0usize);
-        let check = &mut self.bound_check;
-        let vars = self.lb.iter().zip(&self.ub).zip(self.bound_kind.iter_mut());
-        for (j, ((&lb, &ub), kind)) in vars.enumerate() {
-            let new = Kind::of_bounds(lb, ub);
-            let eq = new == Kind::Equality;
-            structural |= (*kind == Kind::Equality) != eq;
-            *kind = new;
-            if let Some(c) = check.get_mut(count) {
-                *c = j;
-            }
+        let n = self.n;
+        let (lb, ub) = (&self.lb[..n], &self.ub[..n]);
+        let (kinds, check) = (&mut self.bound_kind[..n], &mut self.bound_check[..n]);
+        let (mut changed, mut count, mut equalities) = (0u8, 0usize, 0usize);
+        for j in 0..n {
+            let new = Kind::of_bounds(lb[j], ub[j]);
+            changed |= (kinds[j] as u8 ^ new as u8) & 0b0100;
+            kinds[j] = new;
+            check[count] = j;
             count += (new != Kind::Free) as usize;
-            equalities += eq as usize;
+            equalities += ((new as u8 >> 2) & 1) as usize;
         }
+        let structural = changed != 0;
         self.n_bound_check = count;
         self.n_bound_equalities = equalities;
         self.recount();

@@ -30,6 +30,20 @@ pub(crate) trait Arch: Copy {
     fn load(self, s: &[f64]) -> Self::V;
     /// Writes the lanes to `s[0..4]` (`s.len() >= 4`).
     fn store(self, v: Self::V, s: &mut [f64]);
+    /// Lanes `p[0..4]`.
+    ///
+    /// # Safety
+    /// `p..p+4` must be valid for reads.
+    unsafe fn load_ptr(self, p: *const f64) -> Self::V;
+    /// Writes the lanes to `p[0..4]`.
+    ///
+    /// # Safety
+    /// `p..p+4` must be valid for writes.
+    unsafe fn store_ptr(self, v: Self::V, p: *mut f64);
+    /// Lanes `s[0..s.len()]`, the rest zero (`s.len() < 4`).
+    fn load_partial(self, s: &[f64]) -> Self::V;
+    /// Writes the first `s.len()` lanes to `s` (`s.len() < 4`).
+    fn store_partial(self, v: Self::V, s: &mut [f64]);
     /// `a * b + c` lane-wise.
     fn vfma(self, a: Self::V, b: Self::V, c: Self::V) -> Self::V;
     /// `a + b` lane-wise.
@@ -66,6 +80,35 @@ macro_rules! array_lanes {
         #[inline(always)]
         fn store(self, v: [f64; 4], s: &mut [f64]) {
             s[..4].copy_from_slice(&v);
+        }
+        #[inline(always)]
+        unsafe fn load_ptr(self, p: *const f64) -> [f64; 4] {
+            // SAFETY: the caller guarantees four readable elements.
+            unsafe { [*p, *p.add(1), *p.add(2), *p.add(3)] }
+        }
+        #[inline(always)]
+        unsafe fn store_ptr(self, v: [f64; 4], p: *mut f64) {
+            // SAFETY: the caller guarantees four writable elements.
+            unsafe {
+                *p = v[0];
+                *p.add(1) = v[1];
+                *p.add(2) = v[2];
+                *p.add(3) = v[3];
+            }
+        }
+        #[inline(always)]
+        fn load_partial(self, s: &[f64]) -> [f64; 4] {
+            let mut v = [0.0; 4];
+            for (d, x) in v.iter_mut().zip(s) {
+                *d = *x;
+            }
+            v
+        }
+        #[inline(always)]
+        fn store_partial(self, v: [f64; 4], s: &mut [f64]) {
+            for (d, x) in s.iter_mut().zip(&v) {
+                *d = *x;
+            }
         }
         #[inline(always)]
         fn vfma(self, a: [f64; 4], b: [f64; 4], c: [f64; 4]) -> [f64; 4] {
@@ -171,8 +214,17 @@ mod avx2_impl {
     use super::{Arch, Avx2};
     use std::arch::x86_64::*;
 
-    // SAFETY (every method): an `Avx2` token exists only when the CPU has AVX2 and FMA; loads
-    // and stores go through slices of at least four elements (checked).
+    /// Lane mask selecting the first `len` (0..=3) lanes.
+    #[inline(always)]
+    fn mask(len: usize) -> __m256i {
+        const MASKS: [[i64; 4]; 4] = [[0, 0, 0, 0], [-1, 0, 0, 0], [-1, -1, 0, 0], [-1, -1, -1, 0]];
+        // SAFETY: an unaligned load of four i64 from a constant.
+        unsafe { _mm256_loadu_si256(MASKS[len].as_ptr() as *const __m256i) }
+    }
+
+    // SAFETY (every method): an `Avx2` token exists only when the CPU has AVX2 and FMA; full
+    // loads and stores go through slices of at least four elements (checked), masked ones touch
+    // only the `s.len()` (< 4) lanes the mask selects.
     impl Arch for Avx2 {
         type V = __m256d;
         #[inline(always)]
@@ -196,6 +248,26 @@ mod avx2_impl {
         fn store(self, v: __m256d, s: &mut [f64]) {
             let s = &mut s[..4];
             unsafe { _mm256_storeu_pd(s.as_mut_ptr(), v) }
+        }
+        #[inline(always)]
+        unsafe fn load_ptr(self, p: *const f64) -> __m256d {
+            // SAFETY: the caller guarantees four readable elements.
+            unsafe { _mm256_loadu_pd(p) }
+        }
+        #[inline(always)]
+        unsafe fn store_ptr(self, v: __m256d, p: *mut f64) {
+            // SAFETY: the caller guarantees four writable elements.
+            unsafe { _mm256_storeu_pd(p, v) }
+        }
+        #[inline(always)]
+        fn load_partial(self, s: &[f64]) -> __m256d {
+            let len = s.len().min(3);
+            unsafe { _mm256_maskload_pd(s.as_ptr(), mask(len)) }
+        }
+        #[inline(always)]
+        fn store_partial(self, v: __m256d, s: &mut [f64]) {
+            let len = s.len().min(3);
+            unsafe { _mm256_maskstore_pd(s.as_mut_ptr(), mask(len), v) }
         }
         #[inline(always)]
         fn vfma(self, a: __m256d, b: __m256d, c: __m256d) -> __m256d {

@@ -17,39 +17,42 @@ pub(crate) fn forward_solve<A: Arch>(
     start: usize,
 ) {
     let y = &mut y[..n];
+    let inv_diag = &inv_diag[..n];
     let mut j = start;
     while j + 4 <= n {
-        // Solve the 4×4 diagonal block, then y[j+4..] -= L[j+4.., j..j+4] y[j..j+4].
-        let c0 = &l[j * ld..j * ld + n];
-        let c1 = &l[(j + 1) * ld..(j + 1) * ld + n];
-        let c2 = &l[(j + 2) * ld..(j + 2) * ld + n];
-        let c3 = &l[(j + 3) * ld..(j + 3) * ld + n];
-        let y0 = y[j] * inv_diag[j];
-        let y1 = (y[j + 1] - c0[j + 1] * y0) * inv_diag[j + 1];
-        let y2 = (y[j + 2] - c0[j + 2] * y0 - c1[j + 2] * y1) * inv_diag[j + 2];
-        let y3 = (y[j + 3] - c0[j + 3] * y0 - c1[j + 3] * y1 - c2[j + 3] * y2) * inv_diag[j + 3];
-        y[j] = y0;
-        y[j + 1] = y1;
-        y[j + 2] = y2;
-        y[j + 3] = y3;
-        let r = j + 4;
-        axpy4(
-            arch,
-            [-y0, -y1, -y2, -y3],
-            &c0[r..],
-            &c1[r..],
-            &c2[r..],
-            &c3[r..],
-            &mut y[r..],
-        );
+        // Columns j..j+4 from row j: the 4×4 diagonal block, then the rows below it.
+        let col = |k: usize| &l[(j + k) * ld + j..(j + k) * ld + n];
+        let (c0, c1, c2, c3) = (col(0), col(1), col(2), col(3));
+        let (Some((d0, r0)), Some((d1, r1)), Some((d2, r2)), Some((d3, r3))) = (
+            c0.split_first_chunk::<4>(),
+            c1.split_first_chunk::<4>(),
+            c2.split_first_chunk::<4>(),
+            c3.split_first_chunk::<4>(),
+        ) else {
+            break;
+        };
+        let (Some((yb, yr)), Some(inv)) = (
+            y[j..].split_first_chunk_mut::<4>(),
+            inv_diag[j..].first_chunk::<4>(),
+        ) else {
+            break;
+        };
+        let y0 = yb[0] * inv[0];
+        let y1 = (yb[1] - d0[1] * y0) * inv[1];
+        let y2 = (yb[2] - d0[2] * y0 - d1[2] * y1) * inv[2];
+        let y3 = (yb[3] - d0[3] * y0 - d1[3] * y1 - d2[3] * y2) * inv[3];
+        *yb = [y0, y1, y2, y3];
+        let _ = d3;
+        // y[j+4..] -= L[j+4.., j..j+4] y[j..j+4]
+        axpy4(arch, [-y0, -y1, -y2, -y3], r0, r1, r2, r3, yr);
         j += 4;
     }
     while j < n {
         let yj = y[j] * inv_diag[j];
         y[j] = yj;
-        let c = &l[j * ld..j * ld + n];
+        let c = &l[j * ld + j + 1..j * ld + n];
         // y[j+1..] -= L[j+1.., j] y_j
-        axpy(arch, -yj, &c[j + 1..], &mut y[j + 1..]);
+        axpy(arch, -yj, c, &mut y[j + 1..]);
         j += 1;
     }
 }
@@ -66,30 +69,40 @@ pub(crate) fn backward_solve<A: Arch>(
     x: &mut [f64],
 ) {
     let x = &mut x[..n];
+    let inv_diag = &inv_diag[..n];
     let mut j = n;
     while j >= 4 {
         let b = j - 4;
-        let c0 = &l[b * ld..b * ld + n];
-        let c1 = &l[(b + 1) * ld..(b + 1) * ld + n];
-        let c2 = &l[(b + 2) * ld..(b + 2) * ld + n];
-        let c3 = &l[(b + 3) * ld..(b + 3) * ld + n];
+        let col = |k: usize| &l[(b + k) * ld + b..(b + k) * ld + n];
+        let (c0, c1, c2, c3) = (col(0), col(1), col(2), col(3));
+        let (Some((d0, r0)), Some((d1, r1)), Some((d2, r2)), Some((_, r3))) = (
+            c0.split_first_chunk::<4>(),
+            c1.split_first_chunk::<4>(),
+            c2.split_first_chunk::<4>(),
+            c3.split_first_chunk::<4>(),
+        ) else {
+            break;
+        };
+        let (Some((xb, xr)), Some(inv)) = (
+            x[b..].split_first_chunk_mut::<4>(),
+            inv_diag[b..].first_chunk::<4>(),
+        ) else {
+            break;
+        };
         // s_k = L[j.., b+k]ᵀ x[j..]
-        let s = dot4(arch, &c0[j..], &c1[j..], &c2[j..], &c3[j..], &x[j..]);
-        let x3 = (x[b + 3] - s[3]) * inv_diag[b + 3];
-        let x2 = (x[b + 2] - s[2] - c2[b + 3] * x3) * inv_diag[b + 2];
-        let x1 = (x[b + 1] - s[1] - c1[b + 2] * x2 - c1[b + 3] * x3) * inv_diag[b + 1];
-        let x0 = (x[b] - s[0] - c0[b + 1] * x1 - c0[b + 2] * x2 - c0[b + 3] * x3) * inv_diag[b];
-        x[b] = x0;
-        x[b + 1] = x1;
-        x[b + 2] = x2;
-        x[b + 3] = x3;
+        let s = dot4(arch, r0, r1, r2, r3, xr);
+        let x3 = (xb[3] - s[3]) * inv[3];
+        let x2 = (xb[2] - s[2] - d2[3] * x3) * inv[2];
+        let x1 = (xb[1] - s[1] - d1[2] * x2 - d1[3] * x3) * inv[1];
+        let x0 = (xb[0] - s[0] - d0[1] * x1 - d0[2] * x2 - d0[3] * x3) * inv[0];
+        *xb = [x0, x1, x2, x3];
         j = b;
     }
     while j > 0 {
         j -= 1;
-        let c = &l[j * ld..j * ld + n];
+        let c = &l[j * ld + j + 1..j * ld + n];
         // x_j = (x_j - L[j+1.., j]ᵀ x[j+1..]) / L_jj
-        let s = dot(arch, &c[j + 1..], &x[j + 1..]);
+        let s = dot(arch, c, &x[j + 1..]);
         x[j] = (x[j] - s) * inv_diag[j];
     }
 }

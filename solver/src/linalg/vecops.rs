@@ -1,29 +1,42 @@
 //! Vector kernels: dot products, `axpy`, scaling, norms (Clarabel `algebra/math_traits.rs`).
 use super::Arch;
 
-/// $x^\top y$ over `x.len()` entries (`y` at least as long). Two vector accumulators.
+// The four hot kernels below check every slice length once on entry (by re-slicing to `n`)
+// and then read and write through raw pointers at offsets `o + 4 <= n` or `o + 8 <= n`; the last
+// `n % 4` entries go through masked loads and stores of the in-bounds remainder slices.
+
+/// $x^\top y$ over `x.len()` entries (`y` at least as long). Two vector accumulators over
+/// chunks of eight, one of four, then a masked tail.
 #[inline(always)]
 pub(crate) fn dot<A: Arch>(arch: A, x: &[f64], y: &[f64]) -> f64 {
     let n = x.len();
     let y = &y[..n];
+    let (px, py) = (x.as_ptr(), y.as_ptr());
     let (mut a0, mut a1) = (arch.zero(), arch.zero());
     let mut o = 0;
     while o + 8 <= n {
-        // acc += x y, eight lanes
-        a0 = arch.vfma(arch.load(&x[o..]), arch.load(&y[o..]), a0);
-        a1 = arch.vfma(arch.load(&x[o + 4..]), arch.load(&y[o + 4..]), a1);
+        // SAFETY: o + 8 <= n = x.len() = y.len().
+        unsafe {
+            // acc += x y, eight lanes
+            a0 = arch.vfma(arch.load_ptr(px.add(o)), arch.load_ptr(py.add(o)), a0);
+            a1 = arch.vfma(
+                arch.load_ptr(px.add(o + 4)),
+                arch.load_ptr(py.add(o + 4)),
+                a1,
+            );
+        }
         o += 8;
     }
     if o + 4 <= n {
-        a0 = arch.vfma(arch.load(&x[o..]), arch.load(&y[o..]), a0);
+        // SAFETY: o + 4 <= n.
+        unsafe { a0 = arch.vfma(arch.load_ptr(px.add(o)), arch.load_ptr(py.add(o)), a0) };
         o += 4;
     }
-    let mut t = arch.hsum(arch.vadd(a0, a1));
-    while o < n {
-        t = arch.fma(x[o], y[o], t);
-        o += 1;
+    if o < n {
+        // masked tail: the missing lanes are zero
+        a1 = arch.vfma(arch.load_partial(&x[o..]), arch.load_partial(&y[o..]), a1);
     }
-    t
+    arch.hsum(arch.vadd(a0, a1))
 }
 
 /// Four dot products sharing one vector: $(x_0^\top y, \dots, x_3^\top y)$, all of `y.len()`.
@@ -39,38 +52,51 @@ pub(crate) fn dot4<A: Arch>(
 ) -> [f64; 4] {
     let n = y.len();
     let xs = [&x0[..n], &x1[..n], &x2[..n], &x3[..n]];
+    let p = [
+        xs[0].as_ptr(),
+        xs[1].as_ptr(),
+        xs[2].as_ptr(),
+        xs[3].as_ptr(),
+    ];
+    let py = y.as_ptr();
     let z = arch.zero();
     let (mut a, mut b) = ([z; 4], [z; 4]);
     let mut o = 0;
     while o + 8 <= n {
-        let (y0, y1) = (arch.load(&y[o..]), arch.load(&y[o + 4..]));
-        for r in 0..4 {
-            // acc_r += x_r y
-            a[r] = arch.vfma(arch.load(&xs[r][o..]), y0, a[r]);
-            b[r] = arch.vfma(arch.load(&xs[r][o + 4..]), y1, b[r]);
+        // SAFETY: o + 8 <= n and every slice has length n.
+        unsafe {
+            let (y0, y1) = (arch.load_ptr(py.add(o)), arch.load_ptr(py.add(o + 4)));
+            for r in 0..4 {
+                // acc_r += x_r y
+                a[r] = arch.vfma(arch.load_ptr(p[r].add(o)), y0, a[r]);
+                b[r] = arch.vfma(arch.load_ptr(p[r].add(o + 4)), y1, b[r]);
+            }
         }
         o += 8;
     }
     if o + 4 <= n {
-        let y0 = arch.load(&y[o..]);
-        for r in 0..4 {
-            a[r] = arch.vfma(arch.load(&xs[r][o..]), y0, a[r]);
+        // SAFETY: o + 4 <= n.
+        unsafe {
+            let y0 = arch.load_ptr(py.add(o));
+            for r in 0..4 {
+                a[r] = arch.vfma(arch.load_ptr(p[r].add(o)), y0, a[r]);
+            }
         }
         o += 4;
     }
-    let mut out = arch.hsum4(
+    if o < n {
+        // masked tail: the missing lanes are zero
+        let y0 = arch.load_partial(&y[o..]);
+        for r in 0..4 {
+            b[r] = arch.vfma(arch.load_partial(&xs[r][o..]), y0, b[r]);
+        }
+    }
+    arch.hsum4(
         arch.vadd(a[0], b[0]),
         arch.vadd(a[1], b[1]),
         arch.vadd(a[2], b[2]),
         arch.vadd(a[3], b[3]),
-    );
-    while o < n {
-        for r in 0..4 {
-            out[r] = arch.fma(xs[r][o], y[o], out[r]);
-        }
-        o += 1;
-    }
-    out
+    )
 }
 
 /// $y \mathrel{+}= a x$ over `x.len()` entries.
@@ -78,24 +104,21 @@ pub(crate) fn dot4<A: Arch>(
 pub(crate) fn axpy<A: Arch>(arch: A, a: f64, x: &[f64], y: &mut [f64]) {
     let n = x.len();
     let y = &mut y[..n];
+    let (px, py) = (x.as_ptr(), y.as_mut_ptr());
     let av = arch.splat(a);
     let mut o = 0;
-    while o + 8 <= n {
-        // y += a x
-        let y0 = arch.vfma(av, arch.load(&x[o..]), arch.load(&y[o..]));
-        let y1 = arch.vfma(av, arch.load(&x[o + 4..]), arch.load(&y[o + 4..]));
-        arch.store(y0, &mut y[o..]);
-        arch.store(y1, &mut y[o + 4..]);
-        o += 8;
-    }
-    if o + 4 <= n {
-        let y0 = arch.vfma(av, arch.load(&x[o..]), arch.load(&y[o..]));
-        arch.store(y0, &mut y[o..]);
+    while o + 4 <= n {
+        // SAFETY: o + 4 <= n = x.len() = y.len(); x and y do not overlap (& and &mut).
+        unsafe {
+            // y += a x
+            let v = arch.vfma(av, arch.load_ptr(px.add(o)), arch.load_ptr(py.add(o)));
+            arch.store_ptr(v, py.add(o));
+        }
         o += 4;
     }
-    while o < n {
-        y[o] = arch.fma(a, x[o], y[o]);
-        o += 1;
+    if o < n {
+        let v = arch.vfma(av, arch.load_partial(&x[o..]), arch.load_partial(&y[o..]));
+        arch.store_partial(v, &mut y[o..]);
     }
 }
 
@@ -111,7 +134,14 @@ pub(crate) fn axpy4<A: Arch>(
     y: &mut [f64],
 ) {
     let n = y.len();
-    let (x0, x1, x2, x3) = (&x0[..n], &x1[..n], &x2[..n], &x3[..n]);
+    let xs = [&x0[..n], &x1[..n], &x2[..n], &x3[..n]];
+    let p = [
+        xs[0].as_ptr(),
+        xs[1].as_ptr(),
+        xs[2].as_ptr(),
+        xs[3].as_ptr(),
+    ];
+    let py = y.as_mut_ptr();
     let av = [
         arch.splat(a[0]),
         arch.splat(a[1]),
@@ -120,21 +150,24 @@ pub(crate) fn axpy4<A: Arch>(
     ];
     let mut o = 0;
     while o + 4 <= n {
-        // y += a_0 x0 + a_1 x1 + a_2 x2 + a_3 x3
-        let mut v = arch.load(&y[o..]);
-        v = arch.vfma(av[0], arch.load(&x0[o..]), v);
-        v = arch.vfma(av[1], arch.load(&x1[o..]), v);
-        v = arch.vfma(av[2], arch.load(&x2[o..]), v);
-        v = arch.vfma(av[3], arch.load(&x3[o..]), v);
-        arch.store(v, &mut y[o..]);
+        // SAFETY: o + 4 <= n and every slice has length n; y does not overlap the x's.
+        unsafe {
+            // y += a_0 x0 + a_1 x1 + a_2 x2 + a_3 x3
+            let mut v = arch.load_ptr(py.add(o));
+            v = arch.vfma(av[0], arch.load_ptr(p[0].add(o)), v);
+            v = arch.vfma(av[1], arch.load_ptr(p[1].add(o)), v);
+            v = arch.vfma(av[2], arch.load_ptr(p[2].add(o)), v);
+            v = arch.vfma(av[3], arch.load_ptr(p[3].add(o)), v);
+            arch.store_ptr(v, py.add(o));
+        }
         o += 4;
     }
-    while o < n {
-        let mut t = arch.fma(a[0], x0[o], y[o]);
-        t = arch.fma(a[1], x1[o], t);
-        t = arch.fma(a[2], x2[o], t);
-        y[o] = arch.fma(a[3], x3[o], t);
-        o += 1;
+    if o < n {
+        let mut v = arch.load_partial(&y[o..]);
+        for r in 0..4 {
+            v = arch.vfma(av[r], arch.load_partial(&xs[r][o..]), v);
+        }
+        arch.store_partial(v, &mut y[o..]);
     }
 }
 
