@@ -374,9 +374,11 @@ impl ProblemData {
         let zero = arch.zero();
         let (mut nan, mut big) = (zero, zero);
         let mut o = 0;
+        let ph = h.as_ptr();
         while o + 4 <= h.len() {
             // NaN lanes mark non-finite entries (v·0 is NaN for ±∞ and NaN); big = max |h|
-            let v = arch.load(&h[o..]);
+            // SAFETY: o + 4 <= h.len().
+            let v = unsafe { arch.load_ptr(ph.add(o)) };
             nan = arch.vfma(v, zero, nan);
             big = arch.vmax_abs(big, v);
             o += 4;
@@ -399,18 +401,20 @@ impl ProblemData {
         while j0 < n4 {
             let mut i0 = j0;
             while i0 < n4 {
-                let lower = [
-                    arch.load(&h[j0 * n + i0..]),
-                    arch.load(&h[(j0 + 1) * n + i0..]),
-                    arch.load(&h[(j0 + 2) * n + i0..]),
-                    arch.load(&h[(j0 + 3) * n + i0..]),
-                ];
-                let upper = arch.transpose4([
-                    arch.load(&h[i0 * n + j0..]),
-                    arch.load(&h[(i0 + 1) * n + j0..]),
-                    arch.load(&h[(i0 + 2) * n + j0..]),
-                    arch.load(&h[(i0 + 3) * n + j0..]),
-                ]);
+                // SAFETY: i0 + 4 <= n4 <= n and j0 + 4 <= n4, so every load reads four entries
+                // of one column inside the n×n matrix (h.len() == n·n, checked above).
+                let (lower, upper) = unsafe {
+                    let at = |col: usize, row: usize| arch.load_ptr(ph.add(col * n + row));
+                    (
+                        [at(j0, i0), at(j0 + 1, i0), at(j0 + 2, i0), at(j0 + 3, i0)],
+                        arch.transpose4([
+                            at(i0, j0),
+                            at(i0 + 1, j0),
+                            at(i0 + 2, j0),
+                            at(i0 + 3, j0),
+                        ]),
+                    )
+                };
                 for c in 0..4 {
                     asym = arch.vmax_abs(asym, arch.vsub(lower[c], upper[c]));
                 }

@@ -28,25 +28,39 @@ fn panel_update<A: Arch, const V: usize, const C: usize>(
     j0: usize,
 ) {
     let mut acc = [[arch.zero(); V]; C];
+    // One check for the whole kernel: every column of `left` has `ld` entries, and
+    // `i0 + 4V <= ld`, `j0 + C <= ld` (the callers' loop bounds).
+    assert!(
+        i0 + 4 * V <= ld
+            && j0 + C <= ld
+            && left.len() % ld == 0
+            && right.len() >= (C - 1) * ld + i0 + 4 * V
+    );
     for col in left.chunks_exact(ld) {
+        let p = col.as_ptr();
         let mut li = [arch.zero(); V];
         for v in 0..V {
-            li[v] = arch.load(&col[i0 + 4 * v..]);
+            // SAFETY: i0 + 4v + 4 <= ld = col.len() (asserted above).
+            li[v] = unsafe { arch.load_ptr(p.add(i0 + 4 * v)) };
         }
         for c in 0..C {
             // acc_c += L_{i0.., p} L_{j0+c, p}
-            let ljc = arch.splat(col[j0 + c]);
+            // SAFETY: j0 + c < ld = col.len() (asserted above).
+            let ljc = arch.splat(unsafe { *p.add(j0 + c) });
             for v in 0..V {
                 acc[c][v] = arch.vfma(li[v], ljc, acc[c][v]);
             }
         }
     }
+    let pr = right.as_mut_ptr();
     for c in 0..C {
-        let col = &mut right[c * ld..(c + 1) * ld];
         for v in 0..V {
-            let o = i0 + 4 * v;
-            let t = arch.vsub(arch.load(&col[o..]), acc[c][v]);
-            arch.store(t, &mut col[o..]);
+            let o = c * ld + i0 + 4 * v;
+            // SAFETY: o + 4 <= (C-1)·ld + i0 + 4V <= right.len() (asserted above).
+            unsafe {
+                let t = arch.vsub(arch.load_ptr(pr.add(o)), acc[c][v]);
+                arch.store_ptr(t, pr.add(o));
+            }
         }
     }
 }

@@ -26,10 +26,6 @@ pub(crate) trait Arch: Copy {
     fn zero(self) -> Self::V;
     /// All lanes `a`.
     fn splat(self, a: f64) -> Self::V;
-    /// Lanes `s[0..4]` (`s.len() >= 4`).
-    fn load(self, s: &[f64]) -> Self::V;
-    /// Writes the lanes to `s[0..4]` (`s.len() >= 4`).
-    fn store(self, v: Self::V, s: &mut [f64]);
     /// Lanes `p[0..4]`.
     ///
     /// # Safety
@@ -72,14 +68,6 @@ macro_rules! array_lanes {
         #[inline(always)]
         fn splat(self, a: f64) -> [f64; 4] {
             [a; 4]
-        }
-        #[inline(always)]
-        fn load(self, s: &[f64]) -> [f64; 4] {
-            [s[0], s[1], s[2], s[3]]
-        }
-        #[inline(always)]
-        fn store(self, v: [f64; 4], s: &mut [f64]) {
-            s[..4].copy_from_slice(&v);
         }
         #[inline(always)]
         unsafe fn load_ptr(self, p: *const f64) -> [f64; 4] {
@@ -222,9 +210,9 @@ mod avx2_impl {
         unsafe { _mm256_loadu_si256(MASKS[len].as_ptr() as *const __m256i) }
     }
 
-    // SAFETY (every method): an `Avx2` token exists only when the CPU has AVX2 and FMA; full
-    // loads and stores go through slices of at least four elements (checked), masked ones touch
-    // only the `s.len()` (< 4) lanes the mask selects.
+    // SAFETY (every method): an `Avx2` token exists only when the CPU has AVX2 and FMA; pointer
+    // loads and stores rely on their callers' contracts, masked ones touch only the `s.len()`
+    // (< 4) lanes the mask selects.
     impl Arch for Avx2 {
         type V = __m256d;
         #[inline(always)]
@@ -238,16 +226,6 @@ mod avx2_impl {
         #[inline(always)]
         fn splat(self, a: f64) -> __m256d {
             unsafe { _mm256_set1_pd(a) }
-        }
-        #[inline(always)]
-        fn load(self, s: &[f64]) -> __m256d {
-            let s = &s[..4];
-            unsafe { _mm256_loadu_pd(s.as_ptr()) }
-        }
-        #[inline(always)]
-        fn store(self, v: __m256d, s: &mut [f64]) {
-            let s = &mut s[..4];
-            unsafe { _mm256_storeu_pd(s.as_mut_ptr(), v) }
         }
         #[inline(always)]
         unsafe fn load_ptr(self, p: *const f64) -> __m256d {
