@@ -34,8 +34,15 @@ fn walking(leg: usize, t: f64) -> (Vector3<f64>, bool) {
     }
     let cycles = ((t - lift) / (4.0 * slot)).floor();
     let phase = t - lift - cycles * 4.0 * slot;
-    let (s, swing) = if phase < 0.4 { (phase / 0.4, true) } else { (1.0, false) };
-    (Vector3::new(x + 0.3 * (cycles + s), y, if swing { 0.05 } else { 0.0 }), !swing)
+    let (s, swing) = if phase < 0.4 {
+        (phase / 0.4, true)
+    } else {
+        (1.0, false)
+    };
+    (
+        Vector3::new(x + 0.3 * (cycles + s), y, if swing { 0.05 } else { 0.0 }),
+        !swing,
+    )
 }
 
 /// Driving at 0.2 m/s while each leg in turn steps up 15 cm: the height profile and K change.
@@ -43,7 +50,13 @@ fn brick(leg: usize, t: f64) -> (Vector3<f64>, bool) {
     let (x, y) = FEET[leg];
     let lift = 0.5 + 0.6 * leg as f64;
     let swing = (lift..lift + 0.4).contains(&t);
-    let z = if t >= lift + 0.4 { 0.15 } else if swing { 0.2 } else { 0.0 };
+    let z = if t >= lift + 0.4 {
+        0.15
+    } else if swing {
+        0.2
+    } else {
+        0.0
+    };
     (Vector3::new(x + 0.2 * t, y, z), !swing)
 }
 
@@ -77,7 +90,12 @@ fn fixture(gait: Gait, hard: bool, ticks: usize) -> Fixture {
         }
         plans.push(plan.clone());
         states.push(state);
-        state = mpc.step(t, &state, &plan).unwrap().trajectory.sample(t + TICK).state;
+        state = mpc
+            .step(t, &state, &plan)
+            .unwrap()
+            .trajectory
+            .sample(t + TICK)
+            .state;
     }
     let mut f = Fixture {
         mpc: ComMpc::new(settings).unwrap(),
