@@ -12,6 +12,8 @@ use hylo_dynamics::CartTable;
 /// tick to tick, which is the common practice for kinematically (position-) controlled robots such as
 /// Pholus, whose IK tracks the reference closely.
 #[derive(Copy, Clone, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Deserialize, serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
 pub enum StateFeedback {
     /// Start from the previous plan's prediction at the tick's time; fall back to the measured state
     /// on the first tick, after [`ComMpcWorkspace::reset`](super::ComMpcWorkspace::reset), when the
@@ -27,6 +29,8 @@ pub enum StateFeedback {
 /// Settings of [`ComMpcModel`](super::ComMpcModel). All are setup-only: a change builds a new model
 /// and workspace.
 #[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Deserialize, serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(default, deny_unknown_fields))]
 pub struct ComMpcSettings {
     /// Knot interval $dt$ (s). Default 0.1 s (paper Sec. II-B).
     pub dt: f64,
@@ -62,6 +66,7 @@ pub struct ComMpcSettings {
     /// Tracking weight of the CoM height smoother (per m²). Default 1.
     pub height_weight: f64,
     /// Gravity and the guards of $K = C_z/(\ddot C_z + g)$ (paper Eq. 11). Default [`CartTable::default`].
+    #[cfg_attr(feature = "serde", serde(skip))]
     pub cart_table: CartTable,
     /// Which state the horizon starts from. Default [`StateFeedback::PreviousPlan`].
     pub feedback: StateFeedback,
@@ -78,6 +83,7 @@ pub struct ComMpcSettings {
     /// for Pholus). 0 refreshes $K$ on every change.
     pub k_tolerance: f64,
     /// Settings handed to the QP solver.
+    #[cfg_attr(feature = "serde", serde(skip))]
     pub solver: hylo_solver::QpSettings,
 }
 

@@ -236,6 +236,10 @@ pub struct StateEstimator<K: Kinematics> {
     start_xy: (f64, f64),
     initialised: bool,
     state: EstimatedState,
+    /// This update's leg measurements (one slot per leg, `None` for a non-supporting leg).
+    measurements: Vec<Option<odometry::LegMeasurement>>,
+    /// Scratch for the consensus (one entry per supporting leg).
+    scratch: Vec<f64>,
 }
 
 impl<K: Kinematics> StateEstimator<K> {
@@ -266,6 +270,8 @@ impl<K: Kinematics> StateEstimator<K> {
                 v: vec![0.0; model.nv],
                 ..Default::default()
             },
+            measurements: vec![None; model.legs.len()],
+            scratch: Vec::with_capacity(model.legs.len()),
             model,
         }
     }
@@ -367,13 +373,9 @@ impl<K: Kinematics> StateEstimator<K> {
             self.filter.predict(&accel, input.dt, s.acceleration_noise);
         }
 
-        // Leg measurements, fused one leg at a time (or averaged to initialise).
-        let mut fused = 0;
-        let mut rejected = 0;
-        let mut init_v = Vector3::zeros();
-        let mut init_z = 0.0;
-        let mut init_n = 0usize;
+        // Leg measurements of this update.
         for (i, leg) in self.model.legs.iter().enumerate() {
+            self.measurements[i] = None;
             if !input.support[i] {
                 continue;
             }
@@ -386,12 +388,49 @@ impl<K: Kinematics> StateEstimator<K> {
                 spin_axis: fk.joint_axis(leg.wheel_joint).into_inner(),
                 spin_rate: input.joint_velocity[leg.wheel_joint.index()],
             };
-            let m = leg_measurement(
+            self.measurements[i] = Some(leg_measurement(
                 &kin,
                 leg.wheel_radius,
                 &world_from_base,
                 input.ground_height[i],
-            );
+            ));
+        }
+        // Consensus of the supporting legs: the component-wise median of their base velocities.
+        // With two or more legs, a leg is an outlier (a slipping wheel, or one the plan still
+        // calls supporting while it lifts) when it is far from the others, whatever the filter
+        // predicts: after a bad step the prediction may be the one that is wrong, and gating the
+        // legs against it would leave the filter on the IMU alone, drifting away.
+        let n_support = self.measurements.iter().filter(|m| m.is_some()).count();
+        let consensus = if n_support >= 2 {
+            let mut c = Vector3::zeros();
+            for k in 0..3 {
+                self.scratch.clear();
+                self.scratch.extend(
+                    self.measurements
+                        .iter()
+                        .flatten()
+                        .map(|m| m.base_velocity[k]),
+                );
+                c[k] = median(&mut self.scratch);
+            }
+            Some(c)
+        } else {
+            None
+        };
+
+        // Fuse, one leg at a time (or average to initialise).
+        let mut fused = 0;
+        let mut rejected = 0;
+        let mut init_v = Vector3::zeros();
+        let mut init_z = 0.0;
+        let mut init_n = 0usize;
+        for m in self.measurements.iter().flatten() {
+            if let Some(c) = consensus {
+                if (m.base_velocity - c).norm() > s.consensus_tolerance {
+                    rejected += 1;
+                    continue;
+                }
+            }
             if !self.initialised {
                 init_v += m.base_velocity;
                 init_z += m.base_height;
@@ -399,10 +438,14 @@ impl<K: Kinematics> StateEstimator<K> {
                 continue;
             }
             let r_v = s.leg_velocity_noise * s.leg_velocity_noise;
-            if self
-                .filter
-                .update_velocity(&m.base_velocity, r_v, s.velocity_gate)
-            {
+            // A consensus inlier is fused unconditionally; a single leg is gated against the
+            // prediction.
+            let gate = if consensus.is_some() {
+                f64::INFINITY
+            } else {
+                s.velocity_gate
+            };
+            if self.filter.update_velocity(&m.base_velocity, r_v, gate) {
                 fused += 1;
                 let r_h = s.leg_height_noise * s.leg_height_noise;
                 let _ = self.filter.update_height(m.base_height, r_h, s.height_gate);
@@ -514,5 +557,19 @@ fn check_finite(what: &'static str, x: &[f64]) -> Result<(), EstimatorError> {
     match x.iter().position(|v| !v.is_finite()) {
         Some(index) => Err(EstimatorError::NonFinite { what, index }),
         None => Ok(()),
+    }
+}
+
+/// Median of `x` (reordered in place); 0 for an empty slice. Allocation: none.
+fn median(x: &mut [f64]) -> f64 {
+    if x.is_empty() {
+        return 0.0;
+    }
+    x.sort_unstable_by(|a, b| a.total_cmp(b));
+    let n = x.len();
+    if n % 2 == 1 {
+        x[n / 2]
+    } else {
+        0.5 * (x[n / 2 - 1] + x[n / 2])
     }
 }

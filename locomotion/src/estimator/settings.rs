@@ -19,6 +19,12 @@ pub struct EstimatorSettings {
     /// velocity disagrees more with the prediction (a slipping or lifted wheel the plan still calls
     /// supporting) is left out of that update. Default 16.27 (the 99.9 % quantile).
     pub velocity_gate: f64,
+    /// With two or more supporting legs: a leg whose base-velocity measurement lies farther than
+    /// this from the legs' component-wise median is an outlier (a slipping wheel, or one lifting
+    /// while the plan still calls it supporting) and is left out; the others are fused whatever the
+    /// prediction says, so that the filter cannot lock itself out onto the IMU alone (m/s, default
+    /// 0.15).
+    pub consensus_tolerance: f64,
     /// Gate of a leg's height measurement (χ², 1 degree of freedom). Default 10.83 (99.9 %).
     pub height_gate: f64,
     /// Initial standard deviation of the horizontal position, m. Default 0.01.
@@ -36,6 +42,7 @@ impl Default for EstimatorSettings {
             leg_velocity_noise: 0.05,
             leg_height_noise: 0.01,
             velocity_gate: 16.27,
+            consensus_tolerance: 0.15,
             height_gate: 10.83,
             initial_position_std: 0.01,
             initial_velocity_std: 0.1,
@@ -55,6 +62,7 @@ impl EstimatorSettings {
             ("leg_velocity_noise", self.leg_velocity_noise),
             ("leg_height_noise", self.leg_height_noise),
             ("velocity_gate", self.velocity_gate),
+            ("consensus_tolerance", self.consensus_tolerance),
             ("height_gate", self.height_gate),
             ("initial_position_std", self.initial_position_std),
             ("initial_velocity_std", self.initial_velocity_std),

@@ -18,6 +18,8 @@ pub enum SettingsError {
 /// Tunable behaviour of [`HybridPlanner`](super::HybridPlanner). All fields in SI units; each is
 /// read at every tick unless marked *setup-only*.
 #[derive(Copy, Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Deserialize, serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(default, deny_unknown_fields))]
 pub struct PlannerSettings {
     /// $T_{sw}$ of the periodic gaits (walk, moonwalk; paper Eqs. 5, 6, 9) (s). Default 0.6.
     pub swing_time: f64,
