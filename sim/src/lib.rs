@@ -13,6 +13,8 @@
 #![warn(missing_docs)]
 
 #[cfg(feature = "mujoco")]
+mod closed_loop;
+#[cfg(feature = "mujoco")]
 mod error;
 #[cfg(feature = "mujoco")]
 mod model;
@@ -27,6 +29,10 @@ mod settings;
 #[cfg(feature = "mujoco")]
 mod sim;
 
+#[cfg(feature = "mujoco")]
+pub use closed_loop::{
+    ClosedLoop, ClosedLoopError, ClosedLoopSettings, PerceptionSettings, StateSource,
+};
 #[cfg(feature = "mujoco")]
 pub use error::{InputError, SettingsError, SimError};
 #[cfg(feature = "mujoco")]
