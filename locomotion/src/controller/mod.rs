@@ -73,6 +73,53 @@ pub struct TickOutput<'a> {
     pub report: &'a TickReport,
 }
 
+/// The stages of one tick, in the order they run, as [`Controller::tick_observed`] reports them.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, Hash)]
+pub enum TickStage {
+    /// Input checks of the measured state and the command, the clock, and (on the first tick or
+    /// after a fault) the restart of every layer from the measured state.
+    Input,
+    /// The foot placement planner's tick (paper Sec. II-A) and its contact plan over the horizon.
+    Planner,
+    /// Forward kinematics at the IK's configuration, the CoM Jacobian and the CoM velocity.
+    Kinematics,
+    /// The CoM MPC's tick (paper Sec. II-B) and its reference at the tick's time.
+    Mpc,
+    /// The IK targets (paper Table I) and the assembly of the IK QP (paper Eq. 14).
+    IkBuild,
+    /// The IK QP's solve (data update, warm-started solve, checks).
+    IkSolve,
+    /// Integration of the IK's velocity and the joint command.
+    Output,
+}
+
+impl TickStage {
+    /// Every stage, in tick order.
+    pub const ALL: [TickStage; 7] = [
+        TickStage::Input,
+        TickStage::Planner,
+        TickStage::Kinematics,
+        TickStage::Mpc,
+        TickStage::IkBuild,
+        TickStage::IkSolve,
+        TickStage::Output,
+    ];
+
+    /// A short lower-case name (`input`, `planner`, `kinematics`, `mpc`, `ik_build`, `ik_solve`,
+    /// `output`).
+    pub fn name(self) -> &'static str {
+        match self {
+            TickStage::Input => "input",
+            TickStage::Planner => "planner",
+            TickStage::Kinematics => "kinematics",
+            TickStage::Mpc => "mpc",
+            TickStage::IkBuild => "ik_build",
+            TickStage::IkSolve => "ik_solve",
+            TickStage::Output => "output",
+        }
+    }
+}
+
 /// The hybrid locomotion controller (paper Fig. 1) for a robot with kinematics `K`.
 ///
 /// [`Controller::new`] allocates everything; [`Controller::tick`] never allocates.
@@ -239,6 +286,11 @@ impl<K: Kinematics> Controller<K> {
         &self.ik
     }
 
+    /// The whole-body IK's model (tasks, weights, limits) the ticks build their QPs from.
+    pub fn ik_model(&self) -> &WholeBodyIkModel {
+        &self.ik_model
+    }
+
     /// The targets the IK tracked in the last tick.
     pub fn ik_targets(&self) -> &IkTargets {
         &self.targets
@@ -293,6 +345,23 @@ impl<K: Kinematics> Controller<K> {
         command: &ControlCommand,
         terrain: &Terrain,
     ) -> TickOutput<'_> {
+        self.tick_observed(measured, command, terrain, |_| {})
+    }
+
+    /// [`Controller::tick`], calling `observer` each time a stage has finished, with that stage
+    /// ([`TickStage`], in tick order). For timing the stages of real ticks (benchmarks, latency
+    /// measurements): e.g. read a clock in `observer`. A tick that faults stops calling it at the
+    /// failing stage; `tick` itself is this with an observer that does nothing.
+    ///
+    /// # Allocation
+    /// None (unless `observer` allocates).
+    pub fn tick_observed(
+        &mut self,
+        measured: &MeasuredState<'_>,
+        command: &ControlCommand,
+        terrain: &Terrain,
+        mut observer: impl FnMut(TickStage),
+    ) -> TickOutput<'_> {
         self.tick_count += 1;
         self.report.tick = self.tick_count;
         self.report.mode = command.mode;
@@ -301,7 +370,7 @@ impl<K: Kinematics> Controller<K> {
         self.report.planner = None;
         self.report.mpc = None;
         self.report.ik = None;
-        match self.run(measured, command, terrain) {
+        match self.run(measured, command, terrain, &mut observer) {
             Ok(()) if self.command_is_finite() => {
                 self.faulted = false;
                 self.q_safe.copy_from_slice(&self.q_ref);
@@ -340,6 +409,7 @@ impl<K: Kinematics> Controller<K> {
         measured: &MeasuredState<'_>,
         command: &ControlCommand,
         terrain: &Terrain,
+        observer: &mut impl FnMut(TickStage),
     ) -> Result<(), ControllerFault> {
         self.check_measured(measured)?;
         if !(command.velocity.is_finite()
@@ -363,6 +433,7 @@ impl<K: Kinematics> Controller<K> {
             self.clock = Some(time);
         }
         self.apply_base_feedback(measured);
+        observer(TickStage::Input);
 
         // --- Planner (paper Sec. II-A)
         let (mode, twist, stance) = match command.mode {
@@ -391,6 +462,7 @@ impl<K: Kinematics> Controller<K> {
         self.planner
             .fill_contact_plan(&mut self.plan)
             .map_err(ControllerFault::Planner)?;
+        observer(TickStage::Planner);
 
         // --- Kinematics at the IK's configuration
         let fk = self
@@ -407,6 +479,7 @@ impl<K: Kinematics> Controller<K> {
                 com_velocity[r] += self.com_jacobian[(r, c)] * vc;
             }
         }
+        observer(TickStage::Kinematics);
         let com_state = ComState {
             position: fk.com(),
             velocity: com_velocity,
@@ -430,6 +503,7 @@ impl<K: Kinematics> Controller<K> {
             min_margin: mpc_out.report.min_margin(),
             iterations: mpc_out.report.iterations,
         });
+        observer(TickStage::Mpc);
 
         // --- IK targets (paper Table I)
         let out = self.planner.output();
@@ -451,12 +525,17 @@ impl<K: Kinematics> Controller<K> {
         }
 
         // --- Whole-body IK (paper Sec. III, Eq. 14)
+        self.ik
+            .assemble(&self.ik_model, &fk, &self.targets, self.dt)
+            .map_err(ControllerFault::Ik)?;
+        observer(TickStage::IkBuild);
         let ik_report = *self
             .ik
-            .solve(&self.ik_model, &fk, &self.targets, self.dt)
+            .solve_assembled(&self.ik_model)
             .map_err(ControllerFault::Ik)?;
         self.report.ik = Some(ik_report);
         self.v_ref.copy_from_slice(self.ik.velocity());
+        observer(TickStage::IkSolve);
 
         // --- Integrate and command
         hylo_robot::integrate(
@@ -484,6 +563,7 @@ impl<K: Kinematics> Controller<K> {
             *w = self.v_ref[leg.wheel_v];
         }
         self.report.time = time;
+        observer(TickStage::Output);
         Ok(())
     }
 

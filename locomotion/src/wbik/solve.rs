@@ -141,6 +141,26 @@ impl WholeBodyIk {
         targets: &IkTargets,
         dt: f64,
     ) -> Result<&IkReport, IkError> {
+        self.assemble(model, fk, targets, dt)?;
+        self.solve_assembled(model)
+    }
+
+    /// The first half of [`WholeBodyIk::solve`]: checks the inputs and builds this tick's QP
+    /// (paper Eq. 14) into [`WholeBodyIk::problem`], without solving it. With
+    /// [`WholeBodyIk::solve_assembled`] it lets a caller time the two halves separately.
+    ///
+    /// # Errors
+    /// [`IkError::TimeStep`], [`IkError::NonFiniteTargets`] or [`IkError::NonFiniteProblem`].
+    ///
+    /// # Allocation
+    /// None.
+    pub fn assemble<P: Placements>(
+        &mut self,
+        model: &WholeBodyIkModel,
+        fk: &P,
+        targets: &IkTargets,
+        dt: f64,
+    ) -> Result<(), IkError> {
         if !(dt.is_finite() && dt > 0.0) {
             return Err(IkError::TimeStep { dt });
         }
@@ -155,6 +175,20 @@ impl WholeBodyIk {
         {
             return Err(IkError::NonFiniteProblem);
         }
+        Ok(())
+    }
+
+    /// The second half of [`WholeBodyIk::solve`]: hands the QP that [`WholeBodyIk::assemble`]
+    /// built to the solver (warm-started from the previous tick) and checks the answer, with the
+    /// relaxed fall-back. `model` must be the one the problem was assembled with.
+    ///
+    /// # Errors
+    /// [`IkError::Refused`] or [`IkError::NotSolved`]; the previous velocity is kept then.
+    ///
+    /// # Allocation
+    /// None.
+    pub fn solve_assembled(&mut self, model: &WholeBodyIkModel) -> Result<&IkReport, IkError> {
+        let p = &self.problem;
         let mut report = IkReport {
             n_rolling: p.eq_active.iter().filter(|&&a| a).count() / 2,
             ..Default::default()
