@@ -237,7 +237,7 @@ fn long_bricks_are_stepped_on_rolled_on_and_stepped_off() {
         .iter()
         .map(|o| o.centre.position.z)
         .fold(0.0, f64::max);
-    assert!((zmax - 0.075).abs() < 1e-9);
+    assert!((zmax - 0.075).abs() < 1e-9, "zmax {zmax}");
 }
 
 #[test]
@@ -368,4 +368,53 @@ fn started_swings_are_committed_and_land_when_the_obstacle_vanishes() {
     }
     assert_eq!(lifts, 1, "the lift-off never repeats");
     assert!(planner.output().feet[LF].in_contact);
+}
+
+/// Perception re-reports the obstacle every 50 ms with its height creeping up (as an estimated
+/// base height drifts): the swing foot's height must stay continuous (no jump larger than the
+/// vertical speed limit allows in one tick), however many small raises arrive while it is in the
+/// air, and the foot still clears the final top.
+#[test]
+fn creeping_obstacle_height_keeps_the_swing_continuous() {
+    let model = PlannerModel::pholus();
+    let mut planner =
+        hylo_locomotion::footstep::HybridPlanner::new(&model, &PlannerSettings::default())
+            .unwrap();
+    let mut terrain = thin_plane();
+    planner.reset_nominal(0.0, 0.0, 0.0, 0.0, &terrain);
+    let cmd = LocomotionCommand::new(MotionMode::HybridCrossing, 0.1, 0.0, 0.0);
+    let mut last_z = [0.0f64; 4];
+    let mut first = true;
+    let mut height = 0.10;
+    let mut max_jump: f64 = 0.0;
+    let mut top_in_swing: f64 = 0.0;
+    let mut lifted = false;
+    for k in 1..=4000 {
+        let t = k as f64 * DT;
+        if lifted && k % 10 == 0 && height < 0.12 {
+            height += 0.0004;
+            terrain
+                .set_obstacles(&[block(1.5, 0.222, 0.03, 0.2, height)])
+                .unwrap();
+        }
+        let out = planner.tick(t, &cmd, &terrain).unwrap();
+        for (i, f) in out.feet.iter().enumerate() {
+            if !first {
+                max_jump = max_jump.max((f.position.z - last_z[i]).abs());
+            }
+            last_z[i] = f.position.z;
+            if i == LF && !f.in_contact {
+                lifted = true;
+                top_in_swing = top_in_swing.max(f.position.z);
+            }
+        }
+        first = false;
+    }
+    let step_limit = model.max_vertical_speed * DT * 1.6;
+    assert!(max_jump <= step_limit, "swing height jumped {max_jump} m in one tick");
+    assert!(lifted && height > 0.1199, "the height crept while LF was in the air");
+    assert!(
+        top_in_swing > 0.12 + 0.5 * PlannerSettings::default().clearance,
+        "the swing cleared the final top: {top_in_swing}"
+    );
 }

@@ -19,6 +19,10 @@ use nalgebra::{Vector2, Vector3};
 
 /// Most vertical moves queued in one swing.
 const MAX_MOVES: usize = 4;
+/// A swing already in the air raises its apex only for a conflict at least this much higher (m):
+/// obstacle heights re-reported by perception jitter by fractions of a millimetre, which must not
+/// queue a new move each time.
+const APEX_RAISE_MIN: f64 = 2e-3;
 /// Speed below which the virtual centre counts as at rest (generalised, m/s).
 const REST_SPEED: f64 = 1e-4;
 
@@ -49,6 +53,8 @@ struct Leg {
     land_z: f64,
     /// Height at lift-off.
     z_lo: f64,
+    /// Swing: the summed `dz` of the finished moves dropped from the queue.
+    z_folded: f64,
     moves: [Move; MAX_MOVES],
     n_moves: usize,
     /// Swing: planned apex height.
@@ -78,7 +84,7 @@ struct Leg {
 impl Leg {
     /// Swing height and vertical velocity at `t` from the queued moves.
     fn swing_z(&self, t: f64) -> (f64, f64) {
-        let mut z = self.z_lo;
+        let mut z = self.z_lo + self.z_folded;
         let mut vz = 0.0;
         for m in &self.moves[..self.n_moves] {
             let (dz, v) = m.eval(t);
@@ -97,18 +103,34 @@ impl Leg {
 
     /// Height the swing reaches once its queued moves are done.
     fn planned_top(&self) -> f64 {
-        self.z_lo + self.moves[..self.n_moves].iter().map(|m| m.dz).sum::<f64>()
+        self.z_lo + self.z_folded + self.moves[..self.n_moves].iter().map(|m| m.dz).sum::<f64>()
     }
 
-    fn push_move(&mut self, m: Move) {
+    /// Queues a vertical move. The moves finished by `t` are folded into `z_folded` first (exactly: a
+    /// finished move contributes its whole `dz`); if the queue is still full, `m` is merged into
+    /// the last move (one smooth move to the combined height, ending when `m` would), which
+    /// shifts the height in progress only by the size of the raise, never by a whole move.
+    fn push_move(&mut self, t: f64, m: Move) {
+        let finished = self.moves[..self.n_moves]
+            .iter()
+            .take_while(|mv| mv.t1() <= t)
+            .count();
+        if finished > 0 {
+            self.z_folded += self.moves[..finished].iter().map(|mv| mv.dz).sum::<f64>();
+            self.moves.copy_within(finished..self.n_moves, 0);
+            self.n_moves -= finished;
+        }
         if self.n_moves < MAX_MOVES {
             self.moves[self.n_moves] = m;
             self.n_moves += 1;
         } else {
-            // Fold the oldest finished move into z_lo to make room.
-            self.z_lo += self.moves[0].dz;
-            self.moves.copy_within(1.., 0);
-            self.moves[MAX_MOVES - 1] = m;
+            let last = &mut self.moves[MAX_MOVES - 1];
+            let end = last.t1().max(m.t1());
+            *last = Move {
+                t0: last.t0,
+                duration: end - last.t0,
+                dz: last.dz + m.dz,
+            };
         }
     }
 }
@@ -685,7 +707,7 @@ impl HybridPlanner {
                     if leg.cleared {
                         continue;
                     }
-                    let extra = if g.apex > leg.planned_top() + 1e-6 {
+                    let extra = if g.apex > leg.planned_top() + APEX_RAISE_MIN {
                         lift_time(g.apex - leg.planned_top(), self.model.max_vertical_speed)
                     } else {
                         0.0
@@ -945,11 +967,14 @@ impl HybridPlanner {
             if leg.swing && !leg.descending && t >= leg.moves_end() {
                 let (z, _) = leg.swing_z(t);
                 let land = leg.land_z;
-                leg.push_move(Move {
-                    t0: t,
-                    duration: lift_time(z - land, vz).max(1e-3),
-                    dz: land - z,
-                });
+                leg.push_move(
+                    t,
+                    Move {
+                        t0: t,
+                        duration: lift_time(z - land, vz).max(1e-3),
+                        dz: land - z,
+                    },
+                );
                 leg.descending = true;
                 leg.t_td = leg.moves_end();
             }
@@ -957,6 +982,7 @@ impl HybridPlanner {
                 leg.swing = false;
                 leg.support_z = leg.land_z;
                 leg.n_moves = 0;
+                leg.z_folded = 0.0;
             }
             return;
         }
@@ -973,6 +999,7 @@ impl HybridPlanner {
                     leg.swing = false;
                     leg.support_z = leg.land_z;
                     leg.n_moves = 0;
+                    leg.z_folded = 0.0;
                 }
                 return;
             }
@@ -983,25 +1010,31 @@ impl HybridPlanner {
             // Raise the apex if the conflict ahead (or under) needs it.
             if let StretchKind::Conflict { top, .. } = st.kind {
                 let need = top + clearance;
-                if need > leg.planned_top() + 1e-6 {
+                if need > leg.planned_top() + APEX_RAISE_MIN {
                     let start = leg.moves_end().max(t);
                     let dz = need - leg.planned_top();
-                    leg.push_move(Move {
-                        t0: start,
-                        duration: lift_time(dz, vz),
-                        dz,
-                    });
+                    leg.push_move(
+                        t,
+                        Move {
+                            t0: start,
+                            duration: lift_time(dz, vz),
+                            dz,
+                        },
+                    );
                     leg.apex = need;
                 }
             } else if let Some(g) = gate {
-                if !leg.cleared && g.apex > leg.planned_top() + 1e-6 {
+                if !leg.cleared && g.apex > leg.planned_top() + APEX_RAISE_MIN {
                     let start = leg.moves_end().max(t);
                     let dz = g.apex - leg.planned_top();
-                    leg.push_move(Move {
-                        t0: start,
-                        duration: lift_time(dz, vz),
-                        dz,
-                    });
+                    leg.push_move(
+                        t,
+                        Move {
+                            t0: start,
+                            duration: lift_time(dz, vz),
+                            dz,
+                        },
+                    );
                     leg.apex = g.apex;
                 }
             }
@@ -1014,11 +1047,14 @@ impl HybridPlanner {
                     let t_down = lift_time(top - z, vz).max(1e-3);
                     let travel = ramp_distance(lam_now, lam_goal, a_norm, t_down + h);
                     if st.end - tau >= travel + margin_tau {
-                        leg.push_move(Move {
-                            t0: t,
-                            duration: t_down,
-                            dz: z - top,
-                        });
+                        leg.push_move(
+                            t,
+                            Move {
+                                t0: t,
+                                duration: t_down,
+                                dz: z - top,
+                            },
+                        );
                         leg.descending = true;
                         leg.t_td = t + t_down;
                         leg.land_z = z;
@@ -1047,11 +1083,15 @@ impl HybridPlanner {
             leg.t_lo = t;
             leg.z_lo = leg.support_z;
             leg.n_moves = 0;
-            leg.push_move(Move {
-                t0: t,
-                duration: t_up.max(1e-3),
-                dz: g.apex - leg.support_z,
-            });
+            leg.z_folded = 0.0;
+            leg.push_move(
+                t,
+                Move {
+                    t0: t,
+                    duration: t_up.max(1e-3),
+                    dz: g.apex - leg.support_z,
+                },
+            );
             leg.apex = g.apex;
             leg.land_z = g.z_after;
             leg.task = (self.look.sigma0 + g.start, self.look.sigma0 + g.end);
@@ -1245,6 +1285,7 @@ impl HybridPlanner {
                 leg.z_lo = leg.support_z;
                 leg.land_z = terrain.height_at(to.x, to.y);
                 leg.n_moves = 0;
+                leg.z_folded = 0.0;
             }
             let leg_swing = self.legs[i].swing;
             if leg_swing {
@@ -1282,16 +1323,22 @@ impl HybridPlanner {
                 let apex = leg.z_lo.max(leg.land_z) + step_h;
                 let half = 0.5 * s.swing_time;
                 if leg.n_moves == 0 {
-                    leg.push_move(Move {
-                        t0: leg.t_lo,
-                        duration: half,
-                        dz: apex - leg.z_lo,
-                    });
-                    leg.push_move(Move {
-                        t0: leg.t_lo + half,
-                        duration: half,
-                        dz: leg.land_z - apex,
-                    });
+                    leg.push_move(
+                        t,
+                        Move {
+                            t0: leg.t_lo,
+                            duration: half,
+                            dz: apex - leg.z_lo,
+                        },
+                    );
+                    leg.push_move(
+                        t,
+                        Move {
+                            t0: leg.t_lo + half,
+                            duration: half,
+                            dz: leg.land_z - apex,
+                        },
+                    );
                     leg.apex = apex;
                 }
                 let k = ((t - leg.t_lo) / s.swing_time).clamp(0.0, 1.0);
@@ -1305,6 +1352,7 @@ impl HybridPlanner {
                 if t >= leg.t_td - 1e-9 {
                     leg.swing = false;
                     leg.n_moves = 0;
+                    leg.z_folded = 0.0;
                     leg.support_z = leg.land_z;
                     leg.pos = Vector3::new(leg.xy_to.x, leg.xy_to.y, leg.land_z);
                     leg.vel = Vector3::zeros();
