@@ -11,6 +11,7 @@ pub use hylo_robot as robot;
 pub use hylo_solver as solver;
 
 pub mod cli;
+pub mod open_loop;
 #[cfg(feature = "plots")]
 pub mod plot;
 pub mod scenario;

@@ -2,6 +2,7 @@
 
 pub mod gait;
 pub mod inspect;
+pub mod latency;
 
 use clap::{Parser, Subcommand};
 
@@ -21,6 +22,8 @@ pub enum Command {
     Inspect(inspect::InspectArgs),
     /// Render the extended gait graph (paper Fig. 2) of a scenario to SVG or PNG.
     Gait(gait::GaitArgs),
+    /// Time the controller's tick on Pholus open loop: median, p99 and max per mode.
+    Latency(latency::LatencyArgs),
 }
 
 /// Runs the parsed command line and returns the process exit status.
@@ -28,5 +31,6 @@ pub fn run(cli: Cli) -> i32 {
     match cli.command {
         Command::Inspect(args) => inspect::run(&args),
         Command::Gait(args) => gait::run(&args),
+        Command::Latency(args) => latency::run(&args),
     }
 }

@@ -1,0 +1,308 @@
+//! Open-loop runs of the controller on Pholus with the generated kinematics (the deployment path),
+//! for the tick benchmark (`benches/tick.rs`), the latency program (`hylo latency`) and the QP
+//! recorder (`examples/record_qps.rs`).
+//!
+//! "Open loop" as in the controller's tracking tests: the measured state handed to each tick is the
+//! configuration the controller commanded in the previous one (integrated kinematically from the
+//! IK's velocities), so every tick is a real, warm tick along a realistic trajectory. Each
+//! [`OpenLoopMode`] runs for as long as it is stepped:
+//!
+//! * [`OpenLoopMode::Drive`]: after 1 s standing (`Stop`), `Drive` through a 12 s cycle of 4 s
+//!   straight at 0.4 m/s, 4 s at (0.2 m/s, 0.2 m/s, 0.3 rad/s), 4 s at (0.3 m/s, 0, −0.3 rad/s),
+//!   repeated (the acceleration limits shape the changes);
+//! * [`OpenLoopMode::Walk`]: after 1 s standing, `Walk` at 0.1 m/s;
+//! * [`OpenLoopMode::Crossing`]: after 1 s standing, `HybridCrossing` at 0.15 m/s towards a thin
+//!   plane (5 cm × 40 cm, 10 cm high, paper Sec. IV-A) placed 1 m ahead and 0.3 m to the left of
+//!   the robot's centre; once the robot has passed it (the plane lies 0.6 m behind the centre),
+//!   the next plane is placed 1 m ahead, and so on: driving up to a plane, stepping the left legs
+//!   over it, driving on.
+
+use std::time::{Duration, Instant};
+
+use hylo_dynamics::terrain::Obstacle;
+use hylo_dynamics::Terrain;
+use hylo_locomotion::controller::{
+    ControlCommand, ControlMode, Controller, ControllerSettings, MeasuredState,
+};
+use hylo_locomotion::description::{ResolvedDescription, RobotDescription};
+use hylo_robot::{Kinematics, PholusModel, Placements};
+use nalgebra::Vector3;
+
+/// Pholus's robot description (`robot/urdf/pholus.toml`), embedded.
+pub const PHOLUS_DESCRIPTION: &str = include_str!("../robot/urdf/pholus.toml");
+
+/// Time standing (`Stop`) before the mode's commands start (s).
+pub const SETTLE_TIME: f64 = 1.0;
+
+/// Pholus's description, resolved against the generated kinematics.
+///
+/// # Errors
+/// A message if the embedded description does not parse or does not fit the model (a build
+/// problem, not a user error).
+pub fn pholus_description() -> Result<ResolvedDescription, String> {
+    let d: RobotDescription =
+        toml::from_str(PHOLUS_DESCRIPTION).map_err(|e| format!("pholus.toml: {e}"))?;
+    d.resolve(&PholusModel)
+        .map_err(|e| format!("pholus.toml: {e}"))
+}
+
+/// What an open-loop run does (see the [module docs](self)).
+#[derive(Copy, Clone, Debug, PartialEq, Eq, Hash, clap::ValueEnum)]
+pub enum OpenLoopMode {
+    /// Omnidirectional driving, straight and turning.
+    Drive,
+    /// Periodic walking at 0.1 m/s.
+    Walk,
+    /// Hybrid crossing of thin planes, one after the other.
+    Crossing,
+}
+
+impl OpenLoopMode {
+    /// Every mode.
+    pub const ALL: [OpenLoopMode; 3] = [
+        OpenLoopMode::Drive,
+        OpenLoopMode::Walk,
+        OpenLoopMode::Crossing,
+    ];
+
+    /// Lower-case name (`drive`, `walk`, `crossing`).
+    pub fn name(self) -> &'static str {
+        match self {
+            OpenLoopMode::Drive => "drive",
+            OpenLoopMode::Walk => "walk",
+            OpenLoopMode::Crossing => "crossing",
+        }
+    }
+
+    /// The command at time `t` (s) of the run.
+    pub fn command(self, t: f64) -> ControlCommand {
+        if t < SETTLE_TIME {
+            return ControlCommand::stop();
+        }
+        match self {
+            OpenLoopMode::Drive => {
+                let phase = (t - SETTLE_TIME) % 12.0;
+                let (vx, vy, w) = if phase < 4.0 {
+                    (0.4, 0.0, 0.0)
+                } else if phase < 8.0 {
+                    (0.2, 0.2, 0.3)
+                } else {
+                    (0.3, 0.0, -0.3)
+                };
+                ControlCommand::new(ControlMode::Drive, vx, vy, w)
+            }
+            OpenLoopMode::Walk => ControlCommand::new(ControlMode::Walk, 0.1, 0.0, 0.0),
+            OpenLoopMode::Crossing => {
+                ControlCommand::new(ControlMode::HybridCrossing, 0.15, 0.0, 0.0)
+            }
+        }
+    }
+}
+
+/// Thin plane: 5 cm thick along the heading, 40 cm wide, 10 cm high.
+const PLANE_SIZE: [f64; 3] = [0.05, 0.4, 0.1];
+/// Where a new plane goes, relative to the robot's centre in its heading frame (m).
+const PLANE_AHEAD: f64 = 1.0;
+const PLANE_LEFT: f64 = 0.3;
+/// A plane this far behind the centre (m, along the heading) has been passed.
+const PLANE_PASSED: f64 = -0.6;
+
+/// Per-stage durations of one tick, indexed by `TickStage as usize` (the order of
+/// [`TickStage::ALL`](hylo_locomotion::controller::TickStage::ALL)).
+pub type StageTimes = [Duration; 7];
+
+/// A controller on Pholus run open loop in one [`OpenLoopMode`].
+pub struct OpenLoop {
+    ctrl: Controller<PholusModel>,
+    mode: OpenLoopMode,
+    terrain: Terrain,
+    q: Vec<f64>,
+    v: Vec<f64>,
+    time: f64,
+    ticks: u64,
+    faults: u64,
+    planes: u64,
+    plane: Option<Obstacle>,
+}
+
+impl OpenLoop {
+    /// A run of `mode` at `rate` Hz with the default settings otherwise, standing on flat ground.
+    ///
+    /// # Errors
+    /// A message if the controller refuses its settings (e.g. a rate out of range).
+    pub fn new(mode: OpenLoopMode, rate: f64) -> Result<Self, String> {
+        Self::with_settings(
+            mode,
+            ControllerSettings {
+                rate,
+                ..Default::default()
+            },
+        )
+    }
+
+    /// A run of `mode` with these controller settings.
+    ///
+    /// # Errors
+    /// A message if the description or the controller's set-up fails.
+    pub fn with_settings(mode: OpenLoopMode, settings: ControllerSettings) -> Result<Self, String> {
+        let desc = pholus_description()?;
+        let kin = PholusModel;
+        // Stand on z = 0.
+        let mut q = desc.home.clone();
+        let mut ws = kin.new_workspace();
+        let fk = kin
+            .forward_kinematics(&mut ws, &q)
+            .map_err(|e| format!("home configuration: {e}"))?;
+        let lowest = desc
+            .legs
+            .iter()
+            .map(|l| fk.frame_pose(l.hub).translation.vector.z - desc.wheel_radius)
+            .fold(f64::INFINITY, f64::min);
+        q[2] -= lowest;
+        let v = vec![0.0; kin.nv()];
+        let ctrl = Controller::new(kin, desc, settings).map_err(|e| e.to_string())?;
+        Ok(Self {
+            ctrl,
+            mode,
+            terrain: Terrain::new(0.0, 16),
+            q,
+            v,
+            time: 0.0,
+            ticks: 0,
+            faults: 0,
+            planes: 0,
+            plane: None,
+        })
+    }
+
+    /// The mode.
+    pub fn mode(&self) -> OpenLoopMode {
+        self.mode
+    }
+
+    /// The controller (its last report, its layers' last QPs).
+    pub fn controller(&self) -> &Controller<PholusModel> {
+        &self.ctrl
+    }
+
+    /// The terrain the ticks see.
+    pub fn terrain(&self) -> &Terrain {
+        &self.terrain
+    }
+
+    /// The run's time (s): the time stamp of the next tick's measured state.
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// Ticks run so far.
+    pub fn ticks(&self) -> u64 {
+        self.ticks
+    }
+
+    /// Ticks that sent the safe command.
+    pub fn faults(&self) -> u64 {
+        self.faults
+    }
+
+    /// Thin planes placed so far (crossing).
+    pub fn planes(&self) -> u64 {
+        self.planes
+    }
+
+    /// One tick; returns how long `Controller::tick` took (only the tick: the open-loop
+    /// bookkeeping around it is not timed).
+    ///
+    /// # Allocation
+    /// None.
+    pub fn step(&mut self) -> Duration {
+        let cmd = self.prepare();
+        let start = Instant::now();
+        let out = self.ctrl.tick(
+            &MeasuredState {
+                time: self.time,
+                q: &self.q,
+                v: &self.v,
+            },
+            &cmd,
+            &self.terrain,
+        );
+        let elapsed = start.elapsed();
+        let faulted = out.report.fault.is_some();
+        self.finish(faulted);
+        elapsed
+    }
+
+    /// One tick timed stage by stage through [`Controller::tick_observed`]: `stages` gets each
+    /// stage's duration (zero for stages a faulting tick did not reach); returns the whole tick's
+    /// duration (the stages plus the clock reads between them).
+    ///
+    /// # Allocation
+    /// None.
+    pub fn step_stages(&mut self, stages: &mut StageTimes) -> Duration {
+        let cmd = self.prepare();
+        *stages = [Duration::ZERO; 7];
+        let start = Instant::now();
+        let mut last = start;
+        let out = self.ctrl.tick_observed(
+            &MeasuredState {
+                time: self.time,
+                q: &self.q,
+                v: &self.v,
+            },
+            &cmd,
+            &self.terrain,
+            |stage| {
+                let now = Instant::now();
+                stages[stage as usize] = now - last;
+                last = now;
+            },
+        );
+        let elapsed = start.elapsed();
+        let faulted = out.report.fault.is_some();
+        self.finish(faulted);
+        elapsed
+    }
+
+    /// The command of the coming tick; places the next thin plane when crossing.
+    fn prepare(&mut self) -> ControlCommand {
+        let cmd = self.mode.command(self.time);
+        if self.mode == OpenLoopMode::Crossing && cmd.mode == ControlMode::HybridCrossing {
+            let c = self.ctrl.planner().output().centre;
+            let (s, co) = c.yaw.sin_cos();
+            let passed = self.plane.is_none_or(|p| {
+                let along = (p.world_from_box.translation.x - c.position.x) * co
+                    + (p.world_from_box.translation.y - c.position.y) * s;
+                along < PLANE_PASSED
+            });
+            if passed {
+                let x = c.position.x + PLANE_AHEAD * co - PLANE_LEFT * s;
+                let y = c.position.y + PLANE_AHEAD * s + PLANE_LEFT * co;
+                let plane = Obstacle::resting(x, y, 0.0, c.yaw, Vector3::from(PLANE_SIZE));
+                // Capacity 16 > 1: cannot fail.
+                let _ = self.terrain.set_obstacles(&[plane]);
+                self.plane = Some(plane);
+                self.planes += 1;
+            }
+        }
+        cmd
+    }
+
+    fn finish(&mut self, faulted: bool) {
+        self.faults += faulted as u64;
+        self.q.copy_from_slice(self.ctrl.commanded_configuration());
+        self.time += self.ctrl.dt();
+        self.ticks += 1;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_embedded_description_resolves() {
+        let d = pholus_description().unwrap();
+        assert_eq!(d.n_legs(), 4);
+    }
+}
