@@ -14,10 +14,19 @@
 //! each solve. clarabel (default tolerances, presolve off so that its data can be updated in
 //! place) gets the same ticks through `update_P/q/A/b` + `solve`.
 //!
-//! Run: `cargo bench --bench qp`.
+//! * `recorded/<qp>_<mode>`: QPs of real controller ticks on Pholus (`benches/data/*.qp`, written
+//!   by `examples/record_qps.rs`, format in `hylo::qp_record`): the CoM MPC over 200 ticks and the
+//!   whole-body IK over 50, for driving, walking and thin-plane crossing. Replayed forward and
+//!   back (so that every step is one tick to the next, as on the robot), warm-started; one timed
+//!   tick updates what the controller updates — the matrices (`update_hessian`, `update_eq`,
+//!   `update_ineq_matrix`) only on the ticks they changed, then the right sides and bounds — and
+//!   solves.
+//!
+//! Run: `cargo bench --bench qp` (`-- recorded` for the recorded sequences only).
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{DefaultSettings, DefaultSolver, IPSolver, SupportedConeT};
 use criterion::{criterion_group, Criterion};
+use hylo::qp_record::QpSequence;
 use hylo_solver::{QpProblem, QpSettings, QpSolver, SolveStatus};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -452,6 +461,110 @@ fn bench_shape(c: &mut Criterion, name: &str, ticks: &[Tick], full_update: bool)
     group.finish();
 }
 
+/// The recorded sequences' names (files `benches/data/<name>.qp`).
+const RECORDED: [&str; 6] = [
+    "mpc_drive",
+    "mpc_walk",
+    "mpc_crossing",
+    "ik_drive",
+    "ik_walk",
+    "ik_crossing",
+];
+
+fn load_recorded(name: &str) -> QpSequence {
+    let path = format!("{}/benches/data/{name}.qp", env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(&path)
+        .unwrap_or_else(|e| panic!("{path}: {e} (cargo run --release --example record_qps)"));
+    QpSequence::parse(&text).unwrap_or_else(|e| panic!("{path}: {e}"))
+}
+
+/// Tick indices forward and back: 0, 1, …, n−1, n−2, …, 1 (then 0 again).
+fn ping_pong(n: usize) -> Vec<usize> {
+    (0..n).chain((1..n.saturating_sub(1)).rev()).collect()
+}
+
+/// The updates of one replayed tick, from tick `prev` (the solver's current data) to `cur`.
+fn apply_recorded(s: &mut QpSolver, seq: &QpSequence, prev: usize, cur: usize) {
+    let t = &seq.ticks[cur];
+    // A matrix differs between neighbours iff the later one says it changed.
+    let later = &seq.ticks[prev.max(cur)];
+    if later.h_changed && prev != cur {
+        s.update_hessian(&t.h).unwrap();
+    }
+    s.update_linear_cost(&t.g).unwrap();
+    if seq.m_eq > 0 {
+        if later.a_eq_changed && prev != cur {
+            s.update_eq(&t.a_eq, &t.b_eq).unwrap();
+        } else {
+            s.update_eq_rhs(&t.b_eq).unwrap();
+        }
+    }
+    if seq.m > 0 {
+        if later.c_changed && prev != cur {
+            s.update_ineq_matrix(&t.c).unwrap();
+        }
+        s.update_ineq_bounds(&t.lo, &t.hi).unwrap();
+    }
+    if !t.lb.is_empty() {
+        s.update_bounds(&t.lb, &t.ub).unwrap();
+    }
+}
+
+/// A solver on the sequence, warmed up by one forward-and-back pass (every tick must solve);
+/// prints the pass's mean iterations and active constraints.
+fn recorded_solver(seq: &QpSequence, order: &[usize]) -> QpSolver {
+    let mut s = QpSolver::setup(&seq.ticks[0].problem(), QpSettings::default()).unwrap();
+    let (mut iters, mut active, mut prev) = (0usize, 0usize, 0usize);
+    for &i in order {
+        apply_recorded(&mut s, seq, prev, i);
+        let status = s.solve();
+        assert!(status.is_usable(), "{}: tick {i} {status:?}", seq.name);
+        iters += s.info().iterations;
+        active += s.info().active_constraints;
+        prev = i;
+    }
+    let k = order.len() as f64;
+    let changed =
+        |f: fn(&hylo::qp_record::QpTick) -> bool| seq.ticks.iter().filter(|t| f(t)).count();
+    eprintln!(
+        "recorded/{}: {} ticks, n = {}, m_eq = {}, m = {}; H changed on {}, A_eq on {}, C on {} ticks; {:.2} iterations and {:.1} active constraints per warm tick",
+        seq.name,
+        seq.ticks.len(),
+        seq.n,
+        seq.m_eq,
+        seq.m,
+        changed(|t| t.h_changed),
+        changed(|t| t.a_eq_changed),
+        changed(|t| t.c_changed),
+        iters as f64 / k,
+        active as f64 / k,
+    );
+    // Back at tick 0, ready for the timed replay.
+    apply_recorded(&mut s, seq, prev, 0);
+    assert!(s.solve().is_usable());
+    s
+}
+
+fn recorded(c: &mut Criterion) {
+    let mut group = c.benchmark_group("recorded");
+    for name in RECORDED {
+        let seq = load_recorded(name);
+        let order = ping_pong(seq.ticks.len());
+        let mut s = recorded_solver(&seq, &order);
+        let (mut k, mut prev) = (1usize, 0usize);
+        group.bench_function(name, |b| {
+            b.iter(|| {
+                let cur = order[k % order.len()];
+                k += 1;
+                apply_recorded(&mut s, &seq, prev, cur);
+                prev = cur;
+                black_box(s.solve())
+            })
+        });
+    }
+    group.finish();
+}
+
 fn qp(c: &mut Criterion) {
     let ik = ik_sequence();
     bench_shape(c, "qp_ik_n47", &ik, true);
@@ -474,7 +587,7 @@ fn profile_ticks(s: &mut QpSolver, seq: &[Tick], full_update: bool, ticks: usize
 criterion_group! {
     name = benches;
     config = Criterion::default().sample_size(60).warm_up_time(std::time::Duration::from_secs(1)).measurement_time(std::time::Duration::from_secs(3));
-    targets = qp
+    targets = qp, recorded
 }
 
 /// `HYLO_QP_PROFILE=ik` (or `mpc`) with optional `HYLO_QP_TICKS` runs that shape's warm ticks

@@ -14,4 +14,5 @@ pub mod cli;
 pub mod open_loop;
 #[cfg(feature = "plots")]
 pub mod plot;
+pub mod qp_record;
 pub mod scenario;
