@@ -513,13 +513,35 @@ impl<K: Kinematics> Controller<K> {
         self.targets.pelvis_orientation =
             UnitQuaternion::from_axis_angle(&Vector3::z_axis(), out.centre.yaw);
         self.targets.pelvis_angular_velocity = Vector3::new(0.0, 0.0, out.centre.yaw_rate);
-        for (t, f) in self.targets.feet.iter_mut().zip(&out.feet) {
+        for ((t, f), leg) in self
+            .targets
+            .feet
+            .iter_mut()
+            .zip(&out.feet)
+            .zip(&self.description.legs)
+        {
             let n = Vector3::z();
             t.position = f.position + r * n;
             t.velocity = f.velocity;
             t.support = f.in_contact;
             t.heading = f.steering_yaw;
             t.heading_rate = f.steering_rate;
+            // Lateral path following: a rolling supporting wheel steers back onto its path.
+            let ik = &self.settings.ik;
+            if f.in_contact
+                && ik.lateral_gain > 0.0
+                && f.rolling_speed.abs() >= ik.lateral_min_speed
+            {
+                let hub = fk.frame_pose(leg.hub).translation.vector;
+                let e = t.position - hub;
+                let (sh, ch) = f.steering_yaw.sin_cos();
+                let lateral = -e.x * sh + e.y * ch;
+                let s = (ik.lateral_gain * lateral / f.rolling_speed).clamp(-1.0, 1.0);
+                let max = ik.max_lateral_correction;
+                // Faded in between the minimum speed and twice it: no jump of the target.
+                let fade = (f.rolling_speed.abs() / ik.lateral_min_speed - 1.0).clamp(0.0, 1.0);
+                t.heading += fade * s.asin().clamp(-max, max);
+            }
             t.rolling_speed = f.rolling_speed;
             t.ground_normal = n;
         }

@@ -7,21 +7,30 @@ use crate::footstep::PlannerSettings;
 use crate::wbik::WholeBodyIkSettings;
 
 /// Where the whole-body IK's configuration comes from each tick.
-#[derive(Copy, Clone, Debug, Default, PartialEq)]
+#[derive(Copy, Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Deserialize, serde::Serialize))]
 #[cfg_attr(feature = "serde", serde(tag = "kind", rename_all = "snake_case"))]
 pub enum BaseFeedback {
     /// The IK integrates its own configuration from its commands, as position-controlled robots do
     /// (paper Sec. III); the measured state is used to start, to check the robot, and nothing else.
-    #[default]
+    /// The real robot then drifts from the plan by whatever its wheels slip and its servos lag (in
+    /// the simulated thin-plane run: 3 cm RMS, a 1° heading error after the landings).
     OpenLoop,
     /// As `OpenLoop`, but the IK's base position (x, y) and yaw are pulled towards the measured
     /// (estimated) ones with a first-order filter of this time constant (s), so that the plan stays
-    /// registered to the world the obstacles are perceived in when the wheels slip.
+    /// registered to the world the obstacles are perceived in when the wheels slip. The IK then
+    /// rolls the supporting wheels back onto the plan through its foot tasks. The default, with a
+    /// time constant of 0.5 s.
     Estimated {
         /// Time constant (s).
         time_constant: f64,
     },
+}
+
+impl Default for BaseFeedback {
+    fn default() -> Self {
+        Self::Estimated { time_constant: 0.5 }
+    }
 }
 
 /// Settings of the [`Controller`](super::Controller).
@@ -72,7 +81,7 @@ impl Default for ControllerSettings {
             max_braking_deceleration: 1.0,
             nominal_com_height: None,
             max_obstacles: 16,
-            base_feedback: BaseFeedback::OpenLoop,
+            base_feedback: BaseFeedback::default(),
             planner: PlannerSettings::default(),
             mpc: ComMpcSettings::default(),
             ik: WholeBodyIkSettings::default(),

@@ -153,6 +153,30 @@ pub fn equivalent_heading(current: f64, dir: f64) -> f64 {
     current + d
 }
 
+/// Body-relative steering angle beyond which [`steering_goal`] reverses the spin instead (rad):
+/// 90° plus a hysteresis of 20°, so that a wheel near ±90° does not flip back and forth.
+pub const REVERSE_ABOVE: f64 = 0.5 * PI + 0.35;
+
+/// The heading a wheel steers to for rolling along `dir`, given its `current` heading and the
+/// body's yaw `body`: the equivalent heading nearest `current` (the spin reverses rather than
+/// steering by more than 90°), unless that lies more than [`REVERSE_ABOVE`] from the body's
+/// forward axis, where the ankle-yaw range would run out as the body turns: then the other one
+/// (nearer the body's axis). A continuous angle near `current`.
+#[inline]
+pub fn steering_goal(current: f64, dir: f64, body: f64) -> f64 {
+    let near = equivalent_heading(current, dir);
+    if wrap_pi(near - body).abs() <= REVERSE_ABOVE {
+        return near;
+    }
+    let other = near + PI;
+    let alt = near - PI;
+    if (other - current).abs() <= (alt - current).abs() {
+        other
+    } else {
+        alt
+    }
+}
+
 /// Distance covered in `t` seconds by a speed that starts at `v0` and moves toward `v1` at rate
 /// `a` (> 0), then stays at `v1`.
 #[inline]

@@ -3,8 +3,7 @@
 use super::command::{LocomotionCommand, MotionMode, Stance, Twist};
 use super::error::PlannerError;
 use super::geometry::{
-    equivalent_heading, lift_time, point_velocity, ramp_distance, ramp_time, smooth_step, Move,
-    Pose2,
+    lift_time, point_velocity, ramp_distance, ramp_time, smooth_step, steering_goal, Move, Pose2,
 };
 use super::lookahead::{Lookahead, StretchKind, FLAT_TOLERANCE};
 use super::model::PlannerModel;
@@ -1146,7 +1145,7 @@ impl HybridPlanner {
                 continue;
             }
             let dir = v.y.atan2(v.x);
-            let e = (equivalent_heading(leg.heading, dir) - leg.heading).abs();
+            let e = (steering_goal(leg.heading, dir, self.pose.theta) - leg.heading).abs();
             worst = worst.max(e);
         }
         ((s.steering_wait_angle - worst) / (s.steering_wait_angle - s.steering_ok_angle))
@@ -1171,7 +1170,7 @@ impl HybridPlanner {
             };
             let old = leg.heading;
             if let Some(d) = want {
-                let goal = equivalent_heading(old, d);
+                let goal = steering_goal(old, d, theta);
                 let step = (goal - old).clamp(-rate * h, rate * h);
                 leg.heading = old + step;
             }

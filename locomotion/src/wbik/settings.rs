@@ -54,7 +54,7 @@ pub struct WholeBodyIkSettings {
     pub pelvis_gain: f64,
     /// Upper-body posture gain (1/s, default 5).
     pub posture_gain: f64,
-    /// Steering feedback gain (1/s, default 20).
+    /// Steering feedback gain (1/s, default 40).
     pub steering_gain: f64,
     /// Wheel-upright feedback gain (1/s, default 10).
     pub upright_gain: f64,
@@ -76,6 +76,16 @@ pub struct WholeBodyIkSettings {
     /// Velocity limit of the upper-body joints in the IK (rad/s, default 1.0), below their URDF limits:
     /// the CoM task may use the torso and arms as counterweights (paper Sec. III), but gently.
     pub upper_body_velocity_limit: f64,
+    /// Lateral path-following gain of a rolling supporting wheel (1/s, default 1): the rolling
+    /// constraint forbids side slip, so a hub off its planned path sideways (after a servo lag, a
+    /// slip, or a base-feedback correction) can only return by steering; the wheel's heading target
+    /// is turned by $\arcsin(k\,e_{lat}/v)$ toward the path, $v$ its rolling speed. 0 disables.
+    pub lateral_gain: f64,
+    /// Largest such steering correction (rad, default 0.15).
+    pub max_lateral_correction: f64,
+    /// Rolling speed below which no lateral correction is made (m/s, default 0.03); the correction
+    /// fades in up to twice this speed.
+    pub lateral_min_speed: f64,
     /// Bound on the magnitude of every base velocity coordinate (m/s and rad/s, default 5); keeps a
     /// degenerate task set from commanding an absurd base motion.
     pub max_base_velocity: f64,
@@ -99,13 +109,16 @@ impl Default for WholeBodyIkSettings {
             foot_gain: 40.0,
             pelvis_gain: 20.0,
             posture_gain: 5.0,
-            steering_gain: 20.0,
+            steering_gain: 40.0,
             upright_gain: 10.0,
             joint_limit_margin: 0.01,
             velocity_limit_scale: 1.0,
             task_space_unit: 0.01,
             upper_body_velocity_limit: 1.0,
             max_base_velocity: 5.0,
+            lateral_gain: 1.0,
+            max_lateral_correction: 0.15,
+            lateral_min_speed: 0.03,
         }
     }
 }
@@ -145,6 +158,8 @@ impl WholeBodyIkSettings {
             ("steering_gain", self.steering_gain),
             ("upright_gain", self.upright_gain),
             ("joint_limit_margin", self.joint_limit_margin),
+            ("lateral_gain", self.lateral_gain),
+            ("max_lateral_correction", self.max_lateral_correction),
         ];
         for (name, v) in non_negative {
             if !(v.is_finite() && v >= 0.0) {
@@ -160,6 +175,7 @@ impl WholeBodyIkSettings {
             ("max_base_velocity", self.max_base_velocity),
             ("task_space_unit", self.task_space_unit),
             ("upper_body_velocity_limit", self.upper_body_velocity_limit),
+            ("lateral_min_speed", self.lateral_min_speed),
         ];
         for (name, v) in positive {
             if !(v.is_finite() && v > 0.0) {
