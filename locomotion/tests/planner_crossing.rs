@@ -378,8 +378,7 @@ fn started_swings_are_committed_and_land_when_the_obstacle_vanishes() {
 fn creeping_obstacle_height_keeps_the_swing_continuous() {
     let model = PlannerModel::pholus();
     let mut planner =
-        hylo_locomotion::footstep::HybridPlanner::new(&model, &PlannerSettings::default())
-            .unwrap();
+        hylo_locomotion::footstep::HybridPlanner::new(&model, &PlannerSettings::default()).unwrap();
     let mut terrain = thin_plane();
     planner.reset_nominal(0.0, 0.0, 0.0, 0.0, &terrain);
     let cmd = LocomotionCommand::new(MotionMode::HybridCrossing, 0.1, 0.0, 0.0);
@@ -411,8 +410,14 @@ fn creeping_obstacle_height_keeps_the_swing_continuous() {
         first = false;
     }
     let step_limit = model.max_vertical_speed * DT * 1.6;
-    assert!(max_jump <= step_limit, "swing height jumped {max_jump} m in one tick");
-    assert!(lifted && height > 0.1199, "the height crept while LF was in the air");
+    assert!(
+        max_jump <= step_limit,
+        "swing height jumped {max_jump} m in one tick"
+    );
+    assert!(
+        lifted && height > 0.1199,
+        "the height crept while LF was in the air"
+    );
     assert!(
         top_in_swing > 0.12 + 0.5 * PlannerSettings::default().clearance,
         "the swing cleared the final top: {top_in_swing}"
