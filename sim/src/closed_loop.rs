@@ -214,7 +214,7 @@ impl<K: Kinematics + Clone> ClosedLoop<K> {
                 wheel_radius: description.wheel_radius,
             })
             .collect();
-        let em = StateEstimatorModel::new(&kin, &legs, imu, settings.estimator.clone())?;
+        let em = StateEstimatorModel::new(&kin, &legs, imu, settings.estimator)?;
         let mut estimator = StateEstimator::new(&kin, em);
         // The robot knows where it starts (a map's origin).
         estimator.reset_state(Vector3::new(q[0], q[1], q[2]), Vector3::zeros())?;

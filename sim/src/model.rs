@@ -448,6 +448,14 @@ fn configure_compiler_and_options(spec: &mut MjSpec, settings: &SimSettings) {
         Integrator::ImplicitFast => MjtIntegrator::mjINT_IMPLICITFAST,
         Integrator::Implicit => MjtIntegrator::mjINT_IMPLICIT,
     } as i32;
+    // Elliptic friction cones with a high impedance ratio: MuJoCo's soft contacts otherwise let a
+    // loaded wheel creep sideways and along (centimetres per stance phase when walking).
+    o.cone = if settings.elliptic_cones {
+        MjtCone::mjCONE_ELLIPTIC
+    } else {
+        MjtCone::mjCONE_PYRAMIDAL
+    } as i32;
+    o.impratio = settings.impratio;
 }
 
 fn make_layout(

@@ -44,11 +44,19 @@ impl Default for JointServo {
     }
 }
 
-/// Gains of a wheel's velocity servo: $\tau = \mathrm{clamp}(k_v(\omega_{ref} - \omega), \pm\tau_{max})$.
+/// Gains of a wheel's servo: $\tau = \mathrm{clamp}(k_v(\omega_{ref} - \omega) + k_p\,
+/// \mathrm{clamp}(\theta_{ref} - \theta, \pm e_{max}), \pm\tau_{max})$, where the angle target
+/// $\theta_{ref}$ starts at the commanded wheel angle and advances at $\omega_{ref}$ between
+/// commands (a drive's position-velocity cascade; with $k_p = 0$ a pure velocity servo, which loses
+/// the angle, and so the robot's position, whenever it lags during an acceleration).
 #[derive(Clone, Debug, PartialEq)]
 pub struct WheelServo {
     /// Velocity gain, N m s/rad. Default 20.
     pub kv: f64,
+    /// Angle gain, N m/rad. Default 200 (a 0.1 s time constant with `kv`); 0 disables it.
+    pub kp: f64,
+    /// Largest angle error the servo acts on (rad, default 0.5): a blocked wheel does not wind up.
+    pub max_angle_error: f64,
     /// Armature of the wheel drive, kg m². Default 0.01.
     pub armature: f64,
 }
@@ -57,6 +65,8 @@ impl Default for WheelServo {
     fn default() -> Self {
         Self {
             kv: 20.0,
+            kp: 200.0,
+            max_angle_error: 0.5,
             armature: 0.01,
         }
     }
@@ -135,6 +145,11 @@ pub struct SimSettings {
     /// Sliding friction coefficient of every contact (MuJoCo takes the larger of the two geoms').
     /// Default 1.0.
     pub friction: f64,
+    /// Elliptic friction cones (default true; false: MuJoCo's pyramidal ones).
+    pub elliptic_cones: bool,
+    /// MuJoCo's frictional-to-normal impedance ratio (default 10): higher holds a loaded contact
+    /// against creep.
+    pub impratio: f64,
     /// Whether robot bodies collide with each other (not with their parent). Default false: only
     /// robot–environment contacts exist, so a leg crossing another is not detected.
     pub self_collision: bool,
@@ -161,6 +176,8 @@ impl Default for SimSettings {
             wheel_servo: WheelServo::default(),
             wheel_joints: None,
             friction: 1.0,
+            elliptic_cones: true,
+            impratio: 10.0,
             self_collision: false,
             imu_link: "imu".to_owned(),
             noise: SensorNoise::default(),
@@ -209,10 +226,20 @@ impl SimSettings {
                 expected: "kp_per_effort > 0, damping_ratio >= 0, armature >= 0",
             });
         }
-        if !positive(self.wheel_servo.kv) || !nonneg(self.wheel_servo.armature) {
+        if !positive(self.wheel_servo.kv)
+            || !nonneg(self.wheel_servo.armature)
+            || !nonneg(self.wheel_servo.kp)
+            || !nonneg(self.wheel_servo.max_angle_error)
+        {
             return Err(SettingsError::OutOfRange {
                 field: "wheel_servo",
-                expected: "kv > 0, armature >= 0",
+                expected: "kv > 0, kp >= 0, max_angle_error >= 0, armature >= 0",
+            });
+        }
+        if !(self.impratio.is_finite() && self.impratio >= 1.0) {
+            return Err(SettingsError::OutOfRange {
+                field: "impratio",
+                expected: ">= 1",
             });
         }
         if !positive(self.friction) {

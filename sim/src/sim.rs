@@ -74,6 +74,8 @@ pub struct Sim {
     /// Position targets and velocity feed-forwards of the last accepted command, joint order.
     cmd_position: Vec<f64>,
     cmd_velocity: Vec<f64>,
+    /// Simulated time of the command in force (the wheels' angle targets advance from it).
+    cmd_time: f64,
     noise: Gaussian,
     sensors: SensorReading,
     truth: GroundTruth,
@@ -154,6 +156,7 @@ impl Sim {
             obs_time: 0.0,
             cmd_position: vec![0.0; dof],
             cmd_velocity: vec![0.0; dof],
+            cmd_time: 0.0,
             noise: Gaussian::new(settings.seed),
             sensors: SensorReading {
                 joint_position: vec![0.0; dof],
@@ -397,7 +400,8 @@ impl Sim {
     /// A joint servo applies $\tau = \mathrm{clamp}(k_p(q_{ref} - q) + k_d(\dot q_{ref} - \dot q),
     /// \pm\tau_{max})$ (written to MuJoCo's position actuator as the control
     /// $q_{ref} + (k_d/k_p)\dot q_{ref}$, which keeps the servo implicit in the integrator); a wheel
-    /// servo $\tau = \mathrm{clamp}(k_v(\omega_{ref} - \omega), \pm\tau_{max})$.
+    /// servo tracks its rate $\omega_{ref}$ and the angle $\theta_{ref}$ = commanded position
+    /// advanced at $\omega_{ref}$ (see [`WheelServo`](crate::WheelServo)).
     ///
     /// Targets outside the joint range are clamped to it and wheel rates beyond the URDF velocity
     /// limit to that limit, as a drive would; the status counts them.
@@ -424,7 +428,7 @@ impl Sim {
                 if w != velocity[i] {
                     status.clamped_wheel_velocities += 1;
                 }
-                self.cmd_position[i] = 0.0;
+                self.cmd_position[i] = position[i];
                 self.cmd_velocity[i] = w;
                 ctrl[j.actuator] = w;
             } else {
@@ -437,7 +441,31 @@ impl Sim {
                 ctrl[j.actuator] = p + j.kv / j.kp * velocity[i];
             }
         }
+        self.cmd_time = self.data.time();
+        self.update_wheel_servos();
         Ok(status)
+    }
+
+    /// The wheels' controls for this instant: rate target plus the angle term of [`WheelServo`].
+    fn update_wheel_servos(&mut self) {
+        let ws = &self.settings.wheel_servo;
+        if ws.kp == 0.0 {
+            return;
+        }
+        let (gain, emax) = (ws.kp / ws.kv, ws.max_angle_error);
+        let elapsed = self.data.time() - self.cmd_time;
+        let n = self.layout.joints.len();
+        for i in 0..n {
+            let j = &self.layout.joints[i];
+            if j.wheel.is_none() {
+                continue;
+            }
+            let target = self.cmd_position[i] + self.cmd_velocity[i] * elapsed;
+            let err = (target - self.data.qpos()[j.qpos_adr]).clamp(-emax, emax);
+            let act = j.actuator;
+            let w = self.cmd_velocity[i];
+            self.data.ctrl_mut()[act] = w + gain * err;
+        }
     }
 
     /// The command in force: (position targets, velocity targets), joint order, after clamping.
@@ -455,6 +483,7 @@ impl Sim {
         self.obs_time = self.data.time();
         self.obs_qpos.copy_from_slice(self.data.qpos());
         self.obs_qvel.copy_from_slice(self.data.qvel());
+        self.update_wheel_servos();
         self.data.step();
         self.sensors_fresh = false;
         self.truth_fresh = false;

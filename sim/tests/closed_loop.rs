@@ -258,7 +258,7 @@ fn thin_plane_lift_detail() {
             }
         }
         let t = cl.time();
-        if t > 9.0 && k % 10 == 0 {
+        if (t > 9.0 && k % 10 == 0) || (t > 10.27 && t < 10.37) {
             let gt = cl.sim().ground_truth().clone();
             let (r, p, _) = gt.base.rotation.euler_angles();
             let targets = cl.controller().ik_targets().clone();
@@ -273,6 +273,39 @@ fn thin_plane_lift_detail() {
                 .collect();
             let cop = cl.sim().center_of_pressure();
             let est = cl.estimate().clone();
+            let qd = cl.controller().commanded_velocity();
+            let big: Vec<String> = qd[6..]
+                .iter()
+                .enumerate()
+                .filter(|(_, v)| v.abs() > 1.0)
+                .map(|(j, v)| {
+                    format!(
+                        "{}={:+.2}",
+                        model.joint_name(hylo_robot::JointId::new(j)),
+                        v
+                    )
+                })
+                .collect();
+            if t > 10.33 && t < 10.36 {
+                for f in &targets.feet {
+                    println!("      foot p {:+.4} {:+.4} {:+.4} v {:+.3} {:+.3} {:+.3} sup {} head {:+.3} rate {:+.3} roll {:+.3}", f.position.x, f.position.y, f.position.z, f.velocity.x, f.velocity.y, f.velocity.z, f.support, f.heading, f.heading_rate, f.rolling_speed);
+                }
+                println!(
+                    "      pelvis {:?} com v {:?}",
+                    targets.pelvis_orientation.euler_angles(),
+                    targets.com_velocity
+                );
+            }
+            println!(
+                "   base qd {:?} ik {:?} mpc {:?}",
+                &qd[..6],
+                rep.ik,
+                rep.mpc
+            );
+            println!(
+                "   estv {:+.3} {:+.3} {:+.3} gtv {:+.3} {:+.3} {:+.3} big {:?}",
+                est.v[0], est.v[1], est.v[2], gt.v[0], gt.v[1], gt.v[2], big
+            );
             println!("   est base {:+.3} {:+.3} {:+.3} gt {:+.3} {:+.3} {:+.3} fused {} rej {} perceived {:?}", est.q[0], est.q[1], est.q[2], gt.q[0], gt.q[1], gt.q[2], est.legs_fused, est.legs_rejected, cl.perceived().obstacles().first().map(|o| o.world_from_box.translation.vector));
             println!("t {t:.2} roll {:+.2} pitch {:+.2} | com gt {:+.3} {:+.3} {:+.3} ik {:+.3} {:+.3} {:+.3} ref {:+.3} {:+.3} | sup {:?} F {:?} cop {:?}",
                 r.to_degrees(), p.to_degrees(), gt.com.x, gt.com.y, gt.com.z, ik_com.x, ik_com.y, ik_com.z, targets.com_position.x, targets.com_position.y,
