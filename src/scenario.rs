@@ -27,7 +27,7 @@
 //! # rpy = [0.0, 0.0, 0.0]        # roll, pitch, yaw (rad), with `centre`
 //!
 //! [[timeline]]                   # one or more segments, run one after the other
-//! mode = "hybrid-crossing"       # stop | drive | walk | hybrid-crossing | moonwalk
+//! mode = "hybrid-crossing"       # stop | home | drive | walk | hybrid-crossing | moonwalk
 //! velocity = [0.1, 0.0, 0.0]     # vx, vy (m/s), omega (rad/s) in the heading frame; default 0
 //! stance = [1.0, 1.0]            # optional: length and width scales of the foot configuration
 //! duration = 30.0                # s, > 0
@@ -184,6 +184,8 @@ pub enum ModeSpec {
     HybridCrossing,
     /// [`MotionMode::Moonwalk`].
     Moonwalk,
+    /// The controller's `home` (back to the nominal stance); the planner alone sees `stop`.
+    Home,
 }
 
 impl From<ModeSpec> for MotionMode {
@@ -194,6 +196,7 @@ impl From<ModeSpec> for MotionMode {
             ModeSpec::Walk => MotionMode::Walk,
             ModeSpec::HybridCrossing => MotionMode::HybridCrossing,
             ModeSpec::Moonwalk => MotionMode::Moonwalk,
+            ModeSpec::Home => MotionMode::Stop,
         }
     }
 }
@@ -519,8 +522,13 @@ impl Scenario {
 
     /// Planner settings: defaults with this scenario's overrides.
     pub fn planner_settings(&self) -> PlannerSettings {
+        self.planner_settings_over(&PlannerSettings::default())
+    }
+
+    /// The scenario's `[planner]` overrides applied to `base` (a settings file's, say).
+    pub fn planner_settings_over(&self, base: &PlannerSettings) -> PlannerSettings {
         let o = &self.planner;
-        let d = PlannerSettings::default();
+        let d = *base;
         PlannerSettings {
             swing_time: o.swing_time.unwrap_or(d.swing_time),
             stance_time: o.stance_time.unwrap_or(d.stance_time),
@@ -574,6 +582,39 @@ impl Scenario {
             stance,
             ..LocomotionCommand::stop()
         }
+    }
+
+    /// The controller's command at time `t` (s from the start): as [`Scenario::command_at`], with
+    /// `home` kept as [`ControlMode::Home`](hylo_locomotion::controller::ControlMode::Home).
+    pub fn control_command_at(&self, t: f64) -> hylo_locomotion::controller::ControlCommand {
+        use hylo_locomotion::controller::{ControlCommand, ControlMode};
+        let c = self.command_at(t);
+        let mode = match (self.segment_at(t).map(|s| s.mode), c.mode) {
+            (Some(ModeSpec::Home), _) => ControlMode::Home,
+            (_, MotionMode::Stop) => ControlMode::Stop,
+            (_, MotionMode::Drive) => ControlMode::Drive,
+            (_, MotionMode::Walk) => ControlMode::Walk,
+            (_, MotionMode::Moonwalk) => ControlMode::Moonwalk,
+            (_, MotionMode::HybridCrossing) => ControlMode::HybridCrossing,
+        };
+        ControlCommand {
+            mode,
+            velocity: c.twist,
+            stance: c.stance,
+        }
+    }
+
+    /// The timeline segment containing `t`, `None` after the last.
+    pub fn segment_at(&self, t: f64) -> Option<&Segment> {
+        let mut t0 = 0.0;
+        for seg in &self.timeline {
+            let s = seg.get_ref();
+            if t < t0 + s.duration {
+                return Some(s);
+            }
+            t0 += s.duration;
+        }
+        None
     }
 
     /// Runs the planner open loop (virtual centre integrated from its own command) at `rate_hz`,

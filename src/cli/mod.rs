@@ -3,6 +3,8 @@
 pub mod gait;
 pub mod inspect;
 pub mod latency;
+#[cfg(feature = "sim")]
+pub mod run;
 
 use clap::{Parser, Subcommand};
 
@@ -22,6 +24,9 @@ pub enum Command {
     Inspect(inspect::InspectArgs),
     /// Render the extended gait graph (paper Fig. 2) of a scenario to SVG or PNG.
     Gait(gait::GaitArgs),
+    /// Run the paper's scenarios closed loop in MuJoCo; write CSV, plots and summaries.
+    #[cfg(feature = "sim")]
+    Run(run::RunArgs),
     /// Time the controller's tick on Pholus open loop: median, p99 and max per mode.
     Latency(latency::LatencyArgs),
 }
@@ -31,6 +36,8 @@ pub fn run(cli: Cli) -> i32 {
     match cli.command {
         Command::Inspect(args) => inspect::run(&args),
         Command::Gait(args) => gait::run(&args),
+        #[cfg(feature = "sim")]
+        Command::Run(args) => run::run(&args),
         Command::Latency(args) => latency::run(&args),
     }
 }

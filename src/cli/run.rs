@@ -1,0 +1,132 @@
+//! `hylo run [SCENARIO ...] [--out DIR]`: the paper's scenarios closed loop in MuJoCo (issue 7).
+
+use clap::Args;
+use std::io::{IsTerminal, Write};
+use std::path::PathBuf;
+
+/// Arguments of `hylo run`.
+#[derive(Debug, Args)]
+pub struct RunArgs {
+    /// Scenarios: shipped names (`thin-plane`, `long-bricks`, `moonwalk`, `bound`, `drive`, `walk`)
+    /// or TOML files. None: every shipped scenario.
+    pub scenarios: Vec<String>,
+    /// Folder for the results (one sub-folder per scenario).
+    #[arg(long, default_value = "results")]
+    pub out: PathBuf,
+    /// Controller settings (TOML; fields of `ControllerSettings`, documented defaults otherwise).
+    #[arg(long)]
+    pub settings: Option<PathBuf>,
+    /// Feed the controller the simulator's ground truth instead of the state estimator.
+    #[arg(long)]
+    pub ground_truth: bool,
+    /// Standard deviation of the perceived obstacle positions (m).
+    #[arg(long, default_value_t = 0.0)]
+    pub perception_noise: f64,
+    /// Sensing range of the perception (m).
+    #[arg(long, default_value_t = 2.5)]
+    pub sensing_range: f64,
+    /// No plots (CSV and summary only).
+    #[arg(long)]
+    pub no_plots: bool,
+}
+
+/// Runs `hylo run`; returns the exit status (1 when a check fails, 2 on an error).
+pub fn run(args: &RunArgs) -> i32 {
+    match run_inner(args) {
+        Ok(true) => 0,
+        Ok(false) => 1,
+        Err(e) => {
+            eprintln!("hylo run: {e}");
+            2
+        }
+    }
+}
+
+fn progress(name: &str, fraction: f64) {
+    let mut err = std::io::stderr();
+    if err.is_terminal() {
+        let width = 30;
+        let done = (fraction * width as f64).round() as usize;
+        let _ = write!(
+            err,
+            "\r  {name:<14} [{}{}] {:>3.0} %",
+            "#".repeat(done),
+            "-".repeat(width - done.min(width)),
+            100.0 * fraction
+        );
+        if fraction >= 1.0 {
+            let _ = writeln!(err);
+        }
+        let _ = err.flush();
+    }
+}
+
+fn run_inner(args: &RunArgs) -> Result<bool, String> {
+    use crate::run::{self, RunOptions};
+    use crate::scenario::{Scenario, SHIPPED};
+    let names: Vec<String> = if args.scenarios.is_empty() {
+        SHIPPED.iter().map(|(n, _)| (*n).to_owned()).collect()
+    } else {
+        args.scenarios.clone()
+    };
+    let scenarios = names
+        .iter()
+        .map(|n| Scenario::resolve(n).map_err(|e| e.to_string()))
+        .collect::<Result<Vec<_>, _>>()?;
+    let mut options = RunOptions::default();
+    if let Some(path) = &args.settings {
+        options.controller = run::load_controller_settings(path).map_err(|e| e.to_string())?;
+    }
+    if args.ground_truth {
+        options.closed_loop.state_source = hylo_sim::StateSource::GroundTruth;
+    }
+    options.closed_loop.perception.position_noise = args.perception_noise;
+    options.closed_loop.perception.range = args.sensing_range;
+    options.progress = Some(progress);
+    let mut rows = Vec::new();
+    let mut all_passed = true;
+    for s in &scenarios {
+        eprintln!("running {} ({} s simulated)", s.name, s.duration());
+        let result = run::run_scenario(s, &options).map_err(|e| e.to_string())?;
+        let dir = args.out.join(&s.name);
+        if args.no_plots {
+            std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+            std::fs::write(dir.join("trace.csv"), run::output::trace_csv(&result))
+                .map_err(|e| e.to_string())?;
+        } else {
+            run::output::write_all(&result, &dir)?;
+        }
+        for c in result.checks.iter().filter(|c| !c.passed) {
+            eprintln!("  FAILED {}: {:.4} (limit {})", c.name, c.value, c.limit);
+        }
+        all_passed &= result.passed();
+        rows.push(result);
+    }
+    println!(
+        "\n{:<14} {:>6} {:>10} {:>10} {:>10} {:>8} {:>9} {:>8} {:>7}  checks",
+        "scenario", "sim s", "CoM rms", "hub rms", "CoM(IK)", "tilt", "est drift", "slip", "RTF"
+    );
+    for r in &rows {
+        let f = &r.figures;
+        let failed = r.checks.iter().filter(|c| !c.passed).count();
+        println!(
+            "{:<14} {:>6.1} {:>8.1}mm {:>8.1}mm {:>8.1}mm {:>6.2}° {:>7.1}mm {:>5.3}m/s {:>6.1}x  {}",
+            r.scenario.name,
+            f.sim_time,
+            1e3 * f.com.measured_vs_planned,
+            1e3 * f.hubs.measured_vs_planned,
+            1e3 * f.com.ik_vs_planned,
+            f.max_tilt_deg,
+            1e3 * f.estimator_drift_max,
+            f.slip.longitudinal_rms.max(f.slip.lateral_rms),
+            f.real_time_factor,
+            if failed == 0 {
+                format!("all {} passed", r.checks.len())
+            } else {
+                format!("{failed} of {} FAILED", r.checks.len())
+            }
+        );
+    }
+    println!("\nresults in {}", args.out.display());
+    Ok(all_passed)
+}

@@ -1,0 +1,584 @@
+//! The main job (`hylo run`, issue 7): a scenario run closed loop in MuJoCo (paper Sec. IV), its
+//! trace, checks and figures.
+//!
+//! [`run_scenario`] builds the [`ClosedLoop`] (physics at 1 kHz, controller at 200 Hz, state
+//! estimator, perception) for Pholus, plays the scenario's command timeline, and records per
+//! control tick the three curves of paper Fig. 6 for the CoM and every wheel hub: *planned*
+//! (the MPC's CoM and the planner's hubs, the IK's targets), *IK* (forward kinematics of the IK's
+//! configuration) and *measured* (the simulator's ground truth). [`ScenarioResult`] then holds
+//! every figure and check; [`output`] writes CSV, plots and `summary.json`.
+
+pub mod checks;
+pub mod output;
+
+use crate::scenario::{Scenario, ScenarioError};
+use checks::{CheckOutcome, Checks};
+use hylo_locomotion::controller::{ControlMode, ControllerSettings};
+use hylo_locomotion::description::{ResolvedDescription, RobotDescription};
+use hylo_locomotion::footstep::GaitGraph;
+use hylo_robot::{Kinematics, PholusModel, Placements};
+use hylo_sim::{ClosedLoop, ClosedLoopSettings, ContactPartner, ObstacleFace, StateSource};
+use nalgebra::Vector3;
+use serde::Serialize;
+use std::path::{Path, PathBuf};
+
+/// The project's Pholus URDF.
+pub fn pholus_urdf() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("robot/urdf/pholus.urdf")
+}
+
+/// The project's Pholus description (what the controller needs beyond the URDF).
+pub fn pholus_description_file() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("robot/urdf/pholus.toml")
+}
+
+/// Why a run could not be made (a failed check is not an error: it is in the result).
+#[derive(Debug, thiserror::Error)]
+pub enum RunError {
+    /// The scenario file.
+    #[error("{0}")]
+    Scenario(#[from] ScenarioError),
+    /// The scenario's `[checks]` table.
+    #[error("{file}: [checks]: {message}")]
+    Checks {
+        /// The scenario file.
+        file: String,
+        /// What is wrong.
+        message: String,
+    },
+    /// The robot description or a settings file.
+    #[error("{file}: {message}")]
+    File {
+        /// The file.
+        file: String,
+        /// What is wrong.
+        message: String,
+    },
+    /// The closed loop refused its set-up or a step.
+    #[error("closed loop: {0}")]
+    ClosedLoop(#[from] hylo_sim::ClosedLoopError),
+}
+
+/// How to run.
+#[derive(Clone, Debug, Default)]
+pub struct RunOptions {
+    /// The controller's settings (Table I weights, gains, MPC, planner, rate).
+    pub controller: ControllerSettings,
+    /// Physics, estimator, perception.
+    pub closed_loop: ClosedLoopSettings,
+    /// Called with the fraction done, now and then.
+    pub progress: Option<fn(&str, f64)>,
+}
+
+/// Reads a controller settings TOML file (fields of [`ControllerSettings`], documented defaults
+/// for everything absent).
+///
+/// # Errors
+/// [`RunError::File`] naming the file, and toml's line and field.
+pub fn load_controller_settings(path: &Path) -> Result<ControllerSettings, RunError> {
+    let file = path.display().to_string();
+    let text = std::fs::read_to_string(path).map_err(|e| RunError::File {
+        file: file.clone(),
+        message: e.to_string(),
+    })?;
+    let s: ControllerSettings = toml::from_str(&text).map_err(|e| RunError::File {
+        file: file.clone(),
+        message: e.to_string(),
+    })?;
+    s.validate().map_err(|e| RunError::File {
+        file,
+        message: e.to_string(),
+    })?;
+    Ok(s)
+}
+
+/// The Pholus description resolved against `kin`.
+///
+/// # Errors
+/// [`RunError::File`] when the file is unreadable or does not fit the model.
+pub fn pholus_description<K: Kinematics>(kin: &K) -> Result<ResolvedDescription, RunError> {
+    let path = pholus_description_file();
+    let file = path.display().to_string();
+    let bad = |message: String| RunError::File {
+        file: file.clone(),
+        message,
+    };
+    let text = std::fs::read_to_string(&path).map_err(|e| bad(e.to_string()))?;
+    let d: RobotDescription = toml::from_str(&text).map_err(|e| bad(e.to_string()))?;
+    d.resolve(kin).map_err(|e| bad(e.to_string()))
+}
+
+/// One recorded control tick.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Sample {
+    /// Time (s).
+    pub time: f64,
+    /// CoM: planned, IK, measured (m).
+    pub com: [Vector3<f64>; 3],
+    /// Per leg, wheel hub: planned, IK, measured (m).
+    pub hubs: Vec<[Vector3<f64>; 3]>,
+    /// Per leg, whether the plan has it supporting.
+    pub support: Vec<bool>,
+    /// Pelvis roll, pitch (rad), measured.
+    pub roll_pitch: [f64; 2],
+    /// Pelvis height above the ground (m), measured.
+    pub base_height: f64,
+    /// Estimated minus true base position (m).
+    pub estimator_error: Vector3<f64>,
+    /// Per leg, slip along and across the wheel (m/s), when the wheel is loaded; NaN otherwise.
+    pub slip: Vec<[f64; 2]>,
+    /// The tick ended in a fault.
+    pub fault: bool,
+}
+
+/// RMS tracking errors (m) between the three curves of paper Fig. 6.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+pub struct Tracking {
+    /// IK vs planned.
+    pub ik_vs_planned: f64,
+    /// Measured vs planned.
+    pub measured_vs_planned: f64,
+    /// Measured vs IK.
+    pub measured_vs_ik: f64,
+}
+
+/// Wheel slip statistics over the loaded wheels (m/s).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+pub struct SlipFigures {
+    /// RMS slip along the rolling direction.
+    pub longitudinal_rms: f64,
+    /// Largest |slip| along it.
+    pub longitudinal_max: f64,
+    /// RMS slip across the wheel.
+    pub lateral_rms: f64,
+    /// Largest |slip| across.
+    pub lateral_max: f64,
+}
+
+/// Every figure of a run.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct Figures {
+    /// CoM tracking.
+    pub com: Tracking,
+    /// Wheel hub tracking over all legs.
+    pub hubs: Tracking,
+    /// Wheel hub tracking per leg (leg order).
+    pub hubs_per_leg: Vec<Tracking>,
+    /// Largest |roll| or |pitch| (deg).
+    pub max_tilt_deg: f64,
+    /// Lowest and highest pelvis height (m).
+    pub base_height_range: [f64; 2],
+    /// Final base position (m).
+    pub final_base: [f64; 3],
+    /// Base displacement start to end (m).
+    pub displacement: f64,
+    /// Wheel slip.
+    pub slip: SlipFigures,
+    /// Estimator: final and largest horizontal error, largest vertical error (m).
+    pub estimator_drift_final: f64,
+    /// Largest horizontal estimator error (m).
+    pub estimator_drift_max: f64,
+    /// Largest vertical estimator error (m).
+    pub estimator_height_error_max: f64,
+    /// Ticks with a forbidden robot–obstacle contact.
+    pub obstacle_contact_ticks: usize,
+    /// First forbidden contact, described.
+    pub first_obstacle_contact: Option<String>,
+    /// Faulted controller ticks.
+    pub fault_ticks: usize,
+    /// First fault, described.
+    pub first_fault: Option<String>,
+    /// Ticks the IK solved its relaxed fallback.
+    pub relaxed_ik_ticks: usize,
+    /// Lift-offs per leg.
+    pub swings: Vec<usize>,
+    /// Crossing patterns the planner used.
+    pub patterns: Vec<String>,
+    /// Simulated time (s).
+    pub sim_time: f64,
+    /// Wall-clock time (s).
+    pub wall_time: f64,
+    /// Simulated seconds per wall-clock second.
+    pub real_time_factor: f64,
+    /// Wall-clock milliseconds per simulated second.
+    pub ms_per_sim_second: f64,
+    /// Mean controller tick time (µs), measured in the loop.
+    pub mean_tick_us: f64,
+}
+
+/// A finished run.
+pub struct ScenarioResult {
+    /// The scenario.
+    pub scenario: Scenario,
+    /// Leg names, leg order.
+    pub legs: Vec<String>,
+    /// The trace.
+    pub samples: Vec<Sample>,
+    /// The extended gait graph of the controller's plan (paper Fig. 2).
+    pub gait_graph: GaitGraph,
+    /// The figures.
+    pub figures: Figures,
+    /// The checks.
+    pub checks: Vec<CheckOutcome>,
+}
+
+impl ScenarioResult {
+    /// Whether every check holds.
+    pub fn passed(&self) -> bool {
+        self.checks.iter().all(|c| c.passed)
+    }
+}
+
+/// Runs `scenario` closed loop on Pholus.
+///
+/// # Errors
+/// [`RunError`] when a file or the set-up is refused; failed checks are in the result.
+pub fn run_scenario(scenario: &Scenario, options: &RunOptions) -> Result<ScenarioResult, RunError> {
+    let checks = scenario_checks(scenario)?;
+    let terrain = scenario.build_terrain()?;
+    let kin = PholusModel;
+    let description = pholus_description(&kin)?;
+    let legs: Vec<String> = description.legs.iter().map(|l| l.name.clone()).collect();
+    let hub_frames: Vec<_> = description.legs.iter().map(|l| l.hub).collect();
+    let wheel_joints: Vec<_> = description.legs.iter().map(|l| l.wheel).collect();
+    let mut controller_settings = options.controller.clone();
+    controller_settings.planner = scenario.planner_settings_over(&controller_settings.planner);
+    let start = (scenario.start.x, scenario.start.y, scenario.start.yaw);
+    let mut cl = ClosedLoop::new(
+        &pholus_urdf(),
+        kin,
+        description,
+        controller_settings,
+        &terrain,
+        start,
+        options.closed_loop.clone(),
+    )?;
+    let n_legs = legs.len();
+    // Sim wheel index of each leg.
+    let wheel_of_leg: Vec<Option<usize>> = wheel_joints
+        .iter()
+        .map(|j| (0..cl.sim().wheel_count()).find(|&w| cl.sim().wheel_joint(w) == j.index()))
+        .collect();
+    let mut gait_graph = GaitGraph::for_model(cl.controller().planner().model());
+    let mut ws = PholusModel.new_workspace();
+    let dt = cl.control_dt();
+    let ticks = (scenario.duration() / dt).round() as usize;
+    let mut samples = Vec::with_capacity(ticks);
+    let mut figures = Figures::default();
+    let start_base = cl.sim().ground_truth().q[..3].to_vec();
+    let ground = terrain.ground_height();
+    let wall = std::time::Instant::now();
+    let mut tick_time = 0.0;
+    for k in 0..ticks {
+        let t = k as f64 * dt;
+        let command = scenario.control_command_at(t);
+        let t0 = std::time::Instant::now();
+        let report = cl.step(&command)?.clone();
+        tick_time += t0.elapsed().as_secs_f64();
+        gait_graph.record(cl.controller().planner().output());
+        if let Some(ik) = report.ik {
+            if ik.relaxed {
+                figures.relaxed_ik_ticks += 1;
+            }
+        }
+        if let Some(f) = &report.fault {
+            figures.fault_ticks += 1;
+            if figures.first_fault.is_none() {
+                figures.first_fault = Some(format!("t = {t:.3} s: {f}"));
+            }
+        }
+        // Planned and IK curves.
+        let targets = cl.controller().ik_targets().clone();
+        let q_ik = cl.controller().commanded_configuration().to_vec();
+        let fk = PholusModel
+            .forward_kinematics(&mut ws, &q_ik)
+            .map_err(|e| RunError::File {
+                file: "IK configuration".into(),
+                message: e.to_string(),
+            })?;
+        let ik_com = fk.com();
+        let ik_hubs: Vec<Vector3<f64>> = hub_frames
+            .iter()
+            .map(|&f| fk.frame_pose(f).translation.vector)
+            .collect();
+        let gt = cl.sim().ground_truth().clone();
+        let est = cl.estimate().q[..3].to_vec();
+        let wheels = cl.sim().wheels().to_vec();
+        let (roll, pitch, _) = gt.base.rotation.euler_angles();
+        let hubs = (0..n_legs)
+            .map(|i| {
+                let meas =
+                    wheel_of_leg[i].map_or(Vector3::repeat(f64::NAN), |w| gt.wheel_centers[w]);
+                [targets.feet[i].position, ik_hubs[i], meas]
+            })
+            .collect();
+        let slip = (0..n_legs)
+            .map(|i| match wheel_of_leg[i].map(|w| wheels[w]) {
+                Some(w) if w.in_contact && w.normal_force > 5.0 => {
+                    [w.slip_longitudinal, w.slip_lateral]
+                }
+                _ => [f64::NAN; 2],
+            })
+            .collect();
+        // Forbidden contacts: anything of the robot on an obstacle but a wheel on a top face.
+        let forbidden = cl
+            .sim()
+            .contacts()
+            .iter()
+            .copied()
+            .find(|c| match c.partner {
+                ContactPartner::Obstacle { face, .. } => {
+                    !(c.wheel.is_some() && face == ObstacleFace::Top)
+                }
+                _ => false,
+            });
+        if let Some(c) = forbidden {
+            figures.obstacle_contact_ticks += 1;
+            if figures.first_obstacle_contact.is_none() {
+                let d = cl.sim().describe(&c);
+                figures.first_obstacle_contact = Some(format!("t = {t:.3} s: {d}"));
+            }
+        }
+        samples.push(Sample {
+            time: cl.time(),
+            com: [targets.com_position, ik_com, gt.com],
+            hubs,
+            support: targets.feet.iter().map(|f| f.support).collect(),
+            roll_pitch: [roll, pitch],
+            base_height: gt.q[2] - ground,
+            estimator_error: Vector3::new(est[0] - gt.q[0], est[1] - gt.q[1], est[2] - gt.q[2]),
+            slip,
+            fault: report.fault.is_some(),
+        });
+        if let Some(p) = options.progress {
+            if k % 200 == 0 || k + 1 == ticks {
+                p(&scenario.name, (k + 1) as f64 / ticks as f64);
+            }
+        }
+        // A robot on its side ends the run: the rest would be noise.
+        if roll.abs().max(pitch.abs()) > 60f64.to_radians() {
+            break;
+        }
+    }
+    let wall_time = wall.elapsed().as_secs_f64();
+    let gt = cl.sim().ground_truth().clone();
+    summarise(
+        &mut figures,
+        &samples,
+        &gait_graph,
+        &start_base,
+        &gt.q[..3],
+        wall_time,
+        tick_time,
+    );
+    let checks = evaluate(&checks, &figures);
+    Ok(ScenarioResult {
+        scenario: scenario.clone(),
+        legs,
+        samples,
+        gait_graph,
+        figures,
+        checks,
+    })
+}
+
+fn scenario_checks(s: &Scenario) -> Result<Checks, RunError> {
+    match &s.checks {
+        None => Ok(Checks::default()),
+        Some(table) => {
+            toml::Value::Table(table.clone())
+                .try_into()
+                .map_err(|e: toml::de::Error| RunError::Checks {
+                    file: s.origin.clone(),
+                    message: e.message().to_owned(),
+                })
+        }
+    }
+}
+
+fn rms(sum_sq: f64, n: usize) -> f64 {
+    if n == 0 {
+        0.0
+    } else {
+        (sum_sq / n as f64).sqrt()
+    }
+}
+
+fn tracking<'a>(curves: impl Iterator<Item = &'a [Vector3<f64>; 3]>) -> Tracking {
+    let (mut a, mut b, mut c, mut n) = (0.0, 0.0, 0.0, 0);
+    for [p, ik, m] in curves {
+        if !m.iter().all(|v| v.is_finite()) {
+            continue;
+        }
+        a += (ik - p).norm_squared();
+        b += (m - p).norm_squared();
+        c += (m - ik).norm_squared();
+        n += 1;
+    }
+    Tracking {
+        ik_vs_planned: rms(a, n),
+        measured_vs_planned: rms(b, n),
+        measured_vs_ik: rms(c, n),
+    }
+}
+
+fn summarise(
+    f: &mut Figures,
+    samples: &[Sample],
+    graph: &GaitGraph,
+    start: &[f64],
+    end: &[f64],
+    wall_time: f64,
+    tick_time: f64,
+) {
+    f.com = tracking(samples.iter().map(|s| &s.com));
+    let n_legs = samples.first().map_or(0, |s| s.hubs.len());
+    f.hubs = tracking(samples.iter().flat_map(|s| s.hubs.iter()));
+    f.hubs_per_leg = (0..n_legs)
+        .map(|i| tracking(samples.iter().map(|s| &s.hubs[i])))
+        .collect();
+    f.max_tilt_deg = samples
+        .iter()
+        .map(|s| s.roll_pitch[0].abs().max(s.roll_pitch[1].abs()))
+        .fold(0.0, f64::max)
+        .to_degrees();
+    f.base_height_range = samples
+        .iter()
+        .fold([f64::INFINITY, f64::NEG_INFINITY], |r, s| {
+            [r[0].min(s.base_height), r[1].max(s.base_height)]
+        });
+    f.final_base = [end[0], end[1], end[2]];
+    f.displacement = ((end[0] - start[0]).powi(2) + (end[1] - start[1]).powi(2)).sqrt();
+    let (mut l2, mut lmax, mut a2, mut amax, mut n) = (0.0, 0.0f64, 0.0, 0.0f64, 0);
+    for s in samples {
+        for [l, a] in &s.slip {
+            if l.is_finite() && a.is_finite() {
+                l2 += l * l;
+                a2 += a * a;
+                lmax = lmax.max(l.abs());
+                amax = amax.max(a.abs());
+                n += 1;
+            }
+        }
+    }
+    f.slip = SlipFigures {
+        longitudinal_rms: rms(l2, n),
+        longitudinal_max: lmax,
+        lateral_rms: rms(a2, n),
+        lateral_max: amax,
+    };
+    f.estimator_drift_final = samples
+        .last()
+        .map_or(0.0, |s| s.estimator_error.xy().norm());
+    f.estimator_drift_max = samples
+        .iter()
+        .map(|s| s.estimator_error.xy().norm())
+        .fold(0.0, f64::max);
+    f.estimator_height_error_max = samples
+        .iter()
+        .map(|s| s.estimator_error.z.abs())
+        .fold(0.0, f64::max);
+    f.swings = (0..graph.leg_names().len())
+        .map(|i| graph.swing_count(i))
+        .collect();
+    f.patterns = graph.patterns().iter().map(|p| format!("{p:?}")).collect();
+    f.sim_time = samples.last().map_or(0.0, |s| s.time);
+    f.wall_time = wall_time;
+    f.real_time_factor = if wall_time > 0.0 {
+        f.sim_time / wall_time
+    } else {
+        0.0
+    };
+    f.ms_per_sim_second = if f.sim_time > 0.0 {
+        1e3 * wall_time / f.sim_time
+    } else {
+        0.0
+    };
+    f.mean_tick_us = if samples.is_empty() {
+        0.0
+    } else {
+        1e6 * tick_time / samples.len() as f64
+    };
+}
+
+fn evaluate(c: &Checks, f: &Figures) -> Vec<CheckOutcome> {
+    let mut out = vec![
+        CheckOutcome::at_most(
+            "no fall: max |roll|, |pitch| (deg)",
+            f.max_tilt_deg,
+            c.max_tilt_deg,
+        ),
+        CheckOutcome::at_least(
+            "no fall: lowest pelvis height (m)",
+            f.base_height_range[0],
+            c.base_height[0],
+        ),
+        CheckOutcome::at_most(
+            "highest pelvis height (m)",
+            f.base_height_range[1],
+            c.base_height[1],
+        ),
+        CheckOutcome::at_most(
+            "CoM measured vs planned (m RMS)",
+            f.com.measured_vs_planned,
+            c.com_rms_max,
+        ),
+        CheckOutcome::at_most(
+            "hubs measured vs planned (m RMS)",
+            f.hubs.measured_vs_planned,
+            c.hub_rms_max,
+        ),
+        CheckOutcome::at_most(
+            "ticks with a forbidden obstacle contact",
+            f.obstacle_contact_ticks as f64,
+            c.max_obstacle_contacts as f64,
+        ),
+        CheckOutcome::at_most(
+            "faulted controller ticks",
+            f.fault_ticks as f64,
+            c.max_faults as f64,
+        ),
+    ];
+    if let Some(x) = c.end_x_min {
+        out.push(CheckOutcome::at_least(
+            "final base x (m)",
+            f.final_base[0],
+            x,
+        ));
+    }
+    if let Some(d) = c.max_displacement {
+        out.push(CheckOutcome::at_most(
+            "base displacement start to end (m)",
+            f.displacement,
+            d,
+        ));
+    }
+    let swings: usize = f.swings.iter().sum();
+    if let Some(n) = c.min_swings {
+        out.push(CheckOutcome::at_least("lift-offs", swings as f64, n as f64));
+    }
+    if let Some(n) = c.max_swings {
+        out.push(CheckOutcome::at_most("lift-offs", swings as f64, n as f64));
+    }
+    out
+}
+
+/// `ControlMode` names as scenario files spell them.
+pub fn mode_name(m: ControlMode) -> &'static str {
+    match m {
+        ControlMode::Stop => "stop",
+        ControlMode::Home => "home",
+        ControlMode::Drive => "drive",
+        ControlMode::Walk => "walk",
+        ControlMode::Moonwalk => "moonwalk",
+        ControlMode::HybridCrossing => "hybrid-crossing",
+    }
+}
+
+/// Keeps the state source name for summaries.
+pub fn state_source_name(s: StateSource) -> &'static str {
+    match s {
+        StateSource::Estimator => "estimator",
+        StateSource::GroundTruth => "ground-truth",
+    }
+}
