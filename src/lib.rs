@@ -14,6 +14,7 @@ pub mod cli;
 pub mod open_loop;
 #[cfg(feature = "plots")]
 pub mod plot;
+pub mod qp_record;
 #[cfg(feature = "sim")]
 pub mod run;
 pub mod scenario;
