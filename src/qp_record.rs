@@ -113,9 +113,9 @@ pub struct QpSequenceWriter {
     ticks: usize,
     body: String,
     header: String,
-    last_h: Vec<f64>,
-    last_a: Vec<f64>,
-    last_c: Vec<f64>,
+    last_h: Option<Vec<f64>>,
+    last_a: Option<Vec<f64>>,
+    last_c: Option<Vec<f64>>,
 }
 
 /// Rounds to 7 significant digits, as written.
@@ -191,9 +191,9 @@ impl QpSequenceWriter {
             ticks: 0,
             body: String::new(),
             header,
-            last_h: Vec::new(),
-            last_a: Vec::new(),
-            last_c: Vec::new(),
+            last_h: None,
+            last_a: None,
+            last_c: None,
         }
     }
 
@@ -246,16 +246,15 @@ impl QpSequenceWriter {
     }
 }
 
-fn matrix(out: &mut String, key: &str, values: &[f64], last: &mut Vec<f64>) {
+fn matrix(out: &mut String, key: &str, values: &[f64], last: &mut Option<Vec<f64>>) {
     out.push_str(key);
-    if !last.is_empty() && last.as_slice() == values {
+    if last.as_deref() == Some(values) {
         out.push_str(" =\n");
         return;
     }
     sparse(out, values.iter().copied());
     out.push('\n');
-    last.clear();
-    last.extend_from_slice(values);
+    *last = Some(values.to_vec());
 }
 
 /// Why a file could not be read.
@@ -495,12 +494,28 @@ mod tests {
         assert_eq!(s.ticks[0].h, h1);
         assert_eq!(s.ticks[1].h, h2);
         assert!(s.ticks[1].h_changed && !s.ticks[1].a_eq_changed && !s.ticks[1].c_changed);
+        assert!(s.ticks[0].h_changed && s.ticks[0].a_eq_changed && s.ticks[0].c_changed);
         assert_eq!(s.ticks[1].a_eq, a);
         assert_eq!(s.ticks[1].c, c);
         assert_eq!(s.ticks[0].lo, [f64::NEG_INFINITY, -1.0]);
         assert!((s.ticks[0].g[1] + 0.1234568).abs() < 1e-15);
         assert_eq!(s.ticks[0].g[2], 1e-300);
         assert!(s.ticks[0].lb.is_empty());
+    }
+
+    #[test]
+    fn empty_matrices_are_unchanged_after_the_first_tick() {
+        let mut w = QpSequenceWriter::new("empty", 1, 0, 0, "");
+        for _ in 0..2 {
+            w.push(&QpProblem {
+                h: &[1.0],
+                g: &[0.0],
+                ..Default::default()
+            });
+        }
+        let s = QpSequence::parse(&w.finish()).unwrap();
+        assert!(s.ticks[0].a_eq_changed && s.ticks[0].c_changed);
+        assert!(!s.ticks[1].h_changed && !s.ticks[1].a_eq_changed && !s.ticks[1].c_changed);
     }
 
     #[test]
