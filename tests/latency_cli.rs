@@ -29,7 +29,15 @@ fn rows(text: &str) -> Vec<(String, usize, u64, [f64; 4])> {
     let header: Vec<&str> = lines.next().unwrap().split_whitespace().collect();
     assert_eq!(
         header,
-        ["mode", "ticks", "faults", "median_us", "p99_us", "max_us", "mean_us"]
+        [
+            "mode",
+            "ticks",
+            "faults",
+            "median_us",
+            "p99_us",
+            "max_us",
+            "mean_us"
+        ]
     );
     lines
         .take_while(|l| !l.starts_with("stage medians"))
