@@ -43,7 +43,8 @@ pub use observation::{
 pub use scene::{BoxObstacle, Scene};
 #[cfg(feature = "mujoco")]
 pub use settings::{
-    Integrator, JointServo, JointServoOverride, SensorNoise, SimSettings, WheelServo,
+    Integrator, JointServo, JointServoOverride, SensorNoise, SimSettings, WheelCollision,
+    WheelServo,
 };
 #[cfg(feature = "mujoco")]
 pub use sim::{CommandStatus, Sim};

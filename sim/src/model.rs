@@ -9,7 +9,7 @@
 
 use crate::error::SimError;
 use crate::scene::Scene;
-use crate::settings::{Integrator, SimSettings};
+use crate::settings::{Integrator, SimSettings, WheelCollision};
 use mujoco_rs::prelude::*;
 use mujoco_rs::wrappers::mj_editing::{MjtLimited, PositionConfig};
 use std::collections::HashMap;
@@ -109,6 +109,8 @@ struct UrdfFacts {
     /// Per movable joint: type is continuous, velocity and effort limits.
     joints: HashMap<String, (urdf_rs::JointType, f64, f64)>,
     link_names: Vec<String>,
+    /// Child link of every joint.
+    child_link: HashMap<String, String>,
 }
 
 fn urdf_facts(robot: &urdf_rs::Robot) -> Result<UrdfFacts, SimError> {
@@ -155,6 +157,11 @@ fn urdf_facts(robot: &urdf_rs::Robot) -> Result<UrdfFacts, SimError> {
         root_link: roots[0].to_owned(),
         joints,
         link_names: robot.links.iter().map(|l| l.name.clone()).collect(),
+        child_link: robot
+            .joints
+            .iter()
+            .map(|j| (j.name.clone(), j.child.link.clone()))
+            .collect(),
     })
 }
 
@@ -280,10 +287,24 @@ pub(crate) fn build(
     } else {
         ENV_BIT
     };
+    let wheel_links: Vec<&str> = wheel_names
+        .iter()
+        .filter_map(|w| facts.child_link.get(w).map(String::as_str))
+        .collect();
     for link in &facts.link_names {
+        let is_wheel = wheel_links.contains(&link.as_str());
         if let Some(body) = spec.body_mut(link) {
             for (k, geom) in body.geom_iter_mut(false).enumerate() {
                 geom.set_name(&format!("{link}/{k}")).map_err(edit_err)?;
+                if is_wheel
+                    && settings.wheel_collision == WheelCollision::Ellipsoid
+                    && geom.type_() == MjtGeomBase::mjGEOM_CYLINDER
+                {
+                    // Same radius and width, one contact point: no scrub torque when steering.
+                    let [r, half, _] = *geom.size();
+                    geom.set_type(MjtGeomBase::mjGEOM_ELLIPSOID);
+                    *geom.size_mut() = [r, r, half];
+                }
                 geom.set_contype(ROBOT_BIT);
                 geom.set_conaffinity(conaffinity);
                 geom.friction_mut()[0] = settings.friction;

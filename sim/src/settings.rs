@@ -37,7 +37,7 @@ pub struct JointServo {
 impl Default for JointServo {
     fn default() -> Self {
         Self {
-            kp_per_effort: 10.0,
+            kp_per_effort: 30.0,
             damping_ratio: 1.0,
             armature: 0.05,
         }
@@ -70,6 +70,18 @@ impl Default for WheelServo {
             armature: 0.01,
         }
     }
+}
+
+/// Collision shape of the wheels.
+#[derive(Copy, Clone, Debug, Default, PartialEq, Eq)]
+pub enum WheelCollision {
+    /// The URDF's cylinder. MuJoCo touches a plane with a cylinder at two rim points, which resist
+    /// steering a loaded wheel (scrub) and let it slide when it does.
+    Cylinder,
+    /// An ellipsoid of the cylinder's radius and width (the default): one contact point, as a
+    /// tyre's small patch, so a loaded wheel steers about its contact point.
+    #[default]
+    Ellipsoid,
 }
 
 /// A different servo for one joint, by its URDF name.
@@ -145,6 +157,8 @@ pub struct SimSettings {
     /// Sliding friction coefficient of every contact (MuJoCo takes the larger of the two geoms').
     /// Default 1.0.
     pub friction: f64,
+    /// Collision shape of the wheels (default [`WheelCollision::Ellipsoid`]).
+    pub wheel_collision: WheelCollision,
     /// Elliptic friction cones (default true; false: MuJoCo's pyramidal ones).
     pub elliptic_cones: bool,
     /// MuJoCo's frictional-to-normal impedance ratio (default 10): higher holds a loaded contact
@@ -176,6 +190,7 @@ impl Default for SimSettings {
             wheel_servo: WheelServo::default(),
             wheel_joints: None,
             friction: 1.0,
+            wheel_collision: WheelCollision::default(),
             elliptic_cones: true,
             impratio: 10.0,
             self_collision: false,

@@ -83,19 +83,33 @@ fn run_inner(args: &RunArgs) -> Result<bool, String> {
     options.closed_loop.perception.position_noise = args.perception_noise;
     options.closed_loop.perception.range = args.sensing_range;
     options.progress = Some(progress);
+    // TEMP experiments
+    let env = |k: &str| std::env::var(k).ok().and_then(|v| v.parse::<f64>().ok());
+    if let Some(v) = env("X_FRICTION") {
+        options.closed_loop.sim.friction = v;
+    }
+    if let Some(v) = env("X_KP") {
+        options.closed_loop.sim.joint_servo.kp_per_effort = v;
+    }
+    if let Some(v) = env("X_WKP") {
+        options.closed_loop.sim.wheel_servo.kp = v;
+    }
+    if let Some(v) = env("X_IMP") {
+        options.closed_loop.sim.impratio = v;
+    }
+    if std::env::var("X_CYL").is_ok() {
+        options.closed_loop.sim.wheel_collision = hylo_sim::WheelCollision::Cylinder;
+    }
+    if let Some(v) = env("X_DT") {
+        options.closed_loop.sim.timestep = v;
+    }
     let mut rows = Vec::new();
     let mut all_passed = true;
     for s in &scenarios {
         eprintln!("running {} ({} s simulated)", s.name, s.duration());
         let result = run::run_scenario(s, &options).map_err(|e| e.to_string())?;
         let dir = args.out.join(&s.name);
-        if args.no_plots {
-            std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-            std::fs::write(dir.join("trace.csv"), run::output::trace_csv(&result))
-                .map_err(|e| e.to_string())?;
-        } else {
-            run::output::write_all(&result, &dir)?;
-        }
+        run::output::write_all(&result, &dir, !args.no_plots)?;
         for c in result.checks.iter().filter(|c| !c.passed) {
             eprintln!("  FAILED {}: {:.4} (limit {})", c.name, c.value, c.limit);
         }

@@ -28,18 +28,23 @@ pub struct Summary<'a> {
     pub files: Vec<String>,
 }
 
-/// Writes everything of `result` into `dir` (created). Returns the files written.
+/// Writes everything of `result` into `dir` (created), the plots only with `plots`. Returns the
+/// files written.
 ///
 /// # Errors
 /// The first I/O or drawing error, as text.
-pub fn write_all(result: &ScenarioResult, dir: &Path) -> Result<Vec<PathBuf>, String> {
+pub fn write_all(result: &ScenarioResult, dir: &Path, plots: bool) -> Result<Vec<PathBuf>, String> {
     std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     let mut files = Vec::new();
     let csv = dir.join("trace.csv");
     std::fs::write(&csv, trace_csv(result)).map_err(|e| format!("{}: {e}", csv.display()))?;
     files.push(csv);
     #[cfg(feature = "plots")]
-    files.extend(plots::write(result, dir)?);
+    if plots {
+        files.extend(plots::write(result, dir)?);
+    }
+    #[cfg(not(feature = "plots"))]
+    let _ = plots;
     let summary_path = dir.join("summary.json");
     let mut names: Vec<String> = files
         .iter()

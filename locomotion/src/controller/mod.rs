@@ -694,6 +694,15 @@ impl<K: Kinematics> Controller<K> {
         let BaseFeedback::Estimated { time_constant } = self.settings.base_feedback else {
             return;
         };
+        // Only while the wheels roll the robot along (driving, crossing): then the rolling feet
+        // carry the correction back onto the plan. Walking and the moonwalk hold their stance
+        // feet; there the correction would only shift the IK's feet against the ground.
+        if !matches!(
+            self.planner.mode(),
+            MotionMode::Drive | MotionMode::HybridCrossing
+        ) {
+            return;
+        }
         let a = (self.dt / time_constant).min(1.0);
         self.q_ref[0] += a * (m.q[0] - self.q_ref[0]);
         self.q_ref[1] += a * (m.q[1] - self.q_ref[1]);

@@ -19,8 +19,9 @@ pub enum BaseFeedback {
     /// As `OpenLoop`, but the IK's base position (x, y) and yaw are pulled towards the measured
     /// (estimated) ones with a first-order filter of this time constant (s), so that the plan stays
     /// registered to the world the obstacles are perceived in when the wheels slip. The IK then
-    /// rolls the supporting wheels back onto the plan through its foot tasks. The default, with a
-    /// time constant of 0.5 s.
+    /// rolls the supporting wheels back onto the plan through its foot tasks. Applied in the rolling
+    /// modes (drive, hybrid crossing) only; walking and the moonwalk hold their stance feet, which
+    /// cannot roll a correction back. The default, with a time constant of 0.5 s.
     Estimated {
         /// Time constant (s).
         time_constant: f64,
