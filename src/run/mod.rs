@@ -127,6 +127,8 @@ pub struct Sample {
     pub estimator_error: Vector3<f64>,
     /// Per leg, slip along and across the wheel (m/s), when the wheel is loaded; NaN otherwise.
     pub slip: Vec<[f64; 2]>,
+    /// Per leg, the wheel's normal force (N).
+    pub normal_force: Vec<f64>,
     /// The tick ended in a fault.
     pub fault: bool,
 }
@@ -348,6 +350,9 @@ pub fn run_scenario(scenario: &Scenario, options: &RunOptions) -> Result<Scenari
             base_height: gt.q[2] - ground,
             estimator_error: Vector3::new(est[0] - gt.q[0], est[1] - gt.q[1], est[2] - gt.q[2]),
             slip,
+            normal_force: (0..n_legs)
+                .map(|i| wheel_of_leg[i].map_or(f64::NAN, |w| wheels[w].normal_force))
+                .collect(),
             fault: report.fault.is_some(),
         });
         if let Some(p) = options.progress {

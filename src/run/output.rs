@@ -81,7 +81,10 @@ pub fn trace_csv(result: &ScenarioResult) -> String {
                 let _ = write!(s, ",hub_{leg}_{c}_{a}");
             }
         }
-        let _ = write!(s, ",support_{leg},slip_long_{leg},slip_lat_{leg}");
+        let _ = write!(
+            s,
+            ",support_{leg},slip_long_{leg},slip_lat_{leg},force_{leg}"
+        );
     }
     s.push_str(",roll,pitch,base_height,est_err_x,est_err_y,est_err_z,fault\n");
     for r in &result.samples {
@@ -94,7 +97,12 @@ pub fn trace_csv(result: &ScenarioResult) -> String {
                 let _ = write!(s, ",{:.5},{:.5},{:.5}", v.x, v.y, v.z);
             }
             let [l, a] = r.slip[i];
-            let _ = write!(s, ",{},{l:.4},{a:.4}", u8::from(r.support[i]));
+            let _ = write!(
+                s,
+                ",{},{l:.4},{a:.4},{:.1}",
+                u8::from(r.support[i]),
+                r.normal_force[i]
+            );
         }
         let e = r.estimator_error;
         let _ = writeln!(

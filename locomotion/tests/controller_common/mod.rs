@@ -100,6 +100,21 @@ pub fn run(
             }
             t += dt;
             stats.ticks += 1;
+            if std::env::var("HYLO_LIMITS").is_ok() && stats.ticks % 10 == 0 {
+                let mut near = Vec::new();
+                for j in 0..kin.dof() {
+                    let lim = kin.joint_limits(hylo_robot::JointId::new(j));
+                    let x = q[7 + j];
+                    if lim.lower.is_finite() && (x - lim.lower < 0.03 || lim.upper - x < 0.03) {
+                        near.push(format!(
+                            "{}={x:.3}",
+                            kin.joint_name(hylo_robot::JointId::new(j))
+                        ));
+                    }
+                }
+                let c = kin.forward_kinematics(&mut ws, &q).unwrap().com();
+                println!("t {t:.2} com z {:.4} near limits {near:?}", c.z);
+            }
             let fk = kin.forward_kinematics(&mut ws, &q).unwrap();
             let targets = ctrl.ik_targets();
             let ce = fk.com() - targets.com_position;
