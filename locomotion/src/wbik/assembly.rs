@@ -46,7 +46,10 @@ pub struct IkProblem {
     pub(crate) diag_wt: Vec<f64>,
     pub(crate) jac6: DMatrix<f64>,
     pub(crate) jac3: DMatrix<f64>,
-    pub(crate) nz: Vec<usize>,
+    /// Runs of non-zero columns of one task row.
+    pub(crate) runs: Vec<(usize, usize)>,
+    /// Non-zero columns of a block of task rows, one bit each.
+    pub(crate) mask: Vec<u64>,
 }
 
 impl IkProblem {
@@ -71,7 +74,8 @@ impl IkProblem {
             diag_wt: vec![0.0; nv],
             jac6: DMatrix::zeros(6, nv),
             jac3: DMatrix::zeros(3, nv),
-            nz: vec![0; nv],
+            runs: vec![(0, 0); nv],
+            mask: vec![0; nv.div_ceil(64)],
         }
     }
 
@@ -146,7 +150,6 @@ pub fn build_ik_problem<P: Placements>(
     let s = &model.settings;
     let q = fk.q();
     let r = model.wheel_radius;
-    let rows = model.task_rows();
     // Task-space weights in the residual unit of `task_space_unit` (see its docs).
     let ts = 1.0 / (s.task_space_unit * s.task_space_unit);
     p.task_a.fill(0.0);
@@ -178,8 +181,8 @@ pub fn build_ik_problem<P: Placements>(
     }
 
     // --- Per leg: foot tracking, steering, upright; rolling constraints for supporting wheels
-    p.a_eq.fill(0.0);
-    p.b_eq.fill(0.0);
+    p.a_eq.as_mut_slice().fill(0.0);
+    p.b_eq.as_mut_slice().fill(0.0);
     p.eq_active.fill(false);
     for (i, leg) in model.legs.iter().enumerate() {
         let t = &targets.feet[i];
@@ -207,11 +210,7 @@ pub fn build_ik_problem<P: Placements>(
             Some(f) => {
                 let psi = heading_about(&f, &n);
                 let e = wrap_angle(t.heading - psi);
-                row_combination(
-                    &p.jac6,
-                    &[(3, n.x), (4, n.y), (5, n.z)],
-                    row_mut(&mut p.task_a, nv, steer_row),
-                );
+                angular_combination(&p.jac6, &n, row_mut(&mut p.task_a, nv, steer_row));
                 p.task_b[steer_row] = t.heading_rate + s.steering_gain * e;
                 p.task_w[steer_row] = ts * s.steering_weight;
             }
@@ -230,11 +229,7 @@ pub fn build_ik_problem<P: Placements>(
         let (t1, t2) = tangent_basis(&n);
         for (k, tk) in [t1, t2].iter().enumerate() {
             let row = upright_row + k;
-            row_combination(
-                &p.jac6,
-                &[(3, tk.x), (4, tk.y), (5, tk.z)],
-                row_mut(&mut p.task_a, nv, row),
-            );
+            angular_combination(&p.jac6, tk, row_mut(&mut p.task_a, nv, row));
             p.task_b[row] = s.upright_gain * tk.dot(&tilt);
             p.task_w[row] = ts * s.upright_weight;
         }
@@ -248,11 +243,13 @@ pub fn build_ik_problem<P: Placements>(
                 let l = n.cross(&f);
                 let e0 = ROLLING_ROWS * i;
                 let sxn_norm = spin.cross(&n).norm();
-                for c in 0..nv {
-                    let lin = Vector3::new(p.jac6[(0, c)], p.jac6[(1, c)], p.jac6[(2, c)]);
-                    let ang = Vector3::new(p.jac6[(3, c)], p.jac6[(4, c)], p.jac6[(5, c)]);
-                    p.a_eq[(e0, c)] = f.dot(&lin) - r * l.dot(&ang);
-                    p.a_eq[(e0 + 1, c)] = l.dot(&lin) + r * f.dot(&ang);
+                let m_eq = p.a_eq.nrows();
+                let cols = p.a_eq.as_mut_slice().chunks_exact_mut(m_eq);
+                for (out, j) in cols.zip(p.jac6.as_slice().chunks_exact(6)) {
+                    let lin = Vector3::new(j[0], j[1], j[2]);
+                    let ang = Vector3::new(j[3], j[4], j[5]);
+                    out[e0] = f.dot(&lin) - r * l.dot(&ang);
+                    out[e0 + 1] = l.dot(&lin) + r * f.dot(&ang);
                 }
                 p.a_eq[(e0, leg.wheel_v)] -= r * sxn_norm;
                 p.eq_active[e0] = true;
@@ -299,46 +296,8 @@ pub fn build_ik_problem<P: Placements>(
         p.cost_offset += 0.5 * s.wheel_spin_weight * target * target;
     }
 
-    // --- H = Σ w aᵀa + D, g = −Σ w a b − D t, over each row's non-zero columns (lower triangle,
-    //     mirrored at the end).
-    p.h.fill(0.0);
-    p.g.fill(0.0);
-    for k in 0..rows {
-        let w = p.task_w[k];
-        if w == 0.0 {
-            continue;
-        }
-        let a = &p.task_a[k * nv..(k + 1) * nv];
-        let b = p.task_b[k];
-        let mut m = 0;
-        for (c, &x) in a.iter().enumerate() {
-            if x != 0.0 {
-                p.nz[m] = c;
-                m += 1;
-            }
-        }
-        let nz = &p.nz[..m];
-        for (jj, &cj) in nz.iter().enumerate() {
-            let waj = w * a[cj];
-            // g_j −= w a_j b
-            p.g[cj] -= waj * b;
-            let col = &mut p.h.as_mut_slice()[cj * nv..(cj + 1) * nv];
-            for &ci in &nz[jj..] {
-                // H_ij += w a_i a_j (i ≥ j)
-                col[ci] += waj * a[ci];
-            }
-        }
-        p.cost_offset += 0.5 * w * b * b;
-    }
-    for i in 0..nv {
-        p.h[(i, i)] += p.diag_w[i];
-        p.g[i] -= p.diag_wt[i];
-    }
-    for j in 0..nv {
-        for i in (j + 1)..nv {
-            p.h[(j, i)] = p.h[(i, j)];
-        }
-    }
+    // --- H = Σ w aᵀa + D, g = −Σ w a b − D t (lower triangle, mirrored at the end).
+    accumulate_normal_equations(p, nv, model.legs.len());
 
     // --- Bounds: joint position limits over one tick, joint velocity limits (Table I).
     for i in 0..nv {
@@ -387,8 +346,9 @@ fn heading_about(f: &Vector3<f64>, n: &Vector3<f64>) -> f64 {
 }
 
 fn copy_row(m: &DMatrix<f64>, r: usize, out: &mut [f64]) {
-    for (c, o) in out.iter_mut().enumerate() {
-        *o = m[(r, c)];
+    let rows = m.nrows();
+    for (o, col) in out.iter_mut().zip(m.as_slice().chunks_exact(rows)) {
+        *o = col[r];
     }
 }
 
@@ -396,13 +356,162 @@ fn row_mut(a: &mut [f64], nv: usize, r: usize) -> &mut [f64] {
     &mut a[r * nv..(r + 1) * nv]
 }
 
-/// out = Σ coef · m[row, :].
-fn row_combination(m: &DMatrix<f64>, terms: &[(usize, f64)], out: &mut [f64]) {
-    for (c, o) in out.iter_mut().enumerate() {
-        let mut s = 0.0;
-        for &(r, k) in terms {
-            s += k * m[(r, c)];
+/// out = vᵀ J_ω: the angular rows (3..6) of the 6×nv Jacobian `m` combined by `v`.
+fn angular_combination(m: &DMatrix<f64>, v: &Vector3<f64>, out: &mut [f64]) {
+    for (o, col) in out.iter_mut().zip(m.as_slice().chunks_exact(6)) {
+        *o = v.x * col[3] + v.y * col[4] + v.z * col[5];
+    }
+}
+
+/// Zero columns bridged inside one run: adding $\omega a_j \cdot 0$ leaves $H$ unchanged, and
+/// fewer, longer runs keep the inner loops dense.
+const RUN_GAP: usize = 2;
+
+/// Rows of the largest block of task rows that share their non-zero columns (one leg's).
+const MAX_BLOCK: usize = ROWS_PER_LEG;
+
+/// Marks the non-zero columns of the task row `a` in the bit words `mask` (column c: bit c % 64
+/// of word c / 64).
+fn mark_nonzero(a: &[f64], mask: &mut [u64]) {
+    for (word, chunk) in mask.iter_mut().zip(a.chunks(64)) {
+        let mut bits = 0u64;
+        for (c, x) in chunk.iter().enumerate() {
+            bits |= u64::from(*x != 0.0) << c;
         }
-        *o = s;
+        *word |= bits;
+    }
+}
+
+/// The runs `[start, end)` of the columns marked in `mask` (gaps of at most [`RUN_GAP`] columns
+/// bridged), written to `runs`; returns how many.
+fn column_runs(mask: &[u64], runs: &mut [(usize, usize)]) -> usize {
+    let mut m = 0;
+    for (wi, &word) in mask.iter().enumerate() {
+        let mut bits = word;
+        while bits != 0 {
+            let s = bits.trailing_zeros() as usize;
+            let len = (bits >> s).trailing_ones() as usize;
+            let (start, end) = (64 * wi + s, 64 * wi + s + len);
+            if m > 0 && start - runs[m - 1].1 <= RUN_GAP {
+                runs[m - 1].1 = end;
+            } else {
+                runs[m] = (start, end);
+                m += 1;
+            }
+            bits = if s + len >= 64 {
+                0
+            } else {
+                bits & (u64::MAX << (s + len))
+            };
+        }
+    }
+    m
+}
+
+/// `col[i] += Σ_k wa[k] · rows[k][s + i]`, the terms added in row order.
+#[inline(always)]
+fn update_column<const K: usize>(col: &mut [f64], wa: &[f64; K], rows: &[&[f64]; K], s: usize) {
+    let n = col.len();
+    let x: [&[f64]; K] = std::array::from_fn(|k| &rows[k][s..s + n]);
+    for (i, y) in col.iter_mut().enumerate() {
+        let mut acc = *y;
+        for k in 0..K {
+            acc += wa[k] * x[k][i];
+        }
+        *y = acc;
+    }
+}
+
+/// Adds the `K` task rows `rows` (weights `w`, targets `b`) to the lower triangle of `h` and to
+/// `g`, over the columns of `runs` (which hold every non-zero column of the rows).
+#[allow(clippy::too_many_arguments)]
+fn accumulate_block<const K: usize>(
+    h: &mut [f64],
+    g: &mut [f64],
+    nv: usize,
+    task_a: &[f64],
+    idx: &[usize],
+    w: &[f64],
+    b: &[f64],
+    runs: &[(usize, usize)],
+) {
+    let rows: [&[f64]; K] = std::array::from_fn(|k| &task_a[idx[k] * nv..(idx[k] + 1) * nv]);
+    let wk: [f64; K] = std::array::from_fn(|k| w[idx[k]]);
+    let bk: [f64; K] = std::array::from_fn(|k| b[idx[k]]);
+    for (r, &(start, end)) in runs.iter().enumerate() {
+        for j in start..end {
+            let wa: [f64; K] = std::array::from_fn(|k| wk[k] * rows[k][j]);
+            if wa.iter().all(|x| *x == 0.0) {
+                continue;
+            }
+            for k in 0..K {
+                g[j] -= wa[k] * bk[k];
+            }
+            let col = &mut h[j * nv..(j + 1) * nv];
+            update_column(&mut col[j..end], &wa, &rows, j);
+            for &(s, e) in &runs[r + 1..] {
+                update_column(&mut col[s..e], &wa, &rows, s);
+            }
+        }
+    }
+}
+
+/// $H = \sum_k \omega_k a_k a_k^\top + D$ and $g = -\sum_k \omega_k a_k b_k - D t$ over the
+/// dense task rows, and their $\frac12\omega_k b_k^2$ into the cost offset.
+///
+/// The rows go in blocks that share their non-zero columns (the CoM rows, which touch nearly every
+/// coordinate; the pelvis rows; each leg's rows, which touch the base and that leg's joints).
+/// Rows of zero weight are left out. A block is accumulated over the runs of its non-zero columns
+/// only, lower triangle only: column $j$ of a run gets $\sum_k \omega_k a_{kj} a_{ki}$ for the
+/// rows $i \ge j$ of its own run and of every later run, a contiguous slice each, read and written
+/// once for the whole block. Every entry still receives its terms in row order, each product as
+/// $(\omega_k a_{kj}) a_{ki}$, so the result is bit for bit that of the plain sum over every row
+/// and column pair. The upper triangle is the mirror of the lower one: $H$ is exactly symmetric.
+fn accumulate_normal_equations(p: &mut IkProblem, nv: usize, n_legs: usize) {
+    let h = p.h.as_mut_slice();
+    let g = p.g.as_mut_slice();
+    h.fill(0.0);
+    g.fill(0.0);
+    let blocks = [(0, COM_ROWS), (COM_ROWS, PELVIS_ROWS)]
+        .into_iter()
+        .chain((0..n_legs).map(|i| (COM_ROWS + PELVIS_ROWS + ROWS_PER_LEG * i, ROWS_PER_LEG)));
+    for (first, len) in blocks {
+        let mut idx = [0usize; MAX_BLOCK];
+        let mut k = 0;
+        p.mask.fill(0);
+        for row in first..first + len {
+            let w = p.task_w[row];
+            if w == 0.0 {
+                continue;
+            }
+            mark_nonzero(&p.task_a[row * nv..(row + 1) * nv], &mut p.mask);
+            let b = p.task_b[row];
+            p.cost_offset += 0.5 * w * b * b;
+            idx[k] = row;
+            k += 1;
+        }
+        let m = column_runs(&p.mask, &mut p.runs);
+        let (runs, a, w, b) = (&p.runs[..m], &p.task_a[..], &p.task_w[..], &p.task_b[..]);
+        match k {
+            0 => {}
+            1 => accumulate_block::<1>(h, g, nv, a, &idx, w, b, runs),
+            2 => accumulate_block::<2>(h, g, nv, a, &idx, w, b, runs),
+            3 => accumulate_block::<3>(h, g, nv, a, &idx, w, b, runs),
+            4 => accumulate_block::<4>(h, g, nv, a, &idx, w, b, runs),
+            5 => accumulate_block::<5>(h, g, nv, a, &idx, w, b, runs),
+            _ => accumulate_block::<MAX_BLOCK>(h, g, nv, a, &idx, w, b, runs),
+        }
+    }
+    for i in 0..nv {
+        h[i * nv + i] += p.diag_w[i];
+        g[i] -= p.diag_wt[i];
+    }
+    // Upper triangle from the lower: row j of H (column j's entries below the diagonal).
+    for j in 0..nv {
+        let (left, right) = h.split_at_mut((j + 1) * nv);
+        let col = &left[j * nv..];
+        for (i, x) in col.iter().enumerate().skip(j + 1) {
+            right[(i - j - 1) * nv + j] = *x;
+        }
     }
 }

@@ -53,6 +53,21 @@ pub enum IkError {
     },
 }
 
+/// Whether every entry is finite: $0 x$ is 0 for a finite $x$ and NaN otherwise, summed in
+/// independent lanes without an early exit so that the loop vectorises.
+fn all_finite(x: &[f64]) -> bool {
+    const LANES: usize = 8;
+    let mut acc = [0.0; LANES];
+    let chunks = x.chunks_exact(LANES);
+    let tail = chunks.remainder();
+    for c in chunks {
+        for (a, v) in acc.iter_mut().zip(c) {
+            *a += v * 0.0;
+        }
+    }
+    tail.iter().all(|v| v.is_finite()) && acc.iter().all(|a| *a == 0.0)
+}
+
 /// Weight of the rolling constraints when they are relaxed into tasks, relative to the heaviest
 /// task-space weight.
 const RELAXED_ROLLING_FACTOR: f64 = 1e3;
@@ -169,9 +184,9 @@ impl WholeBodyIk {
         }
         let p = &mut self.problem;
         build_ik_problem(model, p, fk, targets, dt);
-        if !(p.h.iter().all(|x| x.is_finite())
-            && p.g.iter().all(|x| x.is_finite())
-            && p.a_eq.iter().all(|x| x.is_finite()))
+        if !(all_finite(p.h.as_slice())
+            && all_finite(p.g.as_slice())
+            && all_finite(p.a_eq.as_slice()))
         {
             return Err(IkError::NonFiniteProblem);
         }
