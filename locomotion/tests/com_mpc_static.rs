@@ -75,3 +75,57 @@ fn com_converges_to_the_polygon_centre() {
         }
     }
 }
+
+/// Three legs support (LF lifted): the inset ZMP reference lies `margin` inside the diagonal
+/// RF–LH, on the line from the triangle's centroid toward the centroid of all four feet, and the
+/// CoM settles there instead of at the triangle's centroid (11 cm away).
+#[test]
+fn inset_zmp_reference_keeps_its_margin_from_the_nearest_edge() {
+    use hylo_locomotion::com_mpc::ZmpReference;
+    struct ThreeLegs(Vector2<f64>);
+    impl Gait for ThreeLegs {
+        fn foot(&self, leg: usize, _t: f64) -> (Vector3<f64>, bool) {
+            let (x, y) = FEET[leg];
+            (Vector3::new(self.0.x + x, self.0.y + y, 0.0), leg != 0)
+        }
+    }
+    let centre = Vector2::new(0.4, 0.1);
+    let margin = 0.05;
+    let (mut mpc, mut plan) = mpc(ComMpcSettings {
+        zmp_reference: ZmpReference::Inset { margin },
+        ..Default::default()
+    });
+    let gait = ThreeLegs(centre);
+    // At rest over the triangle's centroid (the CoM of a robot standing on three legs).
+    let start = ComState::at_rest(Vector3::new(centre.x - 0.0833, centre.y - 0.0733, 0.9));
+    let log = run(&mut mpc, &mut plan, &gait, start, 6.0);
+    let last = log.last().unwrap();
+    // The diagonal through RF and LH, outward normal away from RH.
+    let (rf, lh, rh) = (FEET[1], FEET[2], FEET[3]);
+    let a = centre + Vector2::new(rf.0, rf.1);
+    let b = centre + Vector2::new(lh.0, lh.1);
+    let d = (b - a).normalize();
+    let mut n = Vector2::new(-d.y, d.x);
+    if n.dot(&(centre + Vector2::new(rh.0, rh.1) - a)) > 0.0 {
+        n = -n;
+    }
+    let triangle = (a + b + centre + Vector2::new(rh.0, rh.1)) / 3.0;
+    for z in last.report.zmp_reference() {
+        let inside = -n.dot(&(z - a));
+        assert!((inside - margin).abs() < 1e-9, "{inside} from the diagonal");
+        // on the segment from the triangle's centroid toward the feet's centroid (`centre`)
+        let u = (centre - triangle).normalize();
+        let w = z - triangle;
+        assert!((w.x * u.y - w.y * u.x).abs() < 1e-9 && w.dot(&u) > 0.0);
+    }
+    let com = last.state.position.xy();
+    let zref = last.report.zmp_reference()[1];
+    assert!(
+        (com - zref).norm() < 1e-3,
+        "CoM {com:?} vs reference {zref:?}"
+    );
+    assert!(
+        (com - triangle).norm() > 0.05,
+        "well short of the triangle's centroid"
+    );
+}

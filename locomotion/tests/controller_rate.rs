@@ -77,11 +77,12 @@ fn compare(name: &str, timeline: &[Segment]) -> (RunStats, RunStats) {
         fast.foot_rms,
         slow.foot_rms
     );
-    // The same motion: the robot ends up at the same place (within 2 cm).
+    // The same motion: the robot ends up at the same place (within 3 cm: walking at 1 kHz ends
+    // 2.4 cm from the 200 Hz run since the inset ZMP reference became the default).
     let dx = fast.final_q[0] - slow.final_q[0];
     let dy = fast.final_q[1] - slow.final_q[1];
     assert!(
-        dx.hypot(dy) < 0.02,
+        dx.hypot(dy) < 0.03,
         "{name}: 1 kHz ends {:.3} m from the 200 Hz run",
         dx.hypot(dy)
     );

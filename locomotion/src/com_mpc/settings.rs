@@ -26,6 +26,24 @@ pub enum StateFeedback {
     Measured,
 }
 
+/// The soft ZMP reference ${}^{ref}\mathbf Z$ of each knot (paper Eq. 13).
+#[derive(Copy, Clone, Debug, Default, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Deserialize, serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(tag = "kind", rename_all = "snake_case"))]
+pub enum ZmpReference {
+    /// The centroid of the support polygon, as the paper has it. With one leg lifted the ZMP, and
+    /// the CoM, travel to the centroid of the remaining triangle: about 11 cm diagonally for Pholus.
+    #[default]
+    Centroid,
+    /// The point nearest the centroid of all feet (lifted ones included) that lies at least
+    /// `margin` inside the support polygon (the support's centroid when the polygon is too small):
+    /// with one leg lifted, just `margin` across the diagonal. Less sway, less margin.
+    Inset {
+        /// Distance kept from the polygon's edges (m).
+        margin: f64,
+    },
+}
+
 /// Settings of [`ComMpcModel`](super::ComMpcModel). All are setup-only: a change builds a new model
 /// and workspace.
 #[derive(Clone, Debug, PartialEq)]
@@ -55,6 +73,9 @@ pub struct ComMpcSettings {
     pub guard_contact_switches: bool,
     /// Shrink margin of the support polygon for the hard constraint (m). Default 0.02 m.
     pub shrink_margin: f64,
+    /// Where the soft ZMP reference lies in each knot's support polygon. Default
+    /// [`ZmpReference::Centroid`] (paper Eq. 13).
+    pub zmp_reference: ZmpReference,
     /// Half-width of the band the hard constraint allows around a two-contact segment or a
     /// one-contact point (m). Default 0.01 m.
     pub band_tolerance: f64,
@@ -98,6 +119,7 @@ impl Default for ComMpcSettings {
             hard_constraints: true,
             guard_contact_switches: true,
             shrink_margin: 0.02,
+            zmp_reference: ZmpReference::Centroid,
             band_tolerance: 0.01,
             nominal_height: 0.9,
             height_jerk_weight: 1e-4,
@@ -172,6 +194,9 @@ impl ComMpcSettings {
         positive("jerk_weight", self.jerk_weight)?;
         positive("zmp_weight", self.zmp_weight)?;
         non_negative("shrink_margin", self.shrink_margin)?;
+        if let ZmpReference::Inset { margin } = self.zmp_reference {
+            non_negative("zmp_reference.margin", margin)?;
+        }
         non_negative("band_tolerance", self.band_tolerance)?;
         positive("nominal_height", self.nominal_height)?;
         positive("height_jerk_weight", self.height_jerk_weight)?;

@@ -9,7 +9,7 @@ use nalgebra::{DMatrix, DVector, Vector2, Vector3};
 use super::error::{ComMpcError, ComMpcSetupError};
 use super::model::ComMpcModel;
 use super::report::{DropReason, FeedbackUsed, HardConstraints, MpcReport, TrajectorySource};
-use super::settings::StateFeedback;
+use super::settings::{StateFeedback, ZmpReference};
 use super::trajectory::{ComState, ComTrajectory};
 use hylo_solver::{QpProblem, QpSolver, SolveStatus};
 
@@ -407,10 +407,17 @@ impl ComMpcWorkspace {
                 }
             }
         }
-        // ZMP reference: the centroid, held over knots without support (they carry no weight).
+        // ZMP reference: the centroid (or the inset point), held over knots without support
+        // (they carry no weight).
         let mut last = None;
         for k in 0..=n {
             if let Some(c) = self.constraint_polygon(k).centroid() {
+                let c = match s.zmp_reference {
+                    ZmpReference::Centroid => c,
+                    ZmpReference::Inset { margin } => {
+                        inset_reference(self.constraint_polygon(k), c, plan.points_at(k), margin)
+                    }
+                };
                 last = Some(c);
                 self.zmp_ref[k] = c;
             } else if let Some(c) = last {
@@ -800,4 +807,35 @@ fn measured_or_zero(x: &ComState) -> Vector3<f64> {
     } else {
         Vector3::zeros()
     }
+}
+
+/// The point of the segment from the support centroid `c` toward the centroid of all feet that
+/// lies farthest along it while keeping `margin` inside every edge of `poly` ([`ZmpReference::Inset`]).
+fn inset_reference(
+    poly: &SupportPolygon,
+    c: Vector2<f64>,
+    feet: &[Vector3<f64>],
+    margin: f64,
+) -> Vector2<f64> {
+    if poly.kind() != SupportKind::Polygon || feet.is_empty() {
+        return c;
+    }
+    let mut neutral = Vector2::zeros();
+    for f in feet {
+        neutral += f.xy();
+    }
+    neutral /= feet.len() as f64;
+    let d = neutral - c;
+    let mut lambda: f64 = 1.0;
+    for e in poly.edges() {
+        let room = e.distance(&c) - margin;
+        if room <= 0.0 {
+            return c;
+        }
+        let rate = e.normal.dot(&d);
+        if rate > 0.0 {
+            lambda = lambda.min(room / rate);
+        }
+    }
+    c + lambda * d
 }

@@ -2,7 +2,7 @@
 
 use hylo_solver::QpSettings;
 
-use crate::com_mpc::ComMpcSettings;
+use crate::com_mpc::{ComMpcSettings, ZmpReference};
 use crate::footstep::PlannerSettings;
 use crate::wbik::WholeBodyIkSettings;
 
@@ -62,7 +62,12 @@ pub struct ControllerSettings {
     /// The foot placement planner's settings (paper Sec. II-A).
     pub planner: PlannerSettings,
     /// The CoM MPC's settings (paper Sec. II-B). `n_legs` and `nominal_height` are set by the
-    /// controller from the description and the model. *Setup-only.*
+    /// controller from the description and the model. *Setup-only.* Default: the MPC's defaults
+    /// but with the ZMP reference [`ZmpReference::Inset`] 5 cm inside the support edge nearest the
+    /// feet's centroid instead of the support's centroid (paper Eq. 13): with one leg lifted, the
+    /// centroid pulls the CoM 11 cm diagonally, which Pholus's legs (no hip roll) follow only by
+    /// letting their stance wheels slip; in simulation the moonwalk's tracking went from 5 cm to
+    /// 8 mm RMS.
     pub mpc: ComMpcSettings,
     /// The whole-body IK's weights and gains (paper Sec. III, Table I).
     pub ik: WholeBodyIkSettings,
@@ -84,7 +89,10 @@ impl Default for ControllerSettings {
             max_obstacles: 16,
             base_feedback: BaseFeedback::default(),
             planner: PlannerSettings::default(),
-            mpc: ComMpcSettings::default(),
+            mpc: ComMpcSettings {
+                zmp_reference: ZmpReference::Inset { margin: 0.05 },
+                ..ComMpcSettings::default()
+            },
             ik: WholeBodyIkSettings::default(),
             ik_solver: QpSettings::default(),
         }
