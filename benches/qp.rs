@@ -606,9 +606,16 @@ pub fn main() {
         let mut s = QpSolver::setup(&seq[0].problem(), QpSettings::default()).unwrap();
         let t = std::time::Instant::now();
         let solved = profile_ticks(&mut s, &seq, full, ticks);
+        let mean = t.elapsed().as_secs_f64() * 1e6 / ticks as f64;
+        // The fastest pass over the sequence: robust to other load on a shared machine.
+        let mut fastest = f64::INFINITY;
+        for _ in 0..(ticks / seq.len()).max(1) {
+            let t = std::time::Instant::now();
+            profile_ticks(&mut s, &seq, full, seq.len());
+            fastest = fastest.min(t.elapsed().as_secs_f64() * 1e6 / seq.len() as f64);
+        }
         eprintln!(
-            "{shape}: {solved}/{ticks} solved, {:.3} µs per tick",
-            t.elapsed().as_secs_f64() * 1e6 / ticks as f64
+            "{shape}: {solved}/{ticks} solved, {mean:.3} µs per tick, fastest pass {fastest:.3} µs per tick"
         );
         return;
     }
