@@ -149,6 +149,8 @@ pub(crate) struct ProblemData {
     pub eq_kind: Vec<Kind>,
     /// $C$, **row-major** `m×n`.
     pub c: Vec<f64>,
+    /// $C$ again, column-major `m×n` as given (for $Cx$ over all rows at once).
+    pub c_col: Vec<f64>,
     pub lo: Vec<f64>,
     pub hi: Vec<f64>,
     pub c_inv_norm: Vec<f64>,
@@ -191,6 +193,15 @@ pub(crate) fn check_len(name: &'static str, v: &[f64], expected: usize) -> Resul
 }
 
 pub(crate) fn check_finite(name: &'static str, v: &[f64]) -> Result<(), UpdateError> {
+    // |x| < ∞ fails exactly for a non-finite x: one branch-free pass (it vectorises), a second
+    // names the index.
+    let mut bad = false;
+    for &x in v {
+        bad |= !(x.abs() < f64::INFINITY);
+    }
+    if !bad {
+        return Ok(());
+    }
     match v.iter().position(|x| !x.is_finite()) {
         None => Ok(()),
         Some(index) => Err(UpdateError::NotFinite { name, index }),
@@ -245,6 +256,7 @@ impl ProblemData {
             eq_inv_norm: vec![0.0; m_eq],
             eq_kind: vec![Kind::Zero; m_eq],
             c: vec![0.0; m * n],
+            c_col: vec![0.0; m * n],
             lo: vec![f64::NEG_INFINITY; m],
             hi: vec![f64::INFINITY; m],
             c_inv_norm: vec![0.0; m],
@@ -300,9 +312,19 @@ impl ProblemData {
     /// Stores `g` and its scale.
     pub(crate) fn set_linear_cost(&mut self, g: &[f64]) {
         self.g.copy_from_slice(g);
-        self.g_scale = g
-            .iter()
-            .fold(1.0f64, |m, v| if v.abs() > m { v.abs() } else { m });
+        // max(1, ‖g‖∞) with four independent maxima (g is finite here)
+        let mut m = [1.0f64; 4];
+        let chunks = g.chunks_exact(4);
+        let tail = chunks.remainder();
+        for c in chunks {
+            for q in 0..4 {
+                m[q] = if c[q].abs() > m[q] { c[q].abs() } else { m[q] };
+            }
+        }
+        for &v in tail {
+            m[0] = if v.abs() > m[0] { v.abs() } else { m[0] };
+        }
+        self.g_scale = m.iter().fold(1.0f64, |a, &b| if b > a { b } else { a });
     }
 
     /// Stores `b_eq`.
@@ -543,6 +565,7 @@ impl ProblemData {
             self.c_nonzero[i] = norm2 > 0.0;
             self.c_inv_norm[i] = if norm2 > 0.0 { 1.0 / norm2.sqrt() } else { 0.0 };
         }
+        self.c_col.copy_from_slice(c);
         self.classify_ineq()
     }
 
@@ -558,6 +581,21 @@ impl ProblemData {
     fn classify_ineq(&mut self) -> bool {
         let m = self.m;
         let (lo, hi, nonzero) = (&self.lo[..m], &self.hi[..m], &self.c_nonzero[..m]);
+        // Common case (only the bounds' values moved): every kind is as before, and so are the
+        // check list and the counts. One branch-free pass to find out.
+        let mut diff = 0u8;
+        for i in 0..m {
+            let b = Kind::of_bounds(lo[i], hi[i]) as u8;
+            let new = if (b != 0) & !nonzero[i] {
+                Kind::Zero as u8
+            } else {
+                b
+            };
+            diff |= self.ineq_kind[i] as u8 ^ new;
+        }
+        if diff == 0 {
+            return false;
+        }
         let (kinds, check) = (&mut self.ineq_kind[..m], &mut self.ineq_check[..m]);
         let (mut changed, mut count, mut zeros, mut equalities) = (0u8, 0usize, 0usize, 0usize);
         for i in 0..m {
@@ -605,6 +643,14 @@ impl ProblemData {
         }
         let n = self.n;
         let (lb, ub) = (&self.lb[..n], &self.ub[..n]);
+        // Every kind as before: the check list and the counts are too.
+        let mut diff = 0u8;
+        for j in 0..n {
+            diff |= self.bound_kind[j] as u8 ^ Kind::of_bounds(lb[j], ub[j]) as u8;
+        }
+        if diff == 0 {
+            return false;
+        }
         let (kinds, check) = (&mut self.bound_kind[..n], &mut self.bound_check[..n]);
         let (mut changed, mut count, mut equalities) = (0u8, 0usize, 0usize);
         for j in 0..n {

@@ -220,7 +220,7 @@ impl QpSolver {
             settings,
             isa,
             factor,
-            asw: ActiveSetWorkspace::new(dims.n, n_con),
+            asw: ActiveSetWorkspace::new(dims.n, dims.m, n_con),
             admm: AdmmWorkspace::new(dims.n, dims.m_eq, dims.m),
             out: Output::new(dims),
             info: SolveInfo::default(),

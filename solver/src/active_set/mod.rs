@@ -60,6 +60,8 @@ pub(crate) struct ActiveSetWorkspace {
     pub x_prox: Vec<f64>,
     pub dx_prev: Vec<f64>,
     pub q: Vec<f64>,
+    /// $Cx$ (scratch of the scan, length $m$).
+    pub cx: Vec<f64>,
     /// The working set's rows match the current factor and constraint rows.
     pub rows_valid: bool,
     /// A constraint changed between equality and inequality (or zero and non-zero): the
@@ -78,10 +80,11 @@ pub(crate) struct ActiveSetWorkspace {
 }
 
 impl ActiveSetWorkspace {
-    pub(crate) fn new(n: usize, n_con: usize) -> Self {
+    pub(crate) fn new(n: usize, m: usize, n_con: usize) -> Self {
         let cap = n.max(1);
         Self {
             ws: WorkingSet::new(n, n_con),
+            cx: vec![0.0; m],
             v: vec![0.0; n],
             u: vec![0.0; n],
             x: vec![0.0; n],
@@ -290,36 +293,32 @@ fn consider_row(
     i: usize,
     ax: f64,
 ) {
-    let idx = d.m_eq + i;
     let (lo, hi) = (d.lo[i], d.hi[i]);
-    if ax > hi {
-        consider(
-            sc,
-            best,
-            ws.pos_of[idx] != NONE,
-            ax - hi,
-            hi,
-            d.c_inv_norm[i],
-            tol,
-            idx,
-            1.0,
-        );
-    } else if ax < lo {
-        consider(
-            sc,
-            best,
-            ws.pos_of[idx] != NONE,
-            lo - ax,
-            lo,
-            d.c_inv_norm[i],
-            tol,
-            idx,
-            -1.0,
-        );
+    // Branch-free violation of the nearer side (an infinite side gives −∞); the rare
+    // violated row takes the branch.
+    let (vh, vl) = (ax - hi, lo - ax);
+    let upper = vh > vl;
+    let viol = if upper { vh } else { vl };
+    sc.max_viol = if viol > sc.max_viol {
+        viol
+    } else {
+        sc.max_viol
+    };
+    let bound = if upper { hi } else { lo };
+    if viol > tol * bound.abs().max(1.0) {
+        let idx = d.m_eq + i;
+        if ws.pos_of[idx] == NONE {
+            let score = viol * d.c_inv_norm[i];
+            if score > *best {
+                *best = score;
+                sc.cand = idx;
+                sc.sign = if upper { 1.0 } else { -1.0 };
+            }
+        }
     }
 }
 
-/// Scans every constraint at `x`. With `bland`, returns the first violated one (smallest
+/// Scans every constraint at `x` (`cx`: scratch of length $m$). With `bland`, returns the first violated one (smallest
 /// index) instead of the most violated (anti-cycling).
 #[inline(always)]
 fn primal_scan<A: Arch>(
@@ -327,6 +326,7 @@ fn primal_scan<A: Arch>(
     d: &ProblemData,
     ws: &WorkingSet,
     x: &[f64],
+    cx: &mut [f64],
     tol: f64,
     bland: bool,
 ) -> Scan {
@@ -360,35 +360,46 @@ fn primal_scan<A: Arch>(
         }
     }
     let rows = d.ineq_check();
-    let mut t = 0;
-    while t + 4 <= rows.len() {
-        let (i0, i1, i2, i3) = (rows[t], rows[t + 1], rows[t + 2], rows[t + 3]);
-        // Cx for four rows, sharing the loads of x
-        let ax = dot4(
-            arch,
-            &d.c[i0 * n..(i0 + 1) * n],
-            &d.c[i1 * n..(i1 + 1) * n],
-            &d.c[i2 * n..(i2 + 1) * n],
-            &d.c[i3 * n..(i3 + 1) * n],
-            x,
-        );
-        consider_row(&mut sc, &mut best, d, ws, tol, i0, ax[0]);
-        consider_row(&mut sc, &mut best, d, ws, tol, i1, ax[1]);
-        consider_row(&mut sc, &mut best, d, ws, tol, i2, ax[2]);
-        consider_row(&mut sc, &mut best, d, ws, tol, i3, ax[3]);
-        if bland && sc.cand != NONE {
-            return sc;
+    if 2 * rows.len() >= d.m {
+        // Most rows are checked: Cx for every row in one column-major pass.
+        crate::linalg::vecops::gemv_col(arch, &d.c_col, x, cx);
+        for &i in rows {
+            consider_row(&mut sc, &mut best, d, ws, tol, i, cx[i]);
+            if bland && sc.cand != NONE {
+                return sc;
+            }
         }
-        t += 4;
-    }
-    while t < rows.len() {
-        let i = rows[t];
-        let ax = dot(arch, &d.c[i * n..(i + 1) * n], x);
-        consider_row(&mut sc, &mut best, d, ws, tol, i, ax);
-        if bland && sc.cand != NONE {
-            return sc;
+    } else {
+        let mut t = 0;
+        while t + 4 <= rows.len() {
+            let (i0, i1, i2, i3) = (rows[t], rows[t + 1], rows[t + 2], rows[t + 3]);
+            // Cx for four rows, sharing the loads of x
+            let ax = dot4(
+                arch,
+                &d.c[i0 * n..(i0 + 1) * n],
+                &d.c[i1 * n..(i1 + 1) * n],
+                &d.c[i2 * n..(i2 + 1) * n],
+                &d.c[i3 * n..(i3 + 1) * n],
+                x,
+            );
+            consider_row(&mut sc, &mut best, d, ws, tol, i0, ax[0]);
+            consider_row(&mut sc, &mut best, d, ws, tol, i1, ax[1]);
+            consider_row(&mut sc, &mut best, d, ws, tol, i2, ax[2]);
+            consider_row(&mut sc, &mut best, d, ws, tol, i3, ax[3]);
+            if bland && sc.cand != NONE {
+                return sc;
+            }
+            t += 4;
         }
-        t += 1;
+        while t < rows.len() {
+            let i = rows[t];
+            let ax = dot(arch, &d.c[i * n..(i + 1) * n], x);
+            consider_row(&mut sc, &mut best, d, ws, tol, i, ax);
+            if bland && sc.cand != NONE {
+                return sc;
+            }
+            t += 1;
+        }
     }
     let base = d.m_eq + d.m;
     for &j in d.bound_check() {
@@ -493,7 +504,7 @@ fn ldp<A: Arch>(
         ws.lambda[..k].copy_from_slice(&ws.lambda_star[..k]);
         primal_point(arch, f, w);
         let ws = &mut w.ws;
-        let scan = primal_scan(arch, d, ws, &w.x, s.primal_tol, bland);
+        let scan = primal_scan(arch, d, ws, &w.x, &mut w.cx, s.primal_tol, bland);
         if scan.cand == NONE {
             return Ldp::Optimal(scan.max_viol);
         }

@@ -16,6 +16,21 @@ use crate::problem::{Con, ProblemData};
 /// Marker for "not in the working set".
 pub(crate) const NONE: usize = usize::MAX;
 
+/// $z \leftarrow L^{-1} z$ for the unit lower `k×k` factor `lg` (row-major, stride `ldg`),
+/// by columns: each finished entry updates the ones below it (short dependency chains; the
+/// row-oriented form waits for a full dot product per row).
+#[inline(always)]
+fn lower_solve<A: Arch>(arch: A, lg: &[f64], ldg: usize, k: usize, z: &mut [f64]) {
+    let z = &mut z[..k];
+    for i in 0..k {
+        let zi = z[i];
+        for q in i + 1..k {
+            // z_q -= L_qi z_i
+            z[q] = arch.fma(-lg[q * ldg + i], zi, z[q]);
+        }
+    }
+}
+
 #[derive(Clone, Debug)]
 pub(crate) struct WorkingSet {
     n: usize,
@@ -229,10 +244,7 @@ impl WorkingSet {
             i += 1;
         }
         // w = L⁻¹ r (unit lower, row-major)
-        for i in 1..k {
-            let s = dot(arch, &self.lg[i * ldg..i * ldg + i], &self.w[..i]);
-            self.w[i] -= s;
-        }
+        lower_solve(arch, &self.lg, ldg, k, &mut self.w);
         // l = D⁻¹ w ; pivot = ‖m̃‖² − wᵀ D⁻¹ w
         let mut pivot = norm2;
         for i in 0..k {
@@ -275,16 +287,19 @@ impl WorkingSet {
     #[inline(always)]
     pub(crate) fn solve_gram<A: Arch>(&self, arch: A, z: &mut [f64]) {
         let (k, ldg) = (self.k, self.ldg);
-        for i in 1..k {
-            let s = dot(arch, &self.lg[i * ldg..i * ldg + i], &z[..i]);
-            z[i] -= s;
-        }
+        lower_solve(arch, &self.lg, ldg, k, z);
         for i in 0..k {
             z[i] /= self.dg[i];
         }
+        // z ← L⁻ᵀ z by rows from the bottom: z[..q] -= z_q L[q, ..q] (scalar: the next step
+        // reads what this one wrote, and k is small)
+        let z = &mut z[..k];
         for q in (1..k).rev() {
             let zq = z[q];
-            axpy(arch, -zq, &self.lg[q * ldg..q * ldg + q], &mut z[..q]);
+            let row = &self.lg[q * ldg..q * ldg + q];
+            for (zi, l) in z[..q].iter_mut().zip(row) {
+                *zi = arch.fma(-zq, *l, *zi);
+            }
         }
     }
 

@@ -171,6 +171,72 @@ pub(crate) fn axpy4<A: Arch>(
     }
 }
 
+/// $y = A x$ for the column-major `m×n` matrix `a` (`m = y.len()`, `n = x.len()`): rows in
+/// blocks of 32 (eight independent accumulators over the columns), then of four, then a
+/// masked tail. No horizontal sums, unlike a row-major product of dot products.
+#[inline(always)]
+pub(crate) fn gemv_col<A: Arch>(arch: A, a: &[f64], x: &[f64], y: &mut [f64]) {
+    let (m, n) = (y.len(), x.len());
+    let a = &a[..m * n];
+    let pa = a.as_ptr();
+    let py = y.as_mut_ptr();
+    let mut r = 0;
+    while r + 32 <= m {
+        let mut acc = [arch.zero(); 8];
+        for (j, &xj) in x.iter().enumerate() {
+            let xv = arch.splat(xj);
+            for (q, acc) in acc.iter_mut().enumerate() {
+                // SAFETY: j < n and r + 4q + 4 <= m, inside the m·n entries of `a`.
+                *acc = arch.vfma(
+                    xv,
+                    unsafe { arch.load_ptr(pa.add(j * m + r + 4 * q)) },
+                    *acc,
+                );
+            }
+        }
+        for (q, acc) in acc.iter().enumerate() {
+            // SAFETY: r + 4q + 4 <= m = y.len().
+            unsafe { arch.store_ptr(*acc, py.add(r + 4 * q)) };
+        }
+        r += 32;
+    }
+    while r + 4 <= m {
+        let (mut a0, mut a1) = (arch.zero(), arch.zero());
+        let mut j = 0;
+        while j + 2 <= n {
+            // SAFETY: j + 1 < n and r + 4 <= m.
+            unsafe {
+                a0 = arch.vfma(arch.splat(x[j]), arch.load_ptr(pa.add(j * m + r)), a0);
+                a1 = arch.vfma(
+                    arch.splat(x[j + 1]),
+                    arch.load_ptr(pa.add((j + 1) * m + r)),
+                    a1,
+                );
+            }
+            j += 2;
+        }
+        if j < n {
+            // SAFETY: j < n and r + 4 <= m.
+            a0 = arch.vfma(
+                arch.splat(x[j]),
+                unsafe { arch.load_ptr(pa.add(j * m + r)) },
+                a0,
+            );
+        }
+        // SAFETY: r + 4 <= m.
+        unsafe { arch.store_ptr(arch.vadd(a0, a1), py.add(r)) };
+        r += 4;
+    }
+    if r < m {
+        let mut acc = arch.zero();
+        for (j, &xj) in x.iter().enumerate() {
+            let col = &a[j * m + r..(j + 1) * m];
+            acc = arch.vfma(arch.splat(xj), arch.load_partial(col), acc);
+        }
+        arch.store_partial(acc, &mut y[r..]);
+    }
+}
+
 /// $x \leftarrow a x$.
 #[inline(always)]
 pub(crate) fn scale(a: f64, x: &mut [f64]) {
@@ -214,6 +280,22 @@ mod tests {
             axpy(Portable, 2.0, &x, &mut z);
             for i in 0..n {
                 assert!((z[i] - (y[i] + 2.0 * x[i])).abs() <= 1e-15);
+            }
+        }
+    }
+
+    #[test]
+    fn gemv_col_matches_naive_for_all_shapes() {
+        for m in [0usize, 1, 3, 4, 5, 31, 32, 33, 36, 64, 70] {
+            for n in [0usize, 1, 2, 3, 7, 32] {
+                let a: Vec<f64> = (0..m * n).map(|i| (i as f64 * 0.37).sin()).collect();
+                let x: Vec<f64> = (0..n).map(|i| (i as f64 * 0.91).cos()).collect();
+                let mut y = vec![f64::NAN; m];
+                gemv_col(Portable, &a, &x, &mut y);
+                for i in 0..m {
+                    let naive: f64 = (0..n).map(|j| a[j * m + i] * x[j]).sum();
+                    assert!((y[i] - naive).abs() <= 1e-13, "m={m} n={n} i={i}");
+                }
             }
         }
     }
