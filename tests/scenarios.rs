@@ -1,11 +1,12 @@
 //! The paper's scenarios closed loop in MuJoCo (issue 7), as `hylo run` runs them: physics at
 //! 1 kHz, the controller at 200 Hz on the state estimator, obstacles from the perception model.
 //!
-//! `thin-plane`, `long-bricks` and `drive` pass every check of their `[checks]` table. `walk` and
-//! `moonwalk` do not fall, end where they should and step as planned, but their measured tracking
-//! (4–6 cm RMS) misses the 2 cm target: stance wheels slide under the legs' internal forces (see
-//! the README's "Known limits"); their tests hold them to what they do today, so that a regression
-//! shows. `bound` falls in its two-wheel phase; its full check is `#[ignore]`d and documented.
+//! `thin-plane`, `long-bricks`, `drive` and `moonwalk` pass every check of their `[checks]` table.
+//! `walk` does not fall, ends where it should and steps as planned, but its measured tracking
+//! (3–6 cm RMS) misses the 2 cm target: the robot rocks on its diagonals in the four-wheel phases
+//! and unloaded stance wheels slide (see the README's "Known limits"); its test holds it to what it
+//! does today, so that a regression shows. `bound` falls in its two-wheel phase; its full check is
+//! `#[ignore]`d and documented.
 
 use hylo::run::{run_scenario, RunOptions, ScenarioResult};
 use hylo::scenario::Scenario;
@@ -83,24 +84,9 @@ fn walk_keeps_its_feet_and_gets_there() {
     assert!(r.figures.com.ik_vs_planned < 0.01, "the IK tracks the plan");
 }
 
-/// Moonwalk: no fall, four cycles of every leg, no fault; net displacement and tracking bounded at
-/// today's values (the 3 cm displacement and 2 cm tracking targets are not met).
 #[test]
-fn moonwalk_keeps_its_feet_in_place() {
-    let r = run("moonwalk");
-    println!("moonwalk:\n{}", report(&r));
-    for c in [
-        "no fall",
-        "highest pelvis",
-        "lift-offs",
-        "faulted",
-        "ticks with",
-    ] {
-        assert!(check(&r, c), "moonwalk: {c}\n{}", report(&r));
-    }
-    assert!(r.figures.displacement < 0.12, "{}", r.figures.displacement);
-    assert!(r.figures.com.measured_vs_planned < 0.08);
-    assert!(r.figures.com.ik_vs_planned < 0.01, "the IK tracks the plan");
+fn moonwalk_passes_its_checks() {
+    assert_all_pass("moonwalk");
 }
 
 /// The bound's two-wheel phase is statically unstable for a position-controlled robot: the CoM

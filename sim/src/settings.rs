@@ -53,7 +53,9 @@ impl Default for JointServo {
 pub struct WheelServo {
     /// Velocity gain, N m s/rad. Default 20.
     pub kv: f64,
-    /// Angle gain, N m/rad. Default 200 (a 0.1 s time constant with `kv`); 0 disables it.
+    /// Angle gain, N m/rad. Default 0: a pure velocity servo, as the wheels' drives are (and as
+    /// callers that command rates only, with the positions left at their start, expect); e.g. 200
+    /// gives a 0.1 s time constant with `kv`, when the commanded angle is kept consistent.
     pub kp: f64,
     /// Largest angle error the servo acts on (rad, default 0.5): a blocked wheel does not wind up.
     pub max_angle_error: f64,
@@ -65,7 +67,7 @@ impl Default for WheelServo {
     fn default() -> Self {
         Self {
             kv: 20.0,
-            kp: 200.0,
+            kp: 0.0,
             max_angle_error: 0.5,
             armature: 0.01,
         }

@@ -8,7 +8,7 @@ use hylo_sim::{Scene, SimSettings};
 fn driving_straight_moves_at_wheel_speed_times_radius_with_little_slip() {
     let mut sim = common::pholus(&Scene::flat(), &SimSettings::default());
     let dof = sim.dof();
-    let hold: Vec<f64> = sim.ground_truth().q[7..].to_vec();
+    let mut hold: Vec<f64> = sim.ground_truth().q[7..].to_vec();
     let omega = 5.0; // rad/s -> 0.39 m/s
     let radius = sim.wheel_radius(0);
     let mut velocity = vec![0.0; dof];
@@ -20,8 +20,11 @@ fn driving_straight_moves_at_wheel_speed_times_radius_with_little_slip() {
     let mut worst_tilt = 0.0_f64;
     for k in 0..steps {
         let ramp = (k as f64 / 1000.0).min(1.0);
+        // The wheel servo tracks the commanded angle too: advance it with the commanded rate.
+        let dt = sim.timestep();
         for w in 0..sim.wheel_count() {
             velocity[sim.wheel_joint(w)] = ramp * omega;
+            hold[sim.wheel_joint(w)] += ramp * omega * dt;
         }
         let _ = sim.set_command(&hold, &velocity).unwrap();
         sim.step();

@@ -83,26 +83,6 @@ fn run_inner(args: &RunArgs) -> Result<bool, String> {
     options.closed_loop.perception.position_noise = args.perception_noise;
     options.closed_loop.perception.range = args.sensing_range;
     options.progress = Some(progress);
-    // TEMP experiments
-    let env = |k: &str| std::env::var(k).ok().and_then(|v| v.parse::<f64>().ok());
-    if let Some(v) = env("X_FRICTION") {
-        options.closed_loop.sim.friction = v;
-    }
-    if let Some(v) = env("X_KP") {
-        options.closed_loop.sim.joint_servo.kp_per_effort = v;
-    }
-    if let Some(v) = env("X_WKP") {
-        options.closed_loop.sim.wheel_servo.kp = v;
-    }
-    if let Some(v) = env("X_IMP") {
-        options.closed_loop.sim.impratio = v;
-    }
-    if std::env::var("X_CYL").is_ok() {
-        options.closed_loop.sim.wheel_collision = hylo_sim::WheelCollision::Cylinder;
-    }
-    if let Some(v) = env("X_DT") {
-        options.closed_loop.sim.timestep = v;
-    }
     let mut rows = Vec::new();
     let mut all_passed = true;
     for s in &scenarios {

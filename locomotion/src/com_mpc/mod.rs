@@ -146,6 +146,11 @@ impl ComMpc {
         self.workspace.step(&self.model, time, measured, plan)
     }
 
+    /// The ZMP reference from the next tick on: [`ComMpcWorkspace::set_zmp_reference`].
+    pub fn set_zmp_reference(&mut self, reference: Option<ZmpReference>) {
+        self.workspace.set_zmp_reference(reference);
+    }
+
     /// Forgets the previous plan: [`ComMpcWorkspace::reset`].
     pub fn reset(&mut self) {
         self.workspace.reset();

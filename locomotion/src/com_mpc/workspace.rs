@@ -81,6 +81,8 @@ pub struct ComMpcWorkspace {
     weight_new: Vec<f64>,
     weight_used: Vec<f64>,
     zmp_ref: Vec<Vector2<f64>>,
+    /// Replaces `settings.zmp_reference` from the next tick on ([`ComMpcWorkspace::set_zmp_reference`]).
+    zmp_reference: Option<ZmpReference>,
     zmp_from_state: DMatrix<f64>,
     zmp_from_jerk: DMatrix<f64>,
     weighted_zmp_from_jerk: DMatrix<f64>,
@@ -108,6 +110,13 @@ pub struct ComMpcWorkspace {
 }
 
 impl ComMpcWorkspace {
+    /// Where the soft ZMP reference lies from the next tick on, replacing the model's
+    /// `zmp_reference` (`None`: the model's again). A tick-time setting: the controller uses the
+    /// inset reference in the gait modes and the centroid while rolling. Allocation: none.
+    pub fn set_zmp_reference(&mut self, reference: Option<ZmpReference>) {
+        self.zmp_reference = reference;
+    }
+
     /// Allocates everything the MPC needs for `model` and sets up the QP solver(s).
     ///
     /// # Errors
@@ -153,6 +162,7 @@ impl ComMpcWorkspace {
             weight_new: vec![s.zmp_weight; n],
             weight_used: vec![s.zmp_weight; n],
             zmp_ref: vec![Vector2::zeros(); n + 1],
+            zmp_reference: None,
             zmp_from_state: DMatrix::zeros(n, 3),
             zmp_from_jerk: DMatrix::zeros(n, n),
             weighted_zmp_from_jerk: DMatrix::zeros(n, n),
@@ -412,7 +422,7 @@ impl ComMpcWorkspace {
         let mut last = None;
         for k in 0..=n {
             if let Some(c) = self.constraint_polygon(k).centroid() {
-                let c = match s.zmp_reference {
+                let c = match self.zmp_reference.unwrap_or(s.zmp_reference) {
                     ZmpReference::Centroid => c,
                     ZmpReference::Inset { margin } => {
                         inset_reference(self.constraint_polygon(k), c, plan.points_at(k), margin)

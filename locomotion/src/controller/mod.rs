@@ -491,6 +491,9 @@ impl<K: Kinematics> Controller<K> {
                 .state
                 .acceleration,
         };
+        let gait = matches!(self.planner.mode(), MotionMode::Walk | MotionMode::Moonwalk);
+        self.mpc
+            .set_zmp_reference(gait.then_some(self.settings.gait_zmp_reference));
         let mpc_out = self
             .mpc
             .step(time, &com_state, &self.plan)

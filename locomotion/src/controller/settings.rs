@@ -62,13 +62,15 @@ pub struct ControllerSettings {
     /// The foot placement planner's settings (paper Sec. II-A).
     pub planner: PlannerSettings,
     /// The CoM MPC's settings (paper Sec. II-B). `n_legs` and `nominal_height` are set by the
-    /// controller from the description and the model. *Setup-only.* Default: the MPC's defaults
-    /// but with the ZMP reference [`ZmpReference::Inset`] 5 cm inside the support edge nearest the
-    /// feet's centroid instead of the support's centroid (paper Eq. 13): with one leg lifted, the
-    /// centroid pulls the CoM 11 cm diagonally, which Pholus's legs (no hip roll) follow only by
-    /// letting their stance wheels slip; in simulation the moonwalk's tracking went from 5 cm to
-    /// 8 mm RMS.
+    /// controller from the description and the model. *Setup-only.* Its `zmp_reference` (default
+    /// the support's centroid, paper Eq. 13) holds in the rolling modes.
     pub mpc: ComMpcSettings,
+    /// The MPC's ZMP reference in walking and the moonwalk. Default [`ZmpReference::Inset`] 5 cm
+    /// inside the support edge nearest the feet's centroid: with one leg lifted, the centroid pulls
+    /// the CoM 11 cm diagonally, which Pholus's legs (no hip roll) follow only by letting their
+    /// stance wheels slip (in simulation: moonwalk 51 mm RMS with the centroid, 8 mm inset). While
+    /// rolling, the centroid's larger margin is kept (crossing the long bricks fell with the inset).
+    pub gait_zmp_reference: ZmpReference,
     /// The whole-body IK's weights and gains (paper Sec. III, Table I).
     pub ik: WholeBodyIkSettings,
     /// The IK's QP solver settings. *Setup-only.*
@@ -89,10 +91,8 @@ impl Default for ControllerSettings {
             max_obstacles: 16,
             base_feedback: BaseFeedback::default(),
             planner: PlannerSettings::default(),
-            mpc: ComMpcSettings {
-                zmp_reference: ZmpReference::Inset { margin: 0.05 },
-                ..ComMpcSettings::default()
-            },
+            mpc: ComMpcSettings::default(),
+            gait_zmp_reference: ZmpReference::Inset { margin: 0.05 },
             ik: WholeBodyIkSettings::default(),
             ik_solver: QpSettings::default(),
         }
@@ -127,6 +127,14 @@ impl ControllerSettings {
     /// # Errors
     /// The first field out of range.
     pub fn validate(&self) -> Result<(), ControllerSettingsError> {
+        if let ZmpReference::Inset { margin } = self.gait_zmp_reference {
+            if !(margin.is_finite() && margin >= 0.0) {
+                return Err(ControllerSettingsError::OutOfRange {
+                    name: "gait_zmp_reference.margin",
+                    reason: "must be a finite non-negative number",
+                });
+            }
+        }
         let positive = [
             ("rate", self.rate),
             ("max_state_age", self.max_state_age),
