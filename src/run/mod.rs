@@ -14,7 +14,6 @@ pub mod output;
 use crate::scenario::{Scenario, ScenarioError};
 use checks::{CheckOutcome, Checks};
 use hylo_locomotion::controller::{ControlMode, ControllerSettings};
-use hylo_locomotion::description::{ResolvedDescription, RobotDescription};
 use hylo_locomotion::footstep::GaitGraph;
 use hylo_robot::{Kinematics, PholusModel, Placements};
 use hylo_sim::{ClosedLoop, ClosedLoopSettings, ContactPartner, ObstacleFace, StateSource};
@@ -25,11 +24,6 @@ use std::path::{Path, PathBuf};
 /// The project's Pholus URDF.
 pub fn pholus_urdf() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("robot/urdf/pholus.urdf")
-}
-
-/// The project's Pholus description (what the controller needs beyond the URDF).
-pub fn pholus_description_file() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("robot/urdf/pholus.toml")
 }
 
 /// Why a run could not be made (a failed check is not an error: it is in the result).
@@ -90,22 +84,6 @@ pub fn load_controller_settings(path: &Path) -> Result<ControllerSettings, RunEr
         message: e.to_string(),
     })?;
     Ok(s)
-}
-
-/// The Pholus description resolved against `kin`.
-///
-/// # Errors
-/// [`RunError::File`] when the file is unreadable or does not fit the model.
-pub fn pholus_description<K: Kinematics>(kin: &K) -> Result<ResolvedDescription, RunError> {
-    let path = pholus_description_file();
-    let file = path.display().to_string();
-    let bad = |message: String| RunError::File {
-        file: file.clone(),
-        message,
-    };
-    let text = std::fs::read_to_string(&path).map_err(|e| bad(e.to_string()))?;
-    let d: RobotDescription = toml::from_str(&text).map_err(|e| bad(e.to_string()))?;
-    d.resolve(kin).map_err(|e| bad(e.to_string()))
 }
 
 /// One recorded control tick.
@@ -239,7 +217,10 @@ pub fn run_scenario(scenario: &Scenario, options: &RunOptions) -> Result<Scenari
     let checks = scenario_checks(scenario)?;
     let terrain = scenario.build_terrain()?;
     let kin = PholusModel;
-    let description = pholus_description(&kin)?;
+    let description = crate::open_loop::pholus_description().map_err(|message| RunError::File {
+        file: "robot/urdf/pholus.toml".into(),
+        message,
+    })?;
     let legs: Vec<String> = description.legs.iter().map(|l| l.name.clone()).collect();
     let hub_frames: Vec<_> = description.legs.iter().map(|l| l.hub).collect();
     let wheel_joints: Vec<_> = description.legs.iter().map(|l| l.wheel).collect();
