@@ -171,7 +171,8 @@ impl SupportPolygon {
         self.kind
     }
 
-    /// Counter-clockwise vertices (polygon), the two ends (segment), the point, or nothing.
+    /// Counter-clockwise vertices (polygon; starting at the same contact as the previous polygon
+    /// when that contact is still a vertex), the two ends (segment), the point, or nothing.
     pub fn vertices(&self) -> &[Vector2<f64>] {
         &self.vertices[..self.len]
     }
@@ -315,6 +316,11 @@ impl SupportPolygon {
 
     /// Andrew's monotone chain on `scratch[..m]`, then classification and edges.
     fn hull_of_scratch(&mut self, m: usize) {
+        // the input point the last polygon started at (contacts only, not shrink candidates)
+        let prev_first = match self.kind {
+            SupportKind::Polygon if self.len > 0 => self.source[0],
+            _ => usize::MAX,
+        };
         let pts = &mut self.scratch[..m];
         let idx = &mut self.scratch_index[..m];
         // insertion sort by (x, y): m is a handful
@@ -395,6 +401,15 @@ impl SupportPolygon {
             };
         } else {
             self.kind = SupportKind::Polygon;
+            // Start at the vertex the last polygon started at, if it is still one: a turning
+            // polygon then keeps its edge order (and a QP its rows) instead of starting over at
+            // whichever vertex is lowest in x.
+            if prev_first != usize::MAX {
+                if let Some(p) = src[..len].iter().position(|&i| i == prev_first) {
+                    out[..len].rotate_left(p);
+                    src[..len].rotate_left(p);
+                }
+            }
             for i in 0..len {
                 let a = out[i];
                 let b = out[(i + 1) % len];
@@ -886,6 +901,60 @@ mod tests {
                 SupportUpdate::Rebuilt
             );
         }
+    }
+
+    #[test]
+    fn a_turning_polygon_keeps_its_edge_order() {
+        // a rectangle of feet turned in 2° steps through a full turn: every rebuild starts at
+        // the same foot, so edge i keeps turning with the body (a QP's row i stays row i)
+        let feet = [(0.25, 0.22), (0.25, -0.22), (-0.25, 0.22), (-0.25, -0.22)];
+        let mut poly = SupportPolygon::with_capacity(4);
+        let mut first = None;
+        for step in 0..=180 {
+            let yaw = f64::from(step).to_radians() * 2.0;
+            let (s, c) = yaw.sin_cos();
+            let pts: Vec<Vector3<f64>> = feet
+                .iter()
+                .map(|&(x, y)| Vector3::new(0.3 + c * x - s * y, -0.1 + s * x + c * y, 0.0))
+                .collect();
+            poly.update_contacts(&pts, &[true; 4]);
+            assert_eq!(poly.kind(), SupportKind::Polygon);
+            let v0 = poly.vertices()[0];
+            let foot = pts
+                .iter()
+                .position(|p| (p.xy() - v0).norm() < 1e-12)
+                .expect("vertex 0 is a foot");
+            assert_eq!(*first.get_or_insert(foot), foot, "yaw {yaw}");
+            // edge 0 turns with the body: its normal is the body's at this yaw
+            let n0 = poly.edges()[0].normal;
+            let body = Vector2::new(c * n0.x + s * n0.y, -s * n0.x + c * n0.y);
+            assert!(
+                (body - poly_body_normal(&feet, foot)).norm() < 1e-12,
+                "yaw {yaw}"
+            );
+            // still counter-clockwise, every foot inside
+            for p in &pts {
+                assert!(poly.margin(&p.xy()) > -1e-12);
+            }
+            assert!(poly.area() > 0.0);
+        }
+        // and a fresh polygon starts at the lowest vertex in x, as before
+        let mut fresh = SupportPolygon::with_capacity(4);
+        let pts: Vec<Vector3<f64>> = feet.iter().map(|&(x, y)| Vector3::new(x, y, 0.0)).collect();
+        fresh.set_contacts(&pts, &[true; 4]);
+        assert_eq!(fresh.vertices()[0], v(-0.25, -0.22));
+    }
+
+    /// Outward normal, in the body frame, of the rectangle's edge leaving `foot` counter-clockwise.
+    fn poly_body_normal(feet: &[(f64, f64); 4], foot: usize) -> Vector2<f64> {
+        let mut p = SupportPolygon::with_capacity(4);
+        let pts: Vec<Vector3<f64>> = feet.iter().map(|&(x, y)| Vector3::new(x, y, 0.0)).collect();
+        p.set_contacts(&pts, &[true; 4]);
+        let start = p
+            .vertices()
+            .iter()
+            .position(|q| *q == v(feet[foot].0, feet[foot].1));
+        p.edges()[start.expect("a rectangle's corner")].normal
     }
 
     #[test]

@@ -68,7 +68,10 @@ fn compare(mpc: &ComMpc, what: &str) -> (usize, f64) {
     let ws = mpc.workspace();
     let qp = ws.qp();
     let ours = ws.jerks();
-    let theirs = clarabel_solve(&qp);
+    // clarabel's solution of the QP as posed (in the QP's frame), turned to world axes
+    let in_frame = clarabel_solve(&qp);
+    let mut theirs = vec![0.0; qp.n];
+    qp.to_world(&in_frame, &mut theirs);
     let scale = 1.0 + theirs.iter().fold(0.0f64, |a, v| a.max(v.abs()));
     let dx = ours
         .iter()
@@ -99,7 +102,7 @@ fn compare(mpc: &ComMpc, what: &str) -> (usize, f64) {
     let active = (0..qp.m)
         .filter(|&r| {
             let cx: f64 = (0..qp.n)
-                .map(|j| qp.constraint_matrix[r + j * qp.m] * theirs[j])
+                .map(|j| qp.constraint_matrix[r + j * qp.m] * in_frame[j])
                 .sum();
             (cx - qp.upper[r]).abs() < 1e-7 || (cx - qp.lower[r]).abs() < 1e-7
         })
@@ -140,6 +143,27 @@ fn walking_and_brick_qps_match_clarabel() {
         with_active >= 5,
         "only {with_active} of the compared QPs had active constraints"
     );
+
+    // driving on a circle: the QP is posed in a frame turned with the polygons
+    let turn = Turn {
+        speed: 0.4,
+        radius: 1.2,
+    };
+    let (mut mpc_t, mut plan) = mpc(ComMpcSettings::default());
+    let mut state = turn.start(0.9);
+    let mut max_yaw: f64 = 0.0;
+    for i in 0..1000 {
+        let t = i as f64 * TICK;
+        fill_plan(&mut plan, &turn, t);
+        let out = mpc_t.step(t, &state, &plan).unwrap();
+        assert_eq!(out.report.hard_constraints, HardConstraints::Enforced);
+        state = out.trajectory.sample(t + TICK).state;
+        if i % 50 == 0 {
+            compare(&mpc_t, &format!("turning tick {i}"));
+            max_yaw = max_yaw.max(mpc_t.workspace().qp().frame_yaw().abs());
+        }
+    }
+    assert!(max_yaw > 1.0, "the QP's frame turned by {max_yaw} rad only");
 
     // soft problem with a varying K profile: stepping up a brick under all four feet
     let (mut mpc, mut plan) = mpc(ComMpcSettings::default());

@@ -1,4 +1,5 @@
-//! Driving at constant velocity (paper Eq. 4): steady tracking of the moving polygon with zero jerk.
+//! Driving at constant velocity (paper Eq. 4): steady tracking of the moving polygon with zero jerk;
+//! driving on a circle: the QP's frame turns with the polygons, so the constraint matrix is kept.
 
 mod com_mpc_common;
 
@@ -64,4 +65,61 @@ fn from_rest_it_settles_into_steady_tracking() {
     for l in &log {
         assert!(l.report.min_margin() >= 0.0);
     }
+}
+
+#[test]
+fn turning_keeps_the_constraint_matrix_and_tracks_in_world_axes() {
+    let (mut mpc, mut plan) = mpc(ComMpcSettings::default());
+    let turn = Turn {
+        speed: 0.4,
+        radius: 1.2,
+    };
+    // 8 s at 1/3 rad/s: the polygons turn by 2.7 rad
+    let mut state = turn.start(0.9);
+    let (mut kept, mut counted) = (0, 0);
+    let mut turned = 0.0;
+    let mut last_yaw = None;
+    for i in 0..1600 {
+        let t = i as f64 * TICK;
+        fill_plan(&mut plan, &turn, t);
+        let out = mpc.step(t, &state, &plan).expect("valid input");
+        let report = out.report.clone();
+        state = out.trajectory.sample(t + TICK).state;
+        let yaw = mpc.workspace().qp().frame_yaw();
+        if let Some(last) = last_yaw {
+            let d: f64 = yaw - last;
+            turned += d.sin().atan2(d.cos());
+        }
+        last_yaw = Some(yaw);
+        if t < 1.0 {
+            continue;
+        }
+        counted += 1;
+        kept += usize::from(!report.constraint_matrix_updated);
+        // in world axes: the ZMP follows the polygon centroids (a centripetal offset of
+        // K v²/R ≈ 1.2 cm) and stays in every polygon
+        for (z, r) in report.predicted_zmp()[1..]
+            .iter()
+            .zip(&report.zmp_reference()[1..])
+        {
+            assert!((z - r).norm() < 0.03, "t = {t}: ZMP {z} vs reference {r}");
+        }
+        assert!(report.min_margin() > 0.1, "t = {t}");
+        // and the CoM on the circle
+        let (p, _) = turn.pose(t + TICK);
+        assert!(
+            (state.position.xy() - p).norm() < 0.03,
+            "t = {t}: CoM {} vs pelvis {p}",
+            state.position.xy()
+        );
+    }
+    assert!(
+        turned > 2.0,
+        "the QP's frame turned by {turned} rad, the polygons by 2.7"
+    );
+    assert!(
+        kept * 100 >= 95 * counted,
+        "the constraint matrix was rebuilt on {} of {counted} ticks",
+        counted - kept
+    );
 }

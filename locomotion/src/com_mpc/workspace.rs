@@ -17,8 +17,10 @@ use hylo_solver::{QpProblem, QpSolver, SolveStatus};
 /// minimise $\tfrac12 \mathbf U^T \mathbf H \mathbf U + \mathbf g^T \mathbf U$ subject to
 /// $\mathbf l \le \mathbf C \mathbf U \le \mathbf u$ (rows with infinite bounds are switched off).
 ///
-/// $\mathbf U$ = (jerks x over intervals `0..N`, jerks y over `0..N`). Useful for logging, for
-/// recording benchmark problems and for checking against an independent solver.
+/// $\mathbf U$ = (jerks x over intervals `0..N`, jerks y over `0..N`) in the QP's frame, the
+/// world's horizontal axes turned by [`MpcQp::frame_yaw`] about $z$ (see
+/// [`MpcQp::to_world`]). Useful for logging, for recording benchmark problems and for checking
+/// against an independent solver.
 #[derive(Copy, Clone, Debug)]
 pub struct MpcQp<'a> {
     /// Number of variables $2N$.
@@ -35,7 +37,48 @@ pub struct MpcQp<'a> {
     pub lower: &'a [f64],
     /// $\mathbf u$, length $m$.
     pub upper: &'a [f64],
+    /// $(\cos\psi, \sin\psi)$ of the QP's frame: a world jerk is $R(\psi)$ times the QP's.
+    pub frame: Vector2<f64>,
 }
+
+impl MpcQp<'_> {
+    /// Yaw $\psi$ of the QP's frame (rad).
+    pub fn frame_yaw(&self) -> f64 {
+        self.frame.y.atan2(self.frame.x)
+    }
+
+    /// World jerks (x then y, as [`ComMpcWorkspace::jerks`]) from a solution `u` of this QP.
+    ///
+    /// # Panics
+    /// If `u` or `out` is not of length `n`.
+    pub fn to_world(&self, u: &[f64], out: &mut [f64]) {
+        assert!(u.len() == self.n && out.len() == self.n, "length n");
+        let h = self.n / 2;
+        for j in 0..h {
+            let w = rotate(self.frame, Vector2::new(u[j], u[h + j]));
+            out[j] = w.x;
+            out[h + j] = w.y;
+        }
+    }
+}
+
+/// $R(\psi)\,v$ for `frame` = $(\cos\psi, \sin\psi)$.
+fn rotate(frame: Vector2<f64>, v: Vector2<f64>) -> Vector2<f64> {
+    Vector2::new(frame.x * v.x - frame.y * v.y, frame.y * v.x + frame.x * v.y)
+}
+
+/// $R(\psi)^T v$ for `frame` = $(\cos\psi, \sin\psi)$.
+fn unrotate(frame: Vector2<f64>, v: Vector2<f64>) -> Vector2<f64> {
+    Vector2::new(
+        frame.x * v.x + frame.y * v.y,
+        -frame.y * v.x + frame.x * v.y,
+    )
+}
+
+/// A constraint row keeps its coefficients while its normal, seen in the QP's frame, moves by
+/// less than this (per component): $10^{-9}$ rad of a direction, $10^{-9}$ m of a bound per metre
+/// of ZMP offset, far below anything the MPC resolves.
+const FRAME_NORMAL_TOLERANCE: f64 = 1e-9;
 
 /// One tick's result, borrowed from the workspace.
 #[derive(Copy, Clone, Debug)]
@@ -66,8 +109,14 @@ pub struct ComMpcWorkspace {
     rows: Vec<ZmpRow>,
     row_count: Vec<usize>,
     collapsed: Vec<bool>,
-    /// Row normals as written into the constraint matrix.
+    /// Row normals as written into the constraint matrix (in the QP's frame).
     normal_in_c: Vec<Vector2<f64>>,
+    /// $(\cos\psi, \sin\psi)$ of the QP's frame. The cost of Eq. 13 is the same for x and y, so
+    /// the QP may be posed in horizontal axes turned by any $\psi$; $\psi$ follows the rotation of
+    /// the support polygons from tick to tick, so that while the robot turns at a steady rate the
+    /// constraint matrix stays as it is (as it does for a translation) and the solver keeps its
+    /// factorisations; only the gradient and the bounds change.
+    frame: Vector2<f64>,
     // ---- height profile
     support_height: Vec<f64>,
     height_residual: DVector<f64>,
@@ -151,6 +200,7 @@ impl ComMpcWorkspace {
             row_count: vec![0; n + 1],
             collapsed: vec![false; n + 1],
             normal_in_c: vec![Vector2::zeros(); n * rpk],
+            frame: Vector2::new(1.0, 0.0),
             support_height: vec![0.0; n + 1],
             height_residual: DVector::zeros(n),
             z_jerk: DVector::zeros(n),
@@ -279,10 +329,11 @@ impl ComMpcWorkspace {
             constraint_matrix: &self.ineq,
             lower: &self.lower,
             upper: &self.upper,
+            frame: self.frame,
         }
     }
 
-    /// The QP solution (jerks x then y, m/s³) of the last tick.
+    /// The QP solution of the last tick in world axes (jerks x then y, m/s³).
     pub fn jerks(&self) -> &[f64] {
         &self.jerks
     }
@@ -537,7 +588,7 @@ impl ComMpcWorkspace {
         }
     }
 
-    /// Gradient, constraint rows and bounds for the start state.
+    /// Gradient, constraint rows and bounds for the start state, in the QP's frame.
     fn build_linear_terms(&mut self, x0: &ComState) {
         let n = self.n;
         let nv = 2 * n;
@@ -558,6 +609,16 @@ impl ComMpcWorkspace {
         if !self.hard {
             return;
         }
+        self.follow_frame();
+        // g in the QP's frame: U_world = R(ψ) U, so g = R(ψ)ᵀ g_world per interval
+        for j in 0..n {
+            let g = unrotate(
+                self.frame,
+                Vector2::new(self.gradient[j], self.gradient[n + j]),
+            );
+            self.gradient[j] = g.x;
+            self.gradient[n + j] = g.y;
+        }
         let m = self.lower.len();
         let rpk = self.rpk;
         for k in 1..=n {
@@ -571,22 +632,42 @@ impl ComMpcWorkspace {
                     continue;
                 }
                 let row = self.rows[r];
-                // a·(P_zs X⁰ + P_zu U) ∈ [l, u]  ⇒  a·P_zu U ∈ [l − a·P_zs X⁰, u − a·P_zs X⁰]
-                let free = row.normal.dot(&zs);
-                self.lower[r] = row.lower - free;
-                self.upper[r] = row.upper - free;
-                if row.normal != self.normal_in_c[r] {
-                    self.normal_in_c[r] = row.normal;
+                let normal = unrotate(self.frame, row.normal);
+                let kept = self.normal_in_c[r];
+                if (normal - kept).amax() > FRAME_NORMAL_TOLERANCE || !kept.x.is_finite() {
+                    self.normal_in_c[r] = normal;
                     self.hard_matrix_stale = true;
                     for u in 0..n {
                         let pz = self.zmp_from_jerk[(i, u)];
-                        self.ineq[r + u * m] = row.normal.x * pz;
-                        self.ineq[r + (n + u) * m] = row.normal.y * pz;
+                        self.ineq[r + u * m] = normal.x * pz;
+                        self.ineq[r + (n + u) * m] = normal.y * pz;
                     }
                 }
+                // a·(P_zs X⁰ + P_zu R U) ∈ [l, u] with a the row's normal as held in C, in world
+                // axes:  ⇒  (Rᵀa)·P_zu U ∈ [l − a·P_zs X⁰, u − a·P_zs X⁰]
+                let free = rotate(self.frame, self.normal_in_c[r]).dot(&zs);
+                self.lower[r] = row.lower - free;
+                self.upper[r] = row.upper - free;
             }
         }
         debug_assert_eq!(self.ineq.len(), m * nv);
+    }
+
+    /// Turns the QP's frame with the support polygons: $\psi$ such that the first live row's
+    /// normal, seen in the frame, is the one held in $\mathbf C$. Kept when there is no such row
+    /// (first tick, or all rows stale).
+    fn follow_frame(&mut self) {
+        let rpk = self.rpk;
+        let live = (1..=self.n).find_map(|k| (self.row_count[k] > 0).then_some((k - 1) * rpk));
+        let Some(r) = live else { return };
+        let (world, held) = (self.rows[r].normal, self.normal_in_c[r]);
+        // R(ψ) held = world: (cos ψ, sin ψ) = world / held as complex numbers (both unit)
+        let c = world.x * held.x + world.y * held.y;
+        let s = world.y * held.x - world.x * held.y;
+        let norm = (c * c + s * s).sqrt();
+        if norm.is_finite() && norm > 0.5 {
+            self.frame = Vector2::new(c / norm, s / norm);
+        }
     }
 
     /// One MPC tick; see [`com_mpc_step`](super::com_mpc_step).
@@ -661,6 +742,7 @@ impl ComMpcWorkspace {
                 iterations += sol.iterations;
                 if status.is_usable() && sol.x.iter().all(|v| v.is_finite()) {
                     self.jerks.copy_from_slice(sol.x);
+                    self.jerks_to_world();
                     hard_outcome = HardConstraints::Enforced;
                     solved = true;
                 } else {
@@ -685,6 +767,7 @@ impl ComMpcWorkspace {
             iterations += sol.iterations;
             if status.is_usable() && sol.x.iter().all(|v| v.is_finite()) {
                 self.jerks.copy_from_slice(sol.x);
+                self.jerks_to_world();
                 solved = true;
             }
         }
@@ -716,6 +799,16 @@ impl ComMpcWorkspace {
             trajectory: &self.trajectory,
             report: &self.report,
         })
+    }
+
+    /// The solution's jerks, in the QP's frame, turned to world axes.
+    fn jerks_to_world(&mut self) {
+        let n = self.n;
+        for j in 0..n {
+            let w = rotate(self.frame, Vector2::new(self.jerks[j], self.jerks[n + j]));
+            self.jerks[j] = w.x;
+            self.jerks[n + j] = w.y;
+        }
     }
 
     /// Knot states of x and y from the jerks, z from the height profile.

@@ -58,6 +58,47 @@ impl Gait for Drive {
     }
 }
 
+/// Driving on a circle (paper Eq. 4): the pelvis moves at `speed` along a circle of `radius` about
+/// the origin's left, turning with it (yaw rate speed / radius, counter-clockwise); the feet keep
+/// their places about the pelvis. Pelvis at (0, 0), heading +x, at t = 0.
+pub struct Turn {
+    pub speed: f64,
+    pub radius: f64,
+}
+
+impl Turn {
+    /// Pelvis position and yaw at time t.
+    pub fn pose(&self, t: f64) -> (Vector2<f64>, f64) {
+        let yaw = self.speed / self.radius * t;
+        (
+            Vector2::new(self.radius * yaw.sin(), self.radius * (1.0 - yaw.cos())),
+            yaw,
+        )
+    }
+
+    /// The CoM state of steady turning at t = 0: on the circle, its speed along +x, the
+    /// centripetal acceleration toward +y.
+    pub fn start(&self, height: f64) -> ComState {
+        ComState {
+            position: Vector3::new(0.0, 0.0, height),
+            velocity: Vector3::new(self.speed, 0.0, 0.0),
+            acceleration: Vector3::new(0.0, self.speed * self.speed / self.radius, 0.0),
+        }
+    }
+}
+
+impl Gait for Turn {
+    fn foot(&self, leg: usize, t: f64) -> (Vector3<f64>, bool) {
+        let (p, yaw) = self.pose(t);
+        let (x, y) = FEET[leg];
+        let (s, c) = yaw.sin_cos();
+        (
+            Vector3::new(p.x + c * x - s * y, p.y + s * x + c * y, 0.0),
+            true,
+        )
+    }
+}
+
 /// Static walking (paper Eqs. 5-6), lift sequence LF → RH → RF → LH: each leg swings for `t_swing`
 /// once per cycle of 4 `t_swing` + 4 `t_double` and moves `step` forward; the others stand still
 /// (triangle support while one swings, the full rectangle in between).
