@@ -3,9 +3,9 @@
 //!
 //! `thin-plane`, `long-bricks`, `drive` and `moonwalk` pass every check of their `[checks]` table.
 //! `walk` does not fall, ends where it should and steps as planned, but its measured tracking
-//! (3–6 cm RMS) misses the 2 cm target: the robot rocks on its diagonals in the four-wheel phases
-//! and unloaded stance wheels slide (see the README's "Known limits"); its test holds it to what it
-//! does today, so that a regression shows. `bound` falls in its two-wheel phase; its full check is
+//! (2.8 cm RMS) misses the 2 cm target: the robot creeps back on its stance wheels by about 3 cm
+//! over the metre, which the leg odometry cannot see (see the README's "Known limits"); its test
+//! holds it to what it does today, so that a regression shows. `bound` falls in its two-wheel phase; its full check is
 //! `#[ignore]`d and documented.
 
 use hylo::run::{run_scenario, RunOptions, ScenarioResult};
@@ -79,9 +79,17 @@ fn walk_keeps_its_feet_and_gets_there() {
     ] {
         assert!(check(&r, c), "walk: {c}\n{}", report(&r));
     }
-    assert!(r.figures.com.measured_vs_planned < 0.08);
-    assert!(r.figures.hubs.measured_vs_planned < 0.08);
+    assert!(r.figures.com.measured_vs_planned < 0.04);
+    assert!(r.figures.hubs.measured_vs_planned < 0.04);
     assert!(r.figures.com.ik_vs_planned < 0.01, "the IK tracks the plan");
+    // the plan's heading follows the IMU: the robot does not veer off sideways (before the
+    // heading was re-registered it ended 6.4 cm to the left of its plan, 6° off)
+    let last = r.samples.last().expect("samples");
+    let lateral = last.com[2].y - last.com[0].y;
+    assert!(
+        lateral.abs() < 0.02,
+        "walk: CoM {lateral} m beside the plan"
+    );
 }
 
 #[test]

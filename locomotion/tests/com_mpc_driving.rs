@@ -123,3 +123,72 @@ fn turning_keeps_the_constraint_matrix_and_tracks_in_world_axes() {
         counted - kept
     );
 }
+
+#[test]
+fn a_moved_plan_gives_the_moved_trajectory() {
+    // Eq. 13's cost is the same in any horizontal axes: moving the last plan and every later
+    // contact plan rigidly moves the solution with them (the QP's own frame included)
+    let (mut a, mut plan_a) = mpc(ComMpcSettings::default());
+    let (mut b, mut plan_b) = mpc(ComMpcSettings::default());
+    let walk = Walk {
+        step: 0.3,
+        t_swing: 0.4,
+        t_double: 0.2,
+        start: 0.5,
+    };
+    let (pivot, delta, dpsi) = (Vector2::new(0.2, -0.1), Vector2::new(0.05, 0.03), 0.7_f64);
+    let (s, c) = dpsi.sin_cos();
+    let point = |p: Vector3<f64>| {
+        let d = p.xy() - pivot;
+        Vector3::new(
+            c * d.x - s * d.y + pivot.x + delta.x,
+            s * d.x + c * d.y + pivot.y + delta.y,
+            p.z,
+        )
+    };
+    let vector = |v: Vector3<f64>| Vector3::new(c * v.x - s * v.y, s * v.x + c * v.y, v.z);
+    let mut state = ComState::at_rest(Vector3::new(0.0, 0.0, 0.9));
+    let mut moved = false;
+    for i in 0..1000 {
+        let t = i as f64 * TICK;
+        fill_plan(&mut plan_a, &walk, t);
+        if i == 300 {
+            b.move_world(pivot, delta, dpsi);
+            moved = true;
+        }
+        for k in 0..plan_a.n_knots() {
+            for leg in 0..4 {
+                let p = plan_a.points_at(k)[leg];
+                let p = if moved { point(p) } else { p };
+                plan_b.set(k, leg, p, plan_a.contacts_at(k)[leg]);
+            }
+        }
+        // measured 1 cm off the plan: below the reset threshold, so both start from their plans
+        state.position.x += 0.01;
+        let state_b = if moved {
+            ComState {
+                position: point(state.position),
+                velocity: vector(state.velocity),
+                acceleration: vector(state.acceleration),
+            }
+        } else {
+            state
+        };
+        let ta = a.step(t, &state, &plan_a).unwrap().trajectory.clone();
+        let tb = b.step(t, &state_b, &plan_b).unwrap().trajectory.clone();
+        for (ka, kb) in ta.knots().iter().zip(tb.knots()) {
+            let (pa, va) = if moved {
+                (point(ka.position), vector(ka.velocity))
+            } else {
+                (ka.position, ka.velocity)
+            };
+            assert!((pa - kb.position).amax() < 1e-7, "t = {t}");
+            assert!((va - kb.velocity).amax() < 1e-6, "t = {t}");
+        }
+        state = ta.sample(t + TICK).state;
+    }
+    // non-finite moves are ignored
+    let before = b.workspace().trajectory().clone();
+    b.move_world(Vector2::new(f64::NAN, 0.0), delta, dpsi);
+    assert_eq!(*b.workspace().trajectory(), before);
+}

@@ -78,6 +78,7 @@ pub use trajectory::{ComReference, ComState, ComTrajectory};
 pub use workspace::{ComMpcWorkspace, MpcOutput, MpcQp};
 
 use hylo_dynamics::ContactPlan;
+use nalgebra::Vector2;
 
 /// One MPC tick at time `time` (s): plans the CoM over the horizon from the CoM state `measured`
 /// (world frame) and the contact plan `plan` (knot 0 at `time`), and returns the trajectory and
@@ -149,6 +150,13 @@ impl ComMpc {
     /// The ZMP reference from the next tick on: [`ComMpcWorkspace::set_zmp_reference`].
     pub fn set_zmp_reference(&mut self, reference: Option<ZmpReference>) {
         self.workspace.set_zmp_reference(reference);
+    }
+
+    /// Moves the last plan rigidly in the horizontal plane ([`ComTrajectory::move_world`]), with
+    /// the rest of the controller's world (see `HybridPlanner::move_world`): the next tick starts
+    /// from the moved plan. A no-op for non-finite input. Allocation: none.
+    pub fn move_world(&mut self, pivot: Vector2<f64>, delta: Vector2<f64>, dpsi: f64) {
+        self.workspace.move_world(pivot, delta, dpsi);
     }
 
     /// Forgets the previous plan: [`ComMpcWorkspace::reset`].

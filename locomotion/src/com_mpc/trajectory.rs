@@ -1,7 +1,7 @@
 //! The CoM state fed to the MPC and the planned CoM trajectory read back by the controller.
 
 use hylo_dynamics::jerk_model::{propagate, AxisState};
-use nalgebra::Vector3;
+use nalgebra::{Vector2, Vector3};
 
 /// CoM state: position, velocity and acceleration, each (x, y, z) in the world frame (m, m/s, m/s²).
 /// Per axis this is the state $\mathbf X = (C, \dot C, \ddot C)$ of paper Eq. 12.
@@ -124,6 +124,30 @@ impl ComTrajectory {
     /// The jerk of every interval `0..N` (m/s³).
     pub fn jerks(&self) -> &[Vector3<f64>] {
         &self.jerks
+    }
+
+    /// Moves the trajectory rigidly in the horizontal plane: positions $\mathbf x \mapsto
+    /// R(\delta\psi)(\mathbf x - \mathbf c) + \mathbf c + \boldsymbol\delta$, velocities,
+    /// accelerations and jerks turned by $R(\delta\psi)$ (heights untouched). Allocation: none.
+    pub fn move_world(&mut self, pivot: Vector2<f64>, delta: Vector2<f64>, dpsi: f64) {
+        let (s, c) = dpsi.sin_cos();
+        let turn = |v: &mut Vector3<f64>| {
+            let (x, y) = (v.x, v.y);
+            v.x = c * x - s * y;
+            v.y = s * x + c * y;
+        };
+        for k in &mut self.knots {
+            k.position.x -= pivot.x;
+            k.position.y -= pivot.y;
+            turn(&mut k.position);
+            k.position.x += pivot.x + delta.x;
+            k.position.y += pivot.y + delta.y;
+            turn(&mut k.velocity);
+            turn(&mut k.acceleration);
+        }
+        for j in &mut self.jerks {
+            turn(j);
+        }
     }
 
     /// Whether every stored number is finite.

@@ -166,6 +166,15 @@ impl ComMpcWorkspace {
         self.zmp_reference = reference;
     }
 
+    /// Moves the last plan rigidly in the horizontal plane ([`ComTrajectory::move_world`]); a
+    /// no-op for non-finite input. Allocation: none.
+    pub fn move_world(&mut self, pivot: Vector2<f64>, delta: Vector2<f64>, dpsi: f64) {
+        let finite = pivot.iter().chain(delta.iter()).all(|v| v.is_finite()) && dpsi.is_finite();
+        if finite {
+            self.trajectory.move_world(pivot, delta, dpsi);
+        }
+    }
+
     /// Allocates everything the MPC needs for `model` and sets up the QP solver(s).
     ///
     /// # Errors

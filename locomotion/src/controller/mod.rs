@@ -693,28 +693,46 @@ impl<K: Kinematics> Controller<K> {
     }
 
     /// Pulls the IK's base (x, y, yaw) towards the measured one ([`BaseFeedback::Estimated`]).
+    ///
+    /// While the wheels roll the robot along (driving, crossing) only the IK's base moves: the
+    /// rolling feet then carry the correction back onto the plan. Walking and the moonwalk hold
+    /// their stance feet on the ground, where moving the base alone would push them against it;
+    /// there the whole plan turns with the base about it, rigidly (planner, MPC trajectory and IK
+    /// base: the stance feet stay where they are relative to the base), toward the measured yaw
+    /// only: the plan's heading is re-registered to the robot's, and the next footholds are placed
+    /// from there (without it the walk scenario veered 6° off in 12 s). Standing still (stop,
+    /// home) nothing moves.
     fn apply_base_feedback(&mut self, m: &MeasuredState<'_>) {
         let BaseFeedback::Estimated { time_constant } = self.settings.base_feedback else {
             return;
         };
-        // Only while the wheels roll the robot along (driving, crossing): then the rolling feet
-        // carry the correction back onto the plan. Walking and the moonwalk hold their stance
-        // feet; there the correction would only shift the IK's feet against the ground.
-        if !matches!(
-            self.planner.mode(),
-            MotionMode::Drive | MotionMode::HybridCrossing
-        ) {
-            return;
-        }
+        let whole_plan = match self.planner.mode() {
+            MotionMode::Drive | MotionMode::HybridCrossing => false,
+            MotionMode::Walk | MotionMode::Moonwalk => true,
+            _ => return,
+        };
         let a = (self.dt / time_constant).min(1.0);
-        self.q_ref[0] += a * (m.q[0] - self.q_ref[0]);
-        self.q_ref[1] += a * (m.q[1] - self.q_ref[1]);
+        let pivot = Vector2::new(self.q_ref[0], self.q_ref[1]);
+        // the gaits take the heading only: the IMU's yaw does not drift with the steps, the leg
+        // odometry's position does (it cannot see stance wheels creeping), and re-registering to it
+        // made the moonwalk's tracking 2.4 times worse (8 -> 19 mm RMS) for a 15 % gain in the walk
+        let delta = if whole_plan {
+            Vector2::zeros()
+        } else {
+            a * (Vector2::new(m.q[0], m.q[1]) - pivot)
+        };
+        self.q_ref[0] += delta.x;
+        self.q_ref[1] += delta.y;
         let qr = quat(&self.q_ref);
         let qm = quat(m.q);
-        let yaw_err = crate::wbik::wrap_angle(yaw_of(&qm) - yaw_of(&qr));
-        let corrected = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), a * yaw_err) * qr;
+        let dpsi = a * crate::wbik::wrap_angle(yaw_of(&qm) - yaw_of(&qr));
+        let corrected = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), dpsi) * qr;
         let c = corrected.coords;
         self.q_ref[3..7].copy_from_slice(&[c.x, c.y, c.z, c.w]);
+        if whole_plan {
+            self.planner.move_world(pivot, delta, dpsi);
+            self.mpc.move_world(pivot, delta, dpsi);
+        }
     }
 }
 

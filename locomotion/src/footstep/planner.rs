@@ -411,6 +411,52 @@ impl HybridPlanner {
         let _ = self.reset(&init, terrain);
     }
 
+    /// Moves the whole plan rigidly in the horizontal plane: every world point $\mathbf x$ goes to
+    /// $R(\delta\psi)(\mathbf x - \mathbf c) + \mathbf c + \boldsymbol\delta$ (virtual centre,
+    /// feet in support and in swing, their lift-off and landing points, velocities and headings;
+    /// heights and everything relative to the body stay). For re-registering the plan to the
+    /// estimated base, as a walking robot must: its stance feet are where they are on the ground,
+    /// not where the plan put them. The preview of obstacles is rebuilt on the next tick.
+    /// A no-op for non-finite input or before the first reset. Allocation: none.
+    pub fn move_world(&mut self, pivot: Vector2<f64>, delta: Vector2<f64>, dpsi: f64) {
+        let finite = pivot.iter().chain(delta.iter()).all(|v| v.is_finite()) && dpsi.is_finite();
+        if !finite || !self.initialised {
+            return;
+        }
+        let (s, c) = dpsi.sin_cos();
+        let rot = |v: Vector2<f64>| Vector2::new(c * v.x - s * v.y, s * v.x + c * v.y);
+        let point = |v: Vector2<f64>| rot(v - pivot) + pivot + delta;
+        let point3 = |v: &mut Vector3<f64>| {
+            let q = point(v.xy());
+            v.x = q.x;
+            v.y = q.y;
+        };
+        let vec3 = |v: &mut Vector3<f64>| {
+            let q = rot(v.xy());
+            v.x = q.x;
+            v.y = q.y;
+        };
+        self.pose.p = point(self.pose.p);
+        self.pose.theta += dpsi;
+        for leg in &mut self.legs {
+            leg.xy_lo = point(leg.xy_lo);
+            leg.xy_to = point(leg.xy_to);
+            point3(&mut leg.pos);
+            vec3(&mut leg.vel);
+            leg.heading += dpsi;
+        }
+        for f in &mut self.out.feet {
+            point3(&mut f.position);
+            vec3(&mut f.velocity);
+            f.steering_yaw += dpsi;
+        }
+        let centre = &mut self.out.centre;
+        point3(&mut centre.position);
+        vec3(&mut centre.velocity);
+        centre.yaw += dpsi;
+        self.look.valid = false;
+    }
+
     /// Advances the plan to time `t` (s) under `command` and `terrain`, and returns the references.
     ///
     /// Mode changes: between `Drive`, `HybridCrossing` and `Stop` immediately (swings that have
