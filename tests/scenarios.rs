@@ -1,11 +1,8 @@
 //! The paper's scenarios closed loop in MuJoCo (issue 7), as `hylo run` runs them: physics at
 //! 1 kHz, the controller at 200 Hz on the state estimator, obstacles from the perception model.
 //!
-//! `thin-plane`, `long-bricks`, `drive` and `moonwalk` pass every check of their `[checks]` table.
-//! `walk` does not fall, ends where it should and steps as planned, but its measured tracking
-//! (2.8 cm RMS) misses the 2 cm target: the robot creeps back on its stance wheels by about 3 cm
-//! over the metre, which the leg odometry cannot see (see the README's "Known limits"); its test
-//! holds it to what it does today, so that a regression shows. `bound` falls in its two-wheel phase; its full check is
+//! `thin-plane`, `long-bricks`, `drive`, `moonwalk` and `walk` pass every check of their `[checks]`
+//! table. `bound` falls in its two-wheel phase; its full check is
 //! `#[ignore]`d and documented.
 
 use hylo::run::{run_scenario, RunOptions, ScenarioResult};
@@ -63,27 +60,14 @@ fn drive_passes_its_checks() {
     assert_all_pass("drive");
 }
 
-/// Walking: no fall, 1 m walked, every lift-off, no fault, no obstacle contact; the tracking
-/// figures are bounded at today's values (the 2 cm target is not met, see the module doc).
+/// Walking passes every check (tracking within 2 cm RMS included), and the plan's heading follows
+/// the IMU: the robot does not veer off sideways (before the heading was re-registered it ended
+/// 6.4 cm to the left of its plan, 6° off).
 #[test]
-fn walk_keeps_its_feet_and_gets_there() {
+fn walk_passes_its_checks() {
     let r = run("walk");
     println!("walk:\n{}", report(&r));
-    for c in [
-        "no fall",
-        "highest pelvis",
-        "final base x",
-        "lift-offs",
-        "faulted",
-        "ticks with",
-    ] {
-        assert!(check(&r, c), "walk: {c}\n{}", report(&r));
-    }
-    assert!(r.figures.com.measured_vs_planned < 0.04);
-    assert!(r.figures.hubs.measured_vs_planned < 0.04);
-    assert!(r.figures.com.ik_vs_planned < 0.01, "the IK tracks the plan");
-    // the plan's heading follows the IMU: the robot does not veer off sideways (before the
-    // heading was re-registered it ended 6.4 cm to the left of its plan, 6° off)
+    assert!(r.passed(), "walk failed its checks:\n{}", report(&r));
     let last = r.samples.last().expect("samples");
     let lateral = last.com[2].y - last.com[0].y;
     assert!(

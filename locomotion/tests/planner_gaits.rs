@@ -126,9 +126,10 @@ fn mode_changes_do_not_jump() {
         for leg in 0..4 {
             let dp = (w[1].feet[leg].position - w[0].feet[leg].position).norm();
             let dv = (w[1].feet[leg].velocity - w[0].feet[leg].velocity).norm();
-            // A foot moves at most ~1 m/s (a 0.29 m stride in a 0.6 s quintic swing peaks at
-            // 0.9 m/s); a jump would be a step change far beyond that.
-            assert!(dp < 1.5 * DT, "position jump {dp} at {}", w[1].time);
+            // A foot moves at most ~1.6 m/s (the first walking cycle after driving catches up
+            // with strides of up to 0.43 m, covered in swing_xy_fraction 0.85 of a 0.6 s quintic
+            // swing: 1.57 m/s at the peak); a jump would be a step change far beyond that.
+            assert!(dp < 2.0 * DT, "position jump {dp} at {}", w[1].time);
             assert!(dv < 0.05, "velocity jump {dv} at {}", w[1].time);
         }
         if modes.last() != Some(&w[1].status.mode) {

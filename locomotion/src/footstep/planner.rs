@@ -1386,12 +1386,14 @@ impl HybridPlanner {
                     );
                     leg.apex = apex;
                 }
-                let k = ((t - leg.t_lo) / s.swing_time).clamp(0.0, 1.0);
+                // horizontal motion over the first `swing_xy_fraction` of the swing
+                let t_xy = s.swing_time * s.swing_xy_fraction;
+                let k = ((t - leg.t_lo) / t_xy).clamp(0.0, 1.0);
                 let (sk, dsk, _) = smooth_step(k);
                 let d = leg.xy_to - leg.xy_lo;
                 let (z, vzz) = leg.swing_z(t);
                 let xy = leg.xy_lo + d * sk;
-                let vxy = d * (dsk / s.swing_time);
+                let vxy = d * (dsk / t_xy);
                 leg.pos = Vector3::new(xy.x, xy.y, z);
                 leg.vel = Vector3::new(vxy.x, vxy.y, vzz);
                 if t >= leg.t_td - 1e-9 {
@@ -1667,10 +1669,12 @@ impl HybridPlanner {
         let s = &self.settings;
         let leg = &self.legs[i];
         let moon = self.active == MotionMode::Moonwalk;
-        let swing_xy = |from: Vector2<f64>, to: Vector2<f64>, t0: f64| {
-            let (sk, _, _) = smooth_step(((t_abs - t0) / s.swing_time).clamp(0.0, 1.0));
+        let swing_xy = |from: Vector2<f64>, to: Vector2<f64>, t0: f64, fraction: f64| {
+            let (sk, _, _) =
+                smooth_step(((t_abs - t0) / (s.swing_time * fraction)).clamp(0.0, 1.0));
             from + (to - from) * sk
         };
+        let xy_fraction = s.swing_xy_fraction;
         let z = |t0: f64, z0: f64, z1: f64| {
             let apex = z0.max(z1)
                 + s.step_height.min(
@@ -1684,7 +1688,7 @@ impl HybridPlanner {
         };
         // The current swing.
         if leg.swing && t_abs < leg.t_td {
-            let xy = swing_xy(leg.xy_lo, leg.xy_to, leg.t_lo);
+            let xy = swing_xy(leg.xy_lo, leg.xy_to, leg.t_lo, xy_fraction);
             return (Vector3::new(xy.x, xy.y, leg.swing_z(t_abs).0), false);
         }
         // Where the foot rests (or rolls back) before its next lift.
@@ -1696,7 +1700,7 @@ impl HybridPlanner {
             (leg.pos.xy(), None)
         };
         if let Some((t0, from, to)) = rb {
-            rest = swing_xy(from, to, t0);
+            rest = swing_xy(from, to, t0, 1.0);
             if t_abs < leg.next_lift || self.reactions.mode_change_pending {
                 return (Vector3::new(rest.x, rest.y, leg.support_z), true);
             }
@@ -1728,13 +1732,17 @@ impl HybridPlanner {
                 .transform(&self.stance_target(i))
         };
         if t_abs < t_td {
-            let xy = swing_xy(rest, to, t_lo);
+            let xy = swing_xy(rest, to, t_lo, xy_fraction);
             return (
                 Vector3::new(xy.x, xy.y, z(t_lo, leg.support_z, leg.support_z)),
                 false,
             );
         }
-        let xy = if moon { swing_xy(to, rest, t_td) } else { to };
+        let xy = if moon {
+            swing_xy(to, rest, t_td, 1.0)
+        } else {
+            to
+        };
         (Vector3::new(xy.x, xy.y, leg.support_z), true)
     }
 }

@@ -32,6 +32,13 @@ pub struct PlannerSettings {
     /// Height of a walking or moonwalk step above the higher of lift-off and landing surface (m).
     /// Default 0.06. Lowered automatically so the vertical speed stays within the model's limit.
     pub step_height: f64,
+    /// Fraction of $T_{sw}$ over which a walking or moonwalk swing covers its horizontal distance;
+    /// the rest of the swing only descends (1: horizontal and vertical motion end together). A
+    /// position-servoed leg lags its reference in a fast swing; finishing the horizontal motion
+    /// early lets the foot arrive above its foothold before it touches down instead of landing
+    /// short and being dragged there (in MuJoCo, Pholus's feet landed 2-3 cm short with 1).
+    /// Default 0.85; in (0, 1].
+    pub swing_xy_fraction: f64,
     /// Fraction of the stance at which a walking foot is at its nominal place $\mathbf L_i$ (0: at
     /// touch-down, the literal paper Eq. 6; 0.5: mid-stance, the neutral point, centring the
     /// support polygon on the virtual centre over the stance). Default 0.5.
@@ -104,6 +111,7 @@ impl Default for PlannerSettings {
             swing_time: 0.6,
             stance_time: 3.0,
             step_height: 0.06,
+            swing_xy_fraction: 0.85,
             foothold_phase: 0.5,
             max_stride: 0.3,
             gait_start_delay: 0.6,
@@ -172,6 +180,13 @@ impl PlannerSettings {
                     expected: "finite and ≥ 0",
                 });
             }
+        }
+        if !(self.swing_xy_fraction > 0.0 && self.swing_xy_fraction <= 1.0) {
+            return Err(SettingsError::OutOfRange {
+                name: "swing_xy_fraction",
+                value: self.swing_xy_fraction,
+                expected: "in (0, 1]",
+            });
         }
         if !(0.0..=1.0).contains(&self.foothold_phase) {
             return Err(SettingsError::OutOfRange {
