@@ -37,14 +37,6 @@ fn assert_all_pass(name: &str) {
     assert!(r.passed(), "{name} failed its checks:\n{}", report(&r));
 }
 
-/// The check of that name (a prefix of it).
-fn check(r: &ScenarioResult, prefix: &str) -> bool {
-    r.checks
-        .iter()
-        .filter(|c| c.name.starts_with(prefix))
-        .all(|c| c.passed)
-}
-
 #[test]
 fn thin_plane_passes_its_checks() {
     assert_all_pass("thin-plane");
