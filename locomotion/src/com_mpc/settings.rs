@@ -76,6 +76,12 @@ pub struct ComMpcSettings {
     /// Where the soft ZMP reference lies in each knot's support polygon. Default
     /// [`ZmpReference::Centroid`] (paper Eq. 13).
     pub zmp_reference: ZmpReference,
+    /// Whether a knot supported by an area takes as its soft ZMP reference the centre of a line
+    /// support (two contacts, as the hind axle while the front pair is lifted, paper Fig. 3 c) that
+    /// follows later in the horizon, instead of its own reference: the CoM then moves over the line
+    /// while it still has an area to move on, instead of meeting it with the line, from where it
+    /// can only approach the line asymptotically. Default true.
+    pub preview_line_support: bool,
     /// Half-width of the band the hard constraint allows around a two-contact segment or a
     /// one-contact point (m). Default 0.01 m.
     pub band_tolerance: f64,
@@ -120,6 +126,7 @@ impl Default for ComMpcSettings {
             guard_contact_switches: true,
             shrink_margin: 0.02,
             zmp_reference: ZmpReference::Centroid,
+            preview_line_support: true,
             band_tolerance: 0.01,
             nominal_height: 0.9,
             height_jerk_weight: 1e-4,

@@ -494,6 +494,26 @@ impl ComMpcWorkspace {
                 self.zmp_ref[k] = c;
             }
         }
+        // A line support later in the horizon: the knots before it move toward its centre.
+        if s.preview_line_support {
+            let mut line = None;
+            for k in (0..=n).rev() {
+                let poly = self.constraint_polygon(k);
+                match poly.kind() {
+                    SupportKind::Segment | SupportKind::Point => line = poly.centroid(),
+                    SupportKind::Polygon => {
+                        if let Some(c) = line {
+                            if poly.margin(&c) >= -1e-6 {
+                                self.zmp_ref[k] = c;
+                            } else {
+                                line = None;
+                            }
+                        }
+                    }
+                    SupportKind::None => {}
+                }
+            }
+        }
         let first = (0..=n).find_map(|k| self.constraint_polygon(k).centroid());
         if let Some(c) = first {
             for k in 0..=n {
