@@ -19,9 +19,11 @@ pub enum BaseFeedback {
     /// As `OpenLoop`, but the IK's base position (x, y) and yaw are pulled towards the measured
     /// (estimated) ones with a first-order filter of this time constant (s), so that the plan stays
     /// registered to the world the obstacles are perceived in when the wheels slip. The IK then
-    /// rolls the supporting wheels back onto the plan through its foot tasks. Applied in the rolling
-    /// modes (drive, hybrid crossing) only; walking and the moonwalk hold their stance feet, which
-    /// cannot roll a correction back. The default, with a time constant of 0.5 s.
+    /// rolls the supporting wheels back onto the plan through its foot tasks. In the rolling modes
+    /// (drive, hybrid crossing); walking and the moonwalk hold their stance feet, which cannot roll
+    /// a correction back: there the whole plan turns with the IK's base toward the measured yaw
+    /// instead (position is left to the plan: the leg odometry cannot see a stance wheel creep).
+    /// The default, with a time constant of 0.5 s.
     Estimated {
         /// Time constant (s).
         time_constant: f64,
