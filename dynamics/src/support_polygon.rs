@@ -83,6 +83,11 @@ pub enum SupportUpdate {
     /// Same contacts, every point moved by the same vector (rolling or standing feet carried
     /// along): vertices and offsets moved, edge normals kept bit for bit.
     Translated,
+    /// Same contacts, moved rigidly (turned, and translated) from the shape of the last rebuild,
+    /// within [`GEOMETRY_TOLERANCE`]: the same vertices in the same order at their new places,
+    /// edge normals and offsets recomputed from them; the shape, and so whether it survives a
+    /// shrink, is the one of the last rebuild (a turning robot's support, without a new hull).
+    Turned,
     /// The hull was recomputed.
     Rebuilt,
 }
@@ -110,6 +115,9 @@ pub struct SupportPolygon {
     ref_valid: bool,
     /// Centroid minus vertex 0, computed at each rebuild (a translation keeps it).
     centroid_offset: Vector2<f64>,
+    /// The edges were last set by a [`SupportUpdate::Turned`]: they are no longer those of the
+    /// reference shape, which a translation would keep.
+    turned: bool,
 }
 
 #[inline]
@@ -158,6 +166,7 @@ impl SupportPolygon {
             ref_len: 0,
             ref_valid: false,
             centroid_offset: Vector2::zeros(),
+            turned: false,
         }
     }
 
@@ -208,6 +217,7 @@ impl SupportPolygon {
             }
         }
         self.hull_of_scratch(m);
+        self.turned = false;
         if points.len() <= self.capacity {
             for (i, p) in points.iter().enumerate() {
                 self.ref_points[i] = Vector2::new(p.x, p.y);
@@ -262,6 +272,9 @@ impl SupportPolygon {
                     if (e.x - d.x).abs() > GEOMETRY_TOLERANCE
                         || (e.y - d.y).abs() > GEOMETRY_TOLERANCE
                     {
+                        if self.turn_rigidly(points, in_contact) {
+                            return SupportUpdate::Turned;
+                        }
                         self.set_contacts(points, in_contact);
                         return SupportUpdate::Rebuilt;
                     }
@@ -270,6 +283,14 @@ impl SupportPolygon {
         }
         if d.is_none() {
             return SupportUpdate::Unchanged;
+        }
+        if self.turned {
+            // the edges are a turned shape's: a translation of the reference must turn them back
+            if self.turn_rigidly(points, in_contact) {
+                return SupportUpdate::Turned;
+            }
+            self.set_contacts(points, in_contact);
+            return SupportUpdate::Rebuilt;
         }
         let xy = |p: &Vector3<f64>| Vector2::new(p.x, p.y);
         let mut moved = false;
@@ -295,6 +316,56 @@ impl SupportPolygon {
             SupportKind::Point | SupportKind::None => {}
         }
         SupportUpdate::Translated
+    }
+
+    /// [`SupportUpdate::Turned`]: if the supporting `points` are the reference points of the last
+    /// rebuild moved by one rotation and translation (within [`GEOMETRY_TOLERANCE`]), moves the
+    /// polygon with them and returns true; otherwise changes nothing and returns false.
+    fn turn_rigidly(&mut self, points: &[Vector3<f64>], in_contact: &[bool]) -> bool {
+        if self.kind != SupportKind::Polygon || self.len < 3 {
+            return false;
+        }
+        let n = points.len();
+        let xy = |p: &Vector3<f64>| Vector2::new(p.x, p.y);
+        // the rotation from the first two vertices of the hull (apart by construction)
+        let (i0, i1) = (self.source[0], self.source[1]);
+        let (r0, r1) = (self.ref_points[i0], self.ref_points[i1]);
+        let (p0, p1) = (xy(&points[i0]), xy(&points[i1]));
+        let (a, b) = (r1 - r0, p1 - p0);
+        let (c, s) = (a.dot(&b), a.x * b.y - a.y * b.x);
+        let norm = (c * c + s * s).sqrt();
+        if !(norm > 0.0) {
+            return false;
+        }
+        let (c, s) = (c / norm, s / norm);
+        for i in 0..n {
+            if !in_contact[i] {
+                continue;
+            }
+            let r = self.ref_points[i] - r0;
+            let expected = p0 + Vector2::new(c * r.x - s * r.y, s * r.x + c * r.y);
+            let e = xy(&points[i]) - expected;
+            if e.x.abs() > GEOMETRY_TOLERANCE || e.y.abs() > GEOMETRY_TOLERANCE {
+                return false;
+            }
+        }
+        for i in 0..self.len {
+            self.vertices[i] = xy(&points[self.source[i]]);
+        }
+        for i in 0..self.len {
+            let a = self.vertices[i];
+            let d = (self.vertices[(i + 1) % self.len] - a).normalize();
+            let normal = Vector2::new(d.y, -d.x);
+            self.edges[i] = HalfPlane {
+                normal,
+                offset: normal.dot(&a),
+            };
+        }
+        if let Some(c) = self.compute_centroid() {
+            self.centroid_offset = c - self.vertices[0];
+        }
+        self.turned = true;
+        true
     }
 
     /// Sets the region to the convex hull of `points` (x, y; m).
@@ -905,8 +976,9 @@ mod tests {
 
     #[test]
     fn a_turning_polygon_keeps_its_edge_order() {
-        // a rectangle of feet turned in 2° steps through a full turn: every rebuild starts at
-        // the same foot, so edge i keeps turning with the body (a QP's row i stays row i)
+        // a rectangle of feet turned in 2° steps through a full turn: the polygon turns with it
+        // without a new hull and starts at the same foot, so edge i keeps turning with the body
+        // (a QP's row i stays row i)
         let feet = [(0.25, 0.22), (0.25, -0.22), (-0.25, 0.22), (-0.25, -0.22)];
         let mut poly = SupportPolygon::with_capacity(4);
         let mut first = None;
@@ -917,8 +989,26 @@ mod tests {
                 .iter()
                 .map(|&(x, y)| Vector3::new(0.3 + c * x - s * y, -0.1 + s * x + c * y, 0.0))
                 .collect();
-            poly.update_contacts(&pts, &[true; 4]);
+            let update = poly.update_contacts(&pts, &[true; 4]);
+            if step > 0 && step < 180 {
+                // moved rigidly: no new hull (after the full turn, a translation of the start)
+                assert_eq!(update, SupportUpdate::Turned, "yaw {yaw}");
+            }
             assert_eq!(poly.kind(), SupportKind::Polygon);
+            // the same region as a hull built afresh: every fresh edge is one of ours
+            let mut fresh = SupportPolygon::with_capacity(4);
+            fresh.set_contacts(&pts, &[true; 4]);
+            for e in fresh.edges() {
+                assert!(
+                    poly.edges()
+                        .iter()
+                        .any(|f| (f.normal - e.normal).norm() < 1e-12
+                            && (f.offset - e.offset).abs() < 1e-12),
+                    "yaw {yaw}"
+                );
+            }
+            let (cen, cen_fresh) = (poly.centroid().unwrap(), fresh.centroid().unwrap());
+            assert!((cen - cen_fresh).norm() < 1e-12);
             let v0 = poly.vertices()[0];
             let foot = pts
                 .iter()
@@ -938,6 +1028,13 @@ mod tests {
             }
             assert!(poly.area() > 0.0);
         }
+        // a change of shape is no rigid motion: rebuilt
+        let mut pts: Vec<Vector3<f64>> =
+            feet.iter().map(|&(x, y)| Vector3::new(x, y, 0.0)).collect();
+        let mut p = SupportPolygon::with_capacity(4);
+        p.update_contacts(&pts, &[true; 4]);
+        pts[0].x += 0.05;
+        assert_eq!(p.update_contacts(&pts, &[true; 4]), SupportUpdate::Rebuilt);
         // and a fresh polygon starts at the lowest vertex in x, as before
         let mut fresh = SupportPolygon::with_capacity(4);
         let pts: Vec<Vector3<f64>> = feet.iter().map(|&(x, y)| Vector3::new(x, y, 0.0)).collect();

@@ -457,8 +457,8 @@ impl ComMpcWorkspace {
             let rows = &mut self.rows[(k - 1) * self.rpk..k * self.rpk];
             match update {
                 SupportUpdate::Unchanged => {}
-                // a translation keeps the shape: still (or still not) surviving the shrink
-                SupportUpdate::Translated => {
+                // a rigid motion keeps the shape: still (or still not) surviving the shrink
+                SupportUpdate::Translated | SupportUpdate::Turned => {
                     if !self.collapsed[k] {
                         self.row_count[k] = poly.zmp_rows(s.shrink_margin, s.band_tolerance, rows);
                     }
