@@ -334,7 +334,7 @@ impl SupportPolygon {
         let (a, b) = (r1 - r0, p1 - p0);
         let (c, s) = (a.dot(&b), a.x * b.y - a.y * b.x);
         let norm = (c * c + s * s).sqrt();
-        if !(norm > 0.0) {
+        if norm.is_nan() || norm <= 0.0 {
             return false;
         }
         let (c, s) = (c / norm, s / norm);
