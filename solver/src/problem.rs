@@ -140,6 +140,13 @@ pub(crate) struct ProblemData {
     pub m: usize,
     /// $H$, column-major `n×n` as given; only the lower triangle is read.
     pub h: Vec<f64>,
+    /// $H$ with its lower triangle mirrored into the upper one (column-major `n×n`), so that
+    /// the residual's $Hx$ is one dense product instead of a symmetric one. Valid only while
+    /// `h_full_valid`: built by [`Self::build_full_hessian`] when the solver caches the
+    /// factor's inverse (the same $H$ for a second solve), invalidated by
+    /// [`Self::set_hessian`].
+    pub h_full: Vec<f64>,
+    pub h_full_valid: bool,
     pub g: Vec<f64>,
     /// $A_{eq}$, **row-major** `m_eq×n`.
     pub a_eq: Vec<f64>,
@@ -250,6 +257,8 @@ impl ProblemData {
             m_eq,
             m,
             h: vec![0.0; n * n],
+            h_full: vec![0.0; n * n],
+            h_full_valid: false,
             g: vec![0.0; n],
             a_eq: vec![0.0; m_eq * n],
             b_eq: vec![0.0; m_eq],
@@ -472,6 +481,33 @@ impl ProblemData {
     /// Stores `h` (only its lower triangle is ever read).
     pub(crate) fn set_hessian(&mut self, h: &[f64]) {
         self.h.copy_from_slice(h);
+        self.h_full_valid = false;
+    }
+
+    /// Fills `h_full` from the lower triangle of `h` and marks it valid.
+    pub(crate) fn build_full_hessian(&mut self) {
+        let n = self.n;
+        for j in 0..n {
+            for i in 0..n {
+                self.h_full[j * n + i] = if i >= j {
+                    self.h[j * n + i]
+                } else {
+                    self.h[i * n + j]
+                };
+            }
+        }
+        self.h_full_valid = true;
+    }
+
+    /// $y = Hx$ (from the lower triangle): one dense product when `h_full` is valid, else the
+    /// symmetric product.
+    #[inline(always)]
+    pub(crate) fn hessian_mul<A: Arch>(&self, arch: A, x: &[f64], y: &mut [f64]) {
+        if self.h_full_valid {
+            crate::linalg::vecops::gemv_col(arch, &self.h_full, &x[..self.n], &mut y[..self.n]);
+        } else {
+            crate::linalg::triangular::symv(arch, &self.h, self.n, x, y);
+        }
     }
 
     pub(crate) fn check_linear_cost(&self, g: &[f64]) -> Result<(), UpdateError> {

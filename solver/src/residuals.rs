@@ -1,8 +1,7 @@
 //! KKT residuals of a candidate solution, shared by both methods (Clarabel `residuals.rs`).
 // Numeric kernels index several arrays in lockstep; iterator chains would hide the formulas.
 #![allow(clippy::needless_range_loop)]
-use crate::linalg::triangular::symv;
-use crate::linalg::vecops::{axpy, dot, norm_inf};
+use crate::linalg::vecops::{axpy, dot, norm_inf_v};
 use crate::linalg::Arch;
 use crate::problem::{Kind, ProblemData};
 
@@ -56,7 +55,7 @@ pub(crate) fn kkt_residuals<A: Arch>(
 ) -> Residuals {
     let n = d.n;
     // hx = H x
-    symv(arch, &d.h, n, x, hx);
+    d.hessian_mul(arch, x, hx);
     // objective = ½ xᵀHx + gᵀx
     let objective = 0.5 * dot(arch, x, hx) + dot(arch, &d.g, x);
     // r = Hx + g + Aᵀy
@@ -106,7 +105,7 @@ pub(crate) fn kkt_residuals<A: Arch>(
     Residuals {
         objective,
         primal,
-        dual: norm_inf(r),
+        dual: norm_inf_v(arch, r),
         complementarity: compl,
     }
 }
@@ -128,7 +127,7 @@ pub(crate) fn kkt_residuals_active<A: Arch>(
 ) -> Residuals {
     let n = d.n;
     // hx = H x ; objective = ½ xᵀHx + gᵀx
-    symv(arch, &d.h, n, x, hx);
+    d.hessian_mul(arch, x, hx);
     let objective = 0.5 * dot(arch, x, hx) + dot(arch, &d.g, x);
     // r = Hx + g + Σ_W y_i a_i
     for j in 0..n {
@@ -159,7 +158,7 @@ pub(crate) fn kkt_residuals_active<A: Arch>(
     Residuals {
         objective,
         primal,
-        dual: norm_inf(r),
+        dual: norm_inf_v(arch, r),
         complementarity: compl,
     }
 }

@@ -609,6 +609,10 @@ impl QpSolver {
         };
         let status = match self.settings.method {
             QpMethod::ActiveSet => {
+                self.factor.note_solve(arch);
+                if self.factor.inverse_valid && !self.data.h_full_valid {
+                    self.data.build_full_hessian();
+                }
                 let mut budget = Budget {
                     iter: 0,
                     max: self.settings.max_iter,

@@ -1,6 +1,7 @@
 //! The Cholesky factor of the Hessian, $H + \varepsilon I = L L^\top$, that maps the QP to its
 //! least-distance form (DAQP: $u = L^\top x + L^{-1} g$).
 use crate::linalg::cholesky::{cholesky_in_place, padded_ld};
+use crate::linalg::triangular::forward_solve;
 use crate::linalg::Arch;
 use crate::settings::QpSettings;
 use crate::status::UpdateError;
@@ -18,6 +19,18 @@ pub(crate) struct HessianFactor {
     pub inv_diag: Vec<f64>,
     /// Proximal weight $\varepsilon$ (0: $H$ strictly convex, no proximal term).
     pub eps: f64,
+    /// Cached explicit inverse $L^{-1}$, column-major `ld×n`, exact zeros above the diagonal
+    /// (column $j$ is the forward substitution of $e_j$), and its transpose `linv_t` (same
+    /// layout, zeros below the diagonal). With them the triangular solves of every iteration
+    /// become dense products without a dependency chain. Valid only while `inverse_valid`:
+    /// built by [`Self::build_inverse`] when a solve finds the factor already used by an
+    /// earlier solve (H unchanged between ticks, as in the MPC), and invalidated by every
+    /// successful [`Self::factorize`] (a new $H$, `prox_eps` or `pd_tol`).
+    pub linv: Vec<f64>,
+    pub linv_t: Vec<f64>,
+    pub inverse_valid: bool,
+    /// Solves that ran with the current factor (saturating); reset by [`Self::factorize`].
+    pub uses: u32,
     l_next: Vec<f64>,
     inv_diag_next: Vec<f64>,
 }
@@ -31,6 +44,10 @@ impl HessianFactor {
             l: vec![0.0; ld * n],
             inv_diag: vec![0.0; n],
             eps: 0.0,
+            linv: vec![0.0; ld * n],
+            linv_t: vec![0.0; ld * n],
+            inverse_valid: false,
+            uses: 0,
             l_next: vec![0.0; ld * n],
             inv_diag_next: vec![0.0; n],
         }
@@ -87,6 +104,37 @@ impl HessianFactor {
         std::mem::swap(&mut self.l, &mut self.l_next);
         std::mem::swap(&mut self.inv_diag, &mut self.inv_diag_next);
         self.eps = eps;
+        self.inverse_valid = false;
+        self.uses = 0;
         Ok(())
+    }
+
+    /// Counts a solve with the current factor; from the second one on, makes sure the cached
+    /// inverse exists (once per factorisation, $n^3/3$ flops).
+    #[inline(always)]
+    pub(crate) fn note_solve<A: Arch>(&mut self, arch: A) {
+        if self.uses >= 1 && !self.inverse_valid {
+            self.build_inverse(arch);
+        }
+        self.uses = self.uses.saturating_add(1);
+    }
+
+    /// Computes `linv` and `linv_t` from the current factor and marks them valid.
+    #[inline(always)]
+    pub(crate) fn build_inverse<A: Arch>(&mut self, arch: A) {
+        let (n, ld) = (self.n, self.ld);
+        for j in 0..n {
+            let col = &mut self.linv[j * ld..(j + 1) * ld];
+            col.fill(0.0);
+            col[j] = 1.0;
+            // L⁻¹ e_j (zero above j)
+            forward_solve(arch, &self.l, ld, n, &self.inv_diag, col, j);
+        }
+        for j in 0..n {
+            for i in 0..n {
+                self.linv_t[j * ld + i] = self.linv[i * ld + j];
+            }
+        }
+        self.inverse_valid = true;
     }
 }

@@ -20,7 +20,7 @@ pub(crate) mod factor;
 pub(crate) mod working_set;
 
 use crate::linalg::triangular::{backward_solve, forward_solve};
-use crate::linalg::vecops::{dot, dot4, norm_inf};
+use crate::linalg::vecops::{dot, dot4, gemv_ld, norm_inf};
 use crate::linalg::Arch;
 use crate::problem::{Con, Kind, ProblemData};
 use crate::settings::QpSettings;
@@ -318,6 +318,100 @@ fn consider_row(
     }
 }
 
+/// The candidate test of [`consider_row`] for a row already known to be violated beyond its
+/// tolerance: `idx` enters if it is outside the working set and scores best so far.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn candidate(
+    sc: &mut Scan,
+    best: &mut f64,
+    ws: &WorkingSet,
+    idx: usize,
+    viol: f64,
+    inv_norm: f64,
+    upper: bool,
+) {
+    if ws.pos_of[idx] == NONE {
+        let score = viol * inv_norm;
+        if score > *best {
+            *best = score;
+            sc.cand = idx;
+            sc.sign = if upper { 1.0 } else { -1.0 };
+        }
+    }
+}
+
+/// [`consider_row`] for every row `i` of `ax` (values $a_i^\top x$, every row checkable: no
+/// free or zero rows), constraint `base + i` with bounds `lo[i]`, `hi[i]` and inverse norm
+/// `inv_norm[i]` (1 when `None`), four rows per step: the violations, their maximum and the
+/// tolerance test are computed lane-wise, and only a step with a row over its tolerance looks
+/// at the working set. Same results as the row-by-row form (same order, same ties). For a
+/// simple bound ($a = e_j$) the formula is that of [`consider`] since `lo ≤ hi`.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn scan_rows<A: Arch>(
+    arch: A,
+    sc: &mut Scan,
+    best: &mut f64,
+    ws: &WorkingSet,
+    tol: f64,
+    ax: &[f64],
+    lo: &[f64],
+    hi: &[f64],
+    inv_norm: Option<&[f64]>,
+    base: usize,
+) {
+    let m = ax.len();
+    let (lo, hi) = (&lo[..m], &hi[..m]);
+    let inv = |i: usize| inv_norm.map_or(1.0, |v| v[i]);
+    let (one, tolv) = (arch.splat(1.0), arch.splat(tol));
+    let mut mv = arch.splat(sc.max_viol);
+    let mut i = 0;
+    while i + 4 <= m {
+        // SAFETY: i + 4 <= m and the three slices have length m.
+        let (a, l, h) = unsafe {
+            (
+                arch.load_ptr(ax.as_ptr().add(i)),
+                arch.load_ptr(lo.as_ptr().add(i)),
+                arch.load_ptr(hi.as_ptr().add(i)),
+            )
+        };
+        let (vh, vl) = (arch.vsub(a, h), arch.vsub(l, a));
+        let viol = arch.vmax(vh, vl);
+        mv = arch.vmax(viol, mv);
+        // tol · max(|bound of the nearer side|, 1)
+        let bound = arch.vsel_gt(vh, vl, h, l);
+        let thr = arch.vmul(tolv, arch.vmax(arch.vabs(bound), one));
+        let hit = arch.mask_gt(viol, thr);
+        if hit != 0 {
+            for q in 0..4 {
+                if hit & (1 << q) != 0 {
+                    let r = i + q;
+                    let (vh, vl) = (ax[r] - hi[r], lo[r] - ax[r]);
+                    let upper = vh > vl;
+                    let viol = if upper { vh } else { vl };
+                    candidate(sc, best, ws, base + r, viol, inv(r), upper);
+                }
+            }
+        }
+        i += 4;
+    }
+    sc.max_viol = arch.hmax(mv);
+    while i < m {
+        let (vh, vl) = (ax[i] - hi[i], lo[i] - ax[i]);
+        let upper = vh > vl;
+        let viol = if upper { vh } else { vl };
+        if viol > sc.max_viol {
+            sc.max_viol = viol;
+        }
+        let bound = if upper { hi[i] } else { lo[i] };
+        if viol > tol * bound.abs().max(1.0) {
+            candidate(sc, best, ws, base + i, viol, inv(i), upper);
+        }
+        i += 1;
+    }
+}
+
 /// Scans every constraint at `x` (`cx`: scratch of length $m$). With `bland`, returns the first violated one (smallest
 /// index) instead of the most violated (anti-cycling).
 #[inline(always)]
@@ -360,7 +454,14 @@ fn primal_scan<A: Arch>(
         }
     }
     let rows = d.ineq_check();
-    if 2 * rows.len() >= d.m {
+    if !bland && rows.len() == d.m {
+        // Every row is checked: Cx in one column-major pass, then the vectorised test.
+        crate::linalg::vecops::gemv_col(arch, &d.c_col, x, cx);
+        let inv = Some(&d.c_inv_norm[..]);
+        scan_rows(
+            arch, &mut sc, &mut best, ws, tol, cx, &d.lo, &d.hi, inv, d.m_eq,
+        );
+    } else if 2 * rows.len() >= d.m {
         // Most rows are checked: Cx for every row in one column-major pass.
         crate::linalg::vecops::gemv_col(arch, &d.c_col, x, cx);
         for &i in rows {
@@ -402,6 +503,12 @@ fn primal_scan<A: Arch>(
         }
     }
     let base = d.m_eq + d.m;
+    if !bland && d.bound_check().len() == n {
+        scan_rows(
+            arch, &mut sc, &mut best, ws, tol, x, &d.lb, &d.ub, None, base,
+        );
+        return sc;
+    }
     for &j in d.bound_check() {
         let idx = base + j;
         let xj = x[j];
@@ -441,6 +548,14 @@ fn primal_scan<A: Arch>(
 #[inline(always)]
 fn primal_point<A: Arch>(arch: A, f: &HessianFactor, w: &mut ActiveSetWorkspace) {
     w.ws.primal_u(arch, &mut w.u);
+    if f.inverse_valid {
+        // x = L⁻ᵀ (u − v) as a product with the cached inverse
+        for (u, v) in w.u.iter_mut().zip(&w.v) {
+            *u -= v;
+        }
+        gemv_ld(arch, &f.linv_t, f.ld, &w.u, &mut w.x);
+        return;
+    }
     for ((x, u), v) in w.x.iter_mut().zip(&w.u).zip(&w.v) {
         *x = u - v;
     }
@@ -562,15 +677,28 @@ fn load_linear_term<A: Arch>(
     w: &mut ActiveSetWorkspace,
 ) {
     let eps = f.eps;
-    if eps > 0.0 {
-        // g_eff = g − ε x_k
-        for ((v, g), xp) in w.v.iter_mut().zip(&d.g).zip(&w.x_prox) {
-            *v = g - eps * xp;
-        }
+    if f.inverse_valid {
+        // v = L⁻¹ g_eff as a product with the cached inverse
+        let g = if eps > 0.0 {
+            for ((q, g), xp) in w.q.iter_mut().zip(&d.g).zip(&w.x_prox) {
+                *q = g - eps * xp;
+            }
+            &w.q
+        } else {
+            &d.g
+        };
+        gemv_ld(arch, &f.linv, f.ld, g, &mut w.v);
     } else {
-        w.v.copy_from_slice(&d.g);
+        if eps > 0.0 {
+            // g_eff = g − ε x_k
+            for ((v, g), xp) in w.v.iter_mut().zip(&d.g).zip(&w.x_prox) {
+                *v = g - eps * xp;
+            }
+        } else {
+            w.v.copy_from_slice(&d.g);
+        }
+        forward_solve(arch, &f.l, f.ld, f.n, &f.inv_diag, &mut w.v, 0);
     }
-    forward_solve(arch, &f.l, f.ld, f.n, &f.inv_diag, &mut w.v, 0);
     w.ws.all_offsets(arch, d, &w.v);
 }
 

@@ -9,7 +9,7 @@
 //! (Gill, Golub, Murray & Saunders 1974, method C1). Nothing is refactorised per iteration.
 use super::factor::HessianFactor;
 use crate::linalg::triangular::forward_solve;
-use crate::linalg::vecops::{axpy, axpy4, dot, dot4};
+use crate::linalg::vecops::{axpy, axpy4, dot, dot4, gemv_ld};
 use crate::linalg::Arch;
 use crate::problem::{Con, ProblemData};
 
@@ -130,6 +130,32 @@ impl WorkingSet {
     ) -> f64 {
         let n = self.n;
         let row = &mut self.rows[slot * n..(slot + 1) * n];
+        if f.inverse_valid {
+            // m̃ = s L⁻¹ a as a product with the cached inverse (a bound's is a column of it)
+            let (ld, linv) = (f.ld, &f.linv);
+            let start = match d.con(idx) {
+                Con::Eq(i) => {
+                    gemv_ld(arch, linv, ld, &d.a_eq[i * n..(i + 1) * n], row);
+                    0
+                }
+                Con::Ineq(i) => {
+                    gemv_ld(arch, linv, ld, &d.c[i * n..(i + 1) * n], row);
+                    0
+                }
+                Con::Bound(j) => {
+                    row.copy_from_slice(&linv[j * ld..j * ld + n]);
+                    j
+                }
+            };
+            if sign < 0.0 {
+                for r in row.iter_mut() {
+                    *r = -*r;
+                }
+            }
+            self.start[slot] = start;
+            let r = &row[start..];
+            return dot(arch, r, r);
+        }
         let start = match d.con(idx) {
             Con::Eq(i) => {
                 for (r, a) in row.iter_mut().zip(&d.a_eq[i * n..(i + 1) * n]) {

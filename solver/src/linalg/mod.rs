@@ -56,6 +56,16 @@ pub(crate) trait Arch: Copy {
     fn hsum(self, v: Self::V) -> f64;
     /// Sums of the lanes of four vectors.
     fn hsum4(self, a: Self::V, b: Self::V, c: Self::V, d: Self::V) -> [f64; 4];
+    /// `a * b` lane-wise.
+    fn vmul(self, a: Self::V, b: Self::V) -> Self::V;
+    /// `if a > b { a } else { b }` lane-wise (so a NaN in `a` yields `b`).
+    fn vmax(self, a: Self::V, b: Self::V) -> Self::V;
+    /// `|v|` lane-wise.
+    fn vabs(self, v: Self::V) -> Self::V;
+    /// `if a > b { x } else { y }` lane-wise.
+    fn vsel_gt(self, a: Self::V, b: Self::V, x: Self::V, y: Self::V) -> Self::V;
+    /// Bit `q` set iff `a[q] > b[q]`.
+    fn mask_gt(self, a: Self::V, b: Self::V) -> u32;
 }
 
 macro_rules! array_lanes {
@@ -147,6 +157,31 @@ macro_rules! array_lanes {
         #[inline(always)]
         fn hsum4(self, a: [f64; 4], b: [f64; 4], c: [f64; 4], d: [f64; 4]) -> [f64; 4] {
             [self.hsum(a), self.hsum(b), self.hsum(c), self.hsum(d)]
+        }
+        #[inline(always)]
+        fn vmul(self, a: [f64; 4], b: [f64; 4]) -> [f64; 4] {
+            [a[0] * b[0], a[1] * b[1], a[2] * b[2], a[3] * b[3]]
+        }
+        #[inline(always)]
+        fn vmax(self, a: [f64; 4], b: [f64; 4]) -> [f64; 4] {
+            let m = |a: f64, b: f64| if a > b { a } else { b };
+            [m(a[0], b[0]), m(a[1], b[1]), m(a[2], b[2]), m(a[3], b[3])]
+        }
+        #[inline(always)]
+        fn vabs(self, v: [f64; 4]) -> [f64; 4] {
+            [v[0].abs(), v[1].abs(), v[2].abs(), v[3].abs()]
+        }
+        #[inline(always)]
+        fn vsel_gt(self, a: [f64; 4], b: [f64; 4], x: [f64; 4], y: [f64; 4]) -> [f64; 4] {
+            let s = |q: usize| if a[q] > b[q] { x[q] } else { y[q] };
+            [s(0), s(1), s(2), s(3)]
+        }
+        #[inline(always)]
+        fn mask_gt(self, a: [f64; 4], b: [f64; 4]) -> u32 {
+            (a[0] > b[0]) as u32
+                | ((a[1] > b[1]) as u32) << 1
+                | ((a[2] > b[2]) as u32) << 2
+                | ((a[3] > b[3]) as u32) << 3
         }
     };
 }
@@ -306,6 +341,27 @@ mod avx2_impl {
                 _mm256_storeu_pd(out.as_mut_ptr(), _mm256_add_pd(lo, hi));
                 out
             }
+        }
+        #[inline(always)]
+        fn vmul(self, a: __m256d, b: __m256d) -> __m256d {
+            unsafe { _mm256_mul_pd(a, b) }
+        }
+        #[inline(always)]
+        fn vmax(self, a: __m256d, b: __m256d) -> __m256d {
+            // MAXPD returns the second operand unless the first is greater (also for NaN).
+            unsafe { _mm256_max_pd(a, b) }
+        }
+        #[inline(always)]
+        fn vabs(self, v: __m256d) -> __m256d {
+            unsafe { _mm256_andnot_pd(_mm256_set1_pd(-0.0), v) }
+        }
+        #[inline(always)]
+        fn vsel_gt(self, a: __m256d, b: __m256d, x: __m256d, y: __m256d) -> __m256d {
+            unsafe { _mm256_blendv_pd(y, x, _mm256_cmp_pd::<_CMP_GT_OQ>(a, b)) }
+        }
+        #[inline(always)]
+        fn mask_gt(self, a: __m256d, b: __m256d) -> u32 {
+            unsafe { _mm256_movemask_pd(_mm256_cmp_pd::<_CMP_GT_OQ>(a, b)) as u32 }
         }
     }
 }

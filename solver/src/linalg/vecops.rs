@@ -176,8 +176,16 @@ pub(crate) fn axpy4<A: Arch>(
 /// masked tail. No horizontal sums, unlike a row-major product of dot products.
 #[inline(always)]
 pub(crate) fn gemv_col<A: Arch>(arch: A, a: &[f64], x: &[f64], y: &mut [f64]) {
+    gemv_ld(arch, a, y.len(), x, y);
+}
+
+/// As [`gemv_col`] with leading dimension `lda` ≥ `y.len()`: column $j$ of $A$ is
+/// `a[j*lda .. j*lda + m]`. Allocation: none.
+#[inline(always)]
+pub(crate) fn gemv_ld<A: Arch>(arch: A, a: &[f64], lda: usize, x: &[f64], y: &mut [f64]) {
     let (m, n) = (y.len(), x.len());
-    let a = &a[..m * n];
+    assert!(lda >= m);
+    let a = &a[..(n.max(1) - 1) * lda + if n > 0 { m } else { 0 }];
     let pa = a.as_ptr();
     let py = y.as_mut_ptr();
     let mut r = 0;
@@ -189,7 +197,7 @@ pub(crate) fn gemv_col<A: Arch>(arch: A, a: &[f64], x: &[f64], y: &mut [f64]) {
                 // SAFETY: j < n and r + 4q + 4 <= m, inside the m·n entries of `a`.
                 *acc = arch.vfma(
                     xv,
-                    unsafe { arch.load_ptr(pa.add(j * m + r + 4 * q)) },
+                    unsafe { arch.load_ptr(pa.add(j * lda + r + 4 * q)) },
                     *acc,
                 );
             }
@@ -206,10 +214,10 @@ pub(crate) fn gemv_col<A: Arch>(arch: A, a: &[f64], x: &[f64], y: &mut [f64]) {
         while j + 2 <= n {
             // SAFETY: j + 1 < n and r + 4 <= m.
             unsafe {
-                a0 = arch.vfma(arch.splat(x[j]), arch.load_ptr(pa.add(j * m + r)), a0);
+                a0 = arch.vfma(arch.splat(x[j]), arch.load_ptr(pa.add(j * lda + r)), a0);
                 a1 = arch.vfma(
                     arch.splat(x[j + 1]),
-                    arch.load_ptr(pa.add((j + 1) * m + r)),
+                    arch.load_ptr(pa.add((j + 1) * lda + r)),
                     a1,
                 );
             }
@@ -219,7 +227,7 @@ pub(crate) fn gemv_col<A: Arch>(arch: A, a: &[f64], x: &[f64], y: &mut [f64]) {
             // SAFETY: j < n and r + 4 <= m.
             a0 = arch.vfma(
                 arch.splat(x[j]),
-                unsafe { arch.load_ptr(pa.add(j * m + r)) },
+                unsafe { arch.load_ptr(pa.add(j * lda + r)) },
                 a0,
             );
         }
@@ -230,7 +238,7 @@ pub(crate) fn gemv_col<A: Arch>(arch: A, a: &[f64], x: &[f64], y: &mut [f64]) {
     if r < m {
         let mut acc = arch.zero();
         for (j, &xj) in x.iter().enumerate() {
-            let col = &a[j * m + r..(j + 1) * m];
+            let col = &a[j * lda + r..j * lda + m];
             acc = arch.vfma(arch.splat(xj), arch.load_partial(col), acc);
         }
         arch.store_partial(acc, &mut y[r..]);
@@ -246,6 +254,35 @@ pub(crate) fn scale(a: f64, x: &mut [f64]) {
 }
 
 /// $\|x\|_\infty$ (0 for an empty slice; NaN if an entry is NaN).
+/// [`norm_inf`] four lanes at a time; a NaN or an overflowing sum of the entries sends it to
+/// the scalar form, so that the result is the same. Allocation: none.
+#[inline(always)]
+pub(crate) fn norm_inf_v<A: Arch>(arch: A, x: &[f64]) -> f64 {
+    let n = x.len();
+    let px = x.as_ptr();
+    let (mut m, mut s) = (arch.zero(), arch.zero());
+    let mut o = 0;
+    while o + 4 <= n {
+        // SAFETY: o + 4 <= n.
+        let v = unsafe { arch.load_ptr(px.add(o)) };
+        m = arch.vmax_abs(m, v);
+        s = arch.vadd(s, v);
+        o += 4;
+    }
+    let mut r = arch.hmax(m);
+    let mut sum = arch.hsum(s);
+    for &v in &x[o..] {
+        let a = v.abs();
+        r = if a > r { a } else { r };
+        sum += v;
+    }
+    if sum.is_finite() {
+        r
+    } else {
+        norm_inf(x)
+    }
+}
+
 #[inline(always)]
 pub(crate) fn norm_inf(x: &[f64]) -> f64 {
     let mut m = 0.0f64;
