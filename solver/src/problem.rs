@@ -175,6 +175,9 @@ pub(crate) struct ProblemData {
     n_bound_check: usize,
     /// $\max(1, \|g\|_\infty)$.
     pub g_scale: f64,
+    /// Bumped (wrapping) whenever the kind of any constraint changes, so that a warm solve can
+    /// tell that the working set's sides are all still finite without looking at them.
+    pub kind_epoch: u64,
     /// Rows of $A_{eq}$ or $C$ that are all zero with some finite bound (they are checked
     /// once per solve for consistency).
     pub n_zero_rows: usize,
@@ -279,6 +282,7 @@ impl ProblemData {
             bound_check: vec![0; n],
             n_bound_check: 0,
             g_scale: 1.0,
+            kind_epoch: 0,
             n_zero_rows: m_eq,
             n_equalities: 0,
             n_eq_equalities: 0,
@@ -555,6 +559,7 @@ impl ProblemData {
             if kind != self.eq_kind[i] {
                 kind_changed = true;
                 self.eq_kind[i] = kind;
+                self.kind_epoch = self.kind_epoch.wrapping_add(1);
             }
         }
         self.n_eq_zero = self.eq_kind.iter().filter(|k| **k == Kind::Zero).count();
@@ -651,6 +656,7 @@ impl ProblemData {
             equalities += ((new as u8 >> 2) & 1) as usize;
         }
         self.n_ineq_check = count;
+        self.kind_epoch = self.kind_epoch.wrapping_add(1);
         self.n_ineq_zero = zeros;
         self.n_ineq_equalities = equalities;
         self.recount();
@@ -699,6 +705,7 @@ impl ProblemData {
         }
         let structural = changed != 0;
         self.n_bound_check = count;
+        self.kind_epoch = self.kind_epoch.wrapping_add(1);
         self.n_bound_equalities = equalities;
         self.recount();
         structural

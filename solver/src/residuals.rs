@@ -1,7 +1,7 @@
 //! KKT residuals of a candidate solution, shared by both methods (Clarabel `residuals.rs`).
 // Numeric kernels index several arrays in lockstep; iterator chains would hide the formulas.
 #![allow(clippy::needless_range_loop)]
-use crate::linalg::vecops::{axpy, dot, norm_inf_v};
+use crate::linalg::vecops::{axpy, axpy4, dot, dot4, norm_inf_v};
 use crate::linalg::Arch;
 use crate::problem::{Kind, ProblemData};
 
@@ -134,25 +134,46 @@ pub(crate) fn kkt_residuals_active<A: Arch>(
         r[j] = hx[j] + d.g[j];
     }
     let mut compl = 0.0f64;
+    // Rows of A_eq and C go four at a time (one pass over r and x for four rows).
+    let empty: &[f64] = &[];
+    let mut rows = [empty; 4];
+    let (mut yq, mut bq) = ([0.0f64; 4], [0.0f64; 4]);
+    let mut np = 0;
     for (&idx, &y) in cons.iter().zip(ys) {
-        let (ax, b) = match d.con(idx) {
-            crate::problem::Con::Eq(i) => {
-                let row = &d.a_eq[i * n..(i + 1) * n];
-                axpy(arch, y, row, r);
-                (dot(arch, row, x), d.b_eq[i])
-            }
-            crate::problem::Con::Ineq(i) => {
-                let row = &d.c[i * n..(i + 1) * n];
-                axpy(arch, y, row, r);
-                (dot(arch, row, x), if y > 0.0 { d.hi[i] } else { d.lo[i] })
-            }
+        let (row, b) = match d.con(idx) {
+            crate::problem::Con::Eq(i) => (&d.a_eq[i * n..(i + 1) * n], d.b_eq[i]),
+            crate::problem::Con::Ineq(i) => (
+                &d.c[i * n..(i + 1) * n],
+                if y > 0.0 { d.hi[i] } else { d.lo[i] },
+            ),
             crate::problem::Con::Bound(j) => {
                 r[j] += y;
-                (x[j], if y > 0.0 { d.ub[j] } else { d.lb[j] })
+                let b = if y > 0.0 { d.ub[j] } else { d.lb[j] };
+                if y != 0.0 {
+                    compl = compl.max((y * (x[j] - b)).abs());
+                }
+                continue;
             }
         };
-        if y != 0.0 {
-            compl = compl.max((y * (ax - b)).abs());
+        rows[np] = row;
+        yq[np] = y;
+        bq[np] = b;
+        np += 1;
+        if np == 4 {
+            axpy4(arch, yq, rows[0], rows[1], rows[2], rows[3], r);
+            let ax = dot4(arch, rows[0], rows[1], rows[2], rows[3], x);
+            for q in 0..4 {
+                if yq[q] != 0.0 {
+                    compl = compl.max((yq[q] * (ax[q] - bq[q])).abs());
+                }
+            }
+            np = 0;
+        }
+    }
+    for q in 0..np {
+        axpy(arch, yq[q], rows[q], r);
+        if yq[q] != 0.0 {
+            compl = compl.max((yq[q] * (dot(arch, rows[q], x) - bq[q])).abs());
         }
     }
     Residuals {

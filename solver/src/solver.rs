@@ -671,7 +671,7 @@ impl QpSolver {
         max_viol: f64,
         info: &mut SolveInfo,
     ) -> SolveStatus {
-        self.write_working_set();
+        self.write_working_set(arch);
         let mut res = self.residuals_active(arch, Some(max_viol));
         let gscale = self.data.g_scale;
         let eps = self.factor.eps;
@@ -690,7 +690,7 @@ impl QpSolver {
             }
             active_set::refine(arch, &self.data, &self.factor, &mut self.asw, &self.r);
             info.refinement_steps += 1;
-            self.write_working_set();
+            self.write_working_set(arch);
             res = self.residuals_active(arch, None);
         }
         self.asw.x_prox.copy_from_slice(&self.out.x);
@@ -773,11 +773,19 @@ impl QpSolver {
     /// $x$, $y$ and the states from the working set. Variables whose bound is active are set
     /// to that bound exactly, and every variable is clipped to its bounds (the rounding of the
     /// back substitution, at most a few ulps, is not passed on as a violation).
-    fn write_working_set(&mut self) {
+    #[inline(always)]
+    fn write_working_set<A: Arch>(&mut self, _arch: A) {
         let (d, ws, o) = (&self.data, &self.asw.ws, &mut self.out);
         o.x.copy_from_slice(&self.asw.x);
-        for &j in d.bound_check() {
-            o.x[j] = o.x[j].max(d.lb[j]).min(d.ub[j]);
+        if d.bound_check().len() == d.n {
+            // every variable bounded: one pass the compiler vectorises
+            for ((x, lb), ub) in o.x.iter_mut().zip(&d.lb).zip(&d.ub) {
+                *x = x.max(*lb).min(*ub);
+            }
+        } else {
+            for &j in d.bound_check() {
+                o.x[j] = o.x[j].max(d.lb[j]).min(d.ub[j]);
+            }
         }
         let base = d.m_eq + d.m;
         for pos in 0..ws.k {

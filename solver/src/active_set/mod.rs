@@ -77,6 +77,9 @@ pub(crate) struct ActiveSetWorkspace {
     pub warm_len: usize,
     /// `x_prox` holds a point to start the proximal rounds from.
     pub have_x: bool,
+    /// [`ProblemData::kind_epoch`] when the working set's sides were last checked against the
+    /// constraint kinds (a warm solve skips the check while it is unchanged).
+    pub kind_epoch: u64,
 }
 
 impl ActiveSetWorkspace {
@@ -100,6 +103,7 @@ impl ActiveSetWorkspace {
             warm_lambda: vec![0.0; cap],
             warm_len: 0,
             have_x: false,
+            kind_epoch: u64::MAX,
         }
     }
 
@@ -181,12 +185,15 @@ fn prepare<A: Arch>(
     if warm && !w.guess_pending && w.rows_valid && !w.structure_changed {
         // Same rows, same factor: keep L D Lᵀ; drop entries whose active side became infinite.
         let ws = &mut w.ws;
-        let mut pos = ws.k;
-        while pos > 0 {
-            pos -= 1;
-            if !d.kind(ws.con[pos]).has_side(ws.sign[pos]) {
-                ws.remove(pos);
+        if w.kind_epoch != d.kind_epoch {
+            let mut pos = ws.k;
+            while pos > 0 {
+                pos -= 1;
+                if !d.kind(ws.con[pos]).has_side(ws.sign[pos]) {
+                    ws.remove(pos);
+                }
             }
+            w.kind_epoch = d.kind_epoch;
         }
         for pos in 0..ws.k {
             if !ws.fixed[pos] {
@@ -243,6 +250,7 @@ fn prepare<A: Arch>(
             }
         }
     }
+    w.kind_epoch = d.kind_epoch;
     w.guess_pending = false;
     w.rows_valid = true;
     w.structure_changed = false;

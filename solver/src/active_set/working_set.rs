@@ -58,6 +58,8 @@ pub(crate) struct WorkingSet {
     /// Unit lower factor, row-major, stride `ldg`.
     lg: Vec<f64>,
     dg: Vec<f64>,
+    /// $1/D_{ii}$, kept with `dg` (multiplications instead of divisions in the solves).
+    dg_inv: Vec<f64>,
     /// Scratch: $w = L^{-1} r$, $l = D^{-1} w$, singular direction $p$.
     w: Vec<f64>,
     l: Vec<f64>,
@@ -84,6 +86,7 @@ impl WorkingSet {
             free_slots: (0..cap + 1).rev().collect(),
             lg: vec![0.0; cap * cap],
             dg: vec![0.0; cap],
+            dg_inv: vec![0.0; cap],
             w: vec![0.0; cap],
             l: vec![0.0; cap],
             p: vec![0.0; cap],
@@ -274,7 +277,7 @@ impl WorkingSet {
         // l = D⁻¹ w ; pivot = ‖m̃‖² − wᵀ D⁻¹ w
         let mut pivot = norm2;
         for i in 0..k {
-            let li = self.w[i] / self.dg[i];
+            let li = self.w[i] * self.dg_inv[i];
             self.l[i] = li;
             pivot -= li * self.w[i];
         }
@@ -283,6 +286,7 @@ impl WorkingSet {
         }
         self.lg[k * ldg..k * ldg + k].copy_from_slice(&self.l[..k]);
         self.dg[k] = pivot;
+        self.dg_inv[k] = 1.0 / pivot;
         self.con[k] = idx;
         self.sign[k] = sign;
         self.fixed[k] = fixed;
@@ -315,7 +319,7 @@ impl WorkingSet {
         let (k, ldg) = (self.k, self.ldg);
         lower_solve(arch, &self.lg, ldg, k, z);
         for i in 0..k {
-            z[i] /= self.dg[i];
+            z[i] *= self.dg_inv[i];
         }
         // z ← L⁻ᵀ z by rows from the bottom: z[..q] -= z_q L[q, ..q] (scalar: the next step
         // reads what this one wrote, and k is small)
@@ -360,6 +364,7 @@ impl WorkingSet {
             let beta = p * alpha / dbar;
             alpha = alpha * di / dbar;
             self.dg[i] = dbar;
+            self.dg_inv[i] = 1.0 / dbar;
             for q in i + 1..k {
                 // w_q -= p L_qi ; L̄_qi = L_qi + β w_q
                 let lqi = self.lg[q * ldg + i];
@@ -387,6 +392,7 @@ impl WorkingSet {
             self.lambda_star[i - 1] = self.lambda_star[i];
             self.dt[i - 1] = self.dt[i];
             self.dg[i - 1] = self.dg[i];
+            self.dg_inv[i - 1] = self.dg_inv[i];
             self.pos_of[self.con[i - 1]] = i - 1;
         }
         self.k = k - 1;
