@@ -80,21 +80,18 @@ pub(crate) enum Kind {
 impl Kind {
     #[inline(always)]
     pub(crate) fn of_bounds(lo: f64, hi: f64) -> Kind {
-        // Branch-free: bit 0 lower finite, bit 1 upper finite, bit 2 equal.
-        const TABLE: [Kind; 8] = [
-            Kind::Free,
-            Kind::Lower,
-            Kind::Upper,
-            Kind::Range,
-            Kind::Free,
-            Kind::Lower,
-            Kind::Upper,
-            Kind::Equality,
-        ];
-        let code = (lo > f64::NEG_INFINITY) as usize
-            | ((hi < f64::INFINITY) as usize) << 1
-            | ((lo == hi) as usize) << 2;
-        TABLE[code]
+        Kind::of_code(Kind::code_of_bounds(lo, hi))
+    }
+
+    /// `Kind::of_bounds(lo, hi) as u8`, branch-free and without a table (so that loops over
+    /// many rows vectorise): bit 0 lower finite, bit 1 upper finite, bit 2 set (with both
+    /// others) when `lo == hi` and both are finite.
+    #[inline(always)]
+    pub(crate) fn code_of_bounds(lo: f64, hi: f64) -> u8 {
+        let lf = (lo > f64::NEG_INFINITY) as u8;
+        let hf = (hi < f64::INFINITY) as u8;
+        let eq = (lo == hi) as u8;
+        lf | hf << 1 | (lf & hf & eq) << 2
     }
 
     /// The kind of a bound code from [`Kind::of_bounds`] (`0..=3` or `7`).
@@ -190,6 +187,7 @@ pub(crate) struct ProblemData {
     n_ineq_zero: usize,
 }
 
+#[inline(always)]
 pub(crate) fn check_len(name: &'static str, v: &[f64], expected: usize) -> Result<(), UpdateError> {
     if v.len() == expected {
         Ok(())
@@ -202,6 +200,7 @@ pub(crate) fn check_len(name: &'static str, v: &[f64], expected: usize) -> Resul
     }
 }
 
+#[inline(always)]
 pub(crate) fn check_finite(name: &'static str, v: &[f64]) -> Result<(), UpdateError> {
     // |x| < ∞ fails exactly for a non-finite x: one branch-free pass (it vectorises), a second
     // names the index.
@@ -231,6 +230,7 @@ fn finite_abs_max(m: f64, v: f64) -> f64 {
 
 /// `lo ≤ hi`, no NaN, `lo < +∞`, `hi > -∞` (one branch-free pass; a second one names the
 /// offending index).
+#[inline(always)]
 pub(crate) fn check_bounds(name: &'static str, lo: &[f64], hi: &[f64]) -> Result<(), UpdateError> {
     let mut bad = false;
     for (&l, &h) in lo.iter().zip(hi) {
@@ -323,6 +323,7 @@ impl ProblemData {
     }
 
     /// Stores `g` and its scale.
+    #[inline(always)]
     pub(crate) fn set_linear_cost(&mut self, g: &[f64]) {
         self.g.copy_from_slice(g);
         // max(1, ‖g‖∞) with four independent maxima (g is finite here)
@@ -514,6 +515,7 @@ impl ProblemData {
         }
     }
 
+    #[inline(always)]
     pub(crate) fn check_linear_cost(&self, g: &[f64]) -> Result<(), UpdateError> {
         check_len("g", g, self.n)?;
         check_finite("g", g)
@@ -573,6 +575,7 @@ impl ProblemData {
         check_finite("c", c)
     }
 
+    #[inline(always)]
     pub(crate) fn check_ineq_bounds(&self, lo: &[f64], hi: &[f64]) -> Result<(), UpdateError> {
         check_len("lo", lo, self.m)?;
         check_len("hi", hi, self.m)?;
@@ -611,6 +614,7 @@ impl ProblemData {
     }
 
     /// Stores `lo`, `hi`; returns whether a row changed between equality and not.
+    #[inline(always)]
     pub(crate) fn set_ineq_bounds(&mut self, lo: &[f64], hi: &[f64]) -> bool {
         self.lo.copy_from_slice(lo);
         self.hi.copy_from_slice(hi);
@@ -619,6 +623,7 @@ impl ProblemData {
 
     /// Recomputes the kinds and the check list of the rows of $C$. Returns whether any row
     /// changed between equality, zero, and inequality (the working set must then be rebuilt).
+    #[inline(always)]
     fn classify_ineq(&mut self) -> bool {
         let m = self.m;
         let (lo, hi, nonzero) = (&self.lo[..m], &self.hi[..m], &self.c_nonzero[..m]);
@@ -626,7 +631,7 @@ impl ProblemData {
         // check list and the counts. One branch-free pass to find out.
         let mut diff = 0u8;
         for i in 0..m {
-            let b = Kind::of_bounds(lo[i], hi[i]) as u8;
+            let b = Kind::code_of_bounds(lo[i], hi[i]);
             let new = if (b != 0) & !nonzero[i] {
                 Kind::Zero as u8
             } else {
@@ -637,6 +642,14 @@ impl ProblemData {
         if diff == 0 {
             return false;
         }
+        self.reclassify_ineq()
+    }
+
+    /// The slow part of [`Self::classify_ineq`]: some kind changed.
+    #[inline(never)]
+    fn reclassify_ineq(&mut self) -> bool {
+        let m = self.m;
+        let (lo, hi, nonzero) = (&self.lo[..m], &self.hi[..m], &self.c_nonzero[..m]);
         let (kinds, check) = (&mut self.ineq_kind[..m], &mut self.ineq_check[..m]);
         let (mut changed, mut count, mut zeros, mut equalities) = (0u8, 0usize, 0usize, 0usize);
         for i in 0..m {
@@ -664,6 +677,7 @@ impl ProblemData {
     }
 
     /// Validates simple bounds (`lb`, `ub` of length `n`, or both empty for none).
+    #[inline(always)]
     pub(crate) fn check_simple_bounds(&self, lb: &[f64], ub: &[f64]) -> Result<(), UpdateError> {
         if lb.is_empty() && ub.is_empty() {
             return Ok(());
@@ -675,6 +689,7 @@ impl ProblemData {
 
     /// Stores simple bounds (empty slices: none); returns whether a variable changed between
     /// fixed (`lb == ub`) and not.
+    #[inline(always)]
     pub(crate) fn set_simple_bounds(&mut self, lb: &[f64], ub: &[f64]) -> bool {
         if lb.is_empty() && ub.is_empty() {
             self.lb.fill(f64::NEG_INFINITY);
@@ -688,11 +703,19 @@ impl ProblemData {
         // Every kind as before: the check list and the counts are too.
         let mut diff = 0u8;
         for j in 0..n {
-            diff |= self.bound_kind[j] as u8 ^ Kind::of_bounds(lb[j], ub[j]) as u8;
+            diff |= self.bound_kind[j] as u8 ^ Kind::code_of_bounds(lb[j], ub[j]);
         }
         if diff == 0 {
             return false;
         }
+        self.reclassify_bounds()
+    }
+
+    /// The slow part of [`Self::set_simple_bounds`]: some kind changed.
+    #[inline(never)]
+    fn reclassify_bounds(&mut self) -> bool {
+        let n = self.n;
+        let (lb, ub) = (&self.lb[..n], &self.ub[..n]);
         let (kinds, check) = (&mut self.bound_kind[..n], &mut self.bound_check[..n]);
         let (mut changed, mut count, mut equalities) = (0u8, 0usize, 0usize);
         for j in 0..n {

@@ -328,8 +328,14 @@ impl QpSolver {
     /// # Allocation
     /// None.
     pub fn update_linear_cost(&mut self, g: &[f64]) -> Result<(), UpdateError> {
-        self.data.check_linear_cost(g)?;
-        self.data.set_linear_cost(g);
+        let d = &mut self.data;
+        // Compiled for the detected instruction set (the checks vectorise).
+        dispatch!(self.isa, (d: &mut ProblemData, g: &[f64]) -> Result<(), UpdateError>, |arch| {
+            let _ = arch;
+            d.check_linear_cost(g)?;
+            d.set_linear_cost(g);
+            Ok(())
+        })?;
         self.mark_updated();
         Ok(())
     }
@@ -413,8 +419,14 @@ impl QpSolver {
     /// # Allocation
     /// None.
     pub fn update_ineq_bounds(&mut self, lo: &[f64], hi: &[f64]) -> Result<(), UpdateError> {
-        self.data.check_ineq_bounds(lo, hi)?;
-        self.asw.structure_changed |= self.data.set_ineq_bounds(lo, hi);
+        let d = &mut self.data;
+        // Compiled for the detected instruction set (the checks vectorise).
+        let structural = dispatch!(self.isa, (d: &mut ProblemData, lo: &[f64], hi: &[f64]) -> Result<bool, UpdateError>, |arch| {
+            let _ = arch;
+            d.check_ineq_bounds(lo, hi)?;
+            Ok(d.set_ineq_bounds(lo, hi))
+        })?;
+        self.asw.structure_changed |= structural;
         self.mark_updated();
         Ok(())
     }
@@ -427,8 +439,14 @@ impl QpSolver {
     /// # Allocation
     /// None.
     pub fn update_bounds(&mut self, lb: &[f64], ub: &[f64]) -> Result<(), UpdateError> {
-        self.data.check_simple_bounds(lb, ub)?;
-        self.asw.structure_changed |= self.data.set_simple_bounds(lb, ub);
+        let d = &mut self.data;
+        // Compiled for the detected instruction set (the checks vectorise).
+        let structural = dispatch!(self.isa, (d: &mut ProblemData, lb: &[f64], ub: &[f64]) -> Result<bool, UpdateError>, |arch| {
+            let _ = arch;
+            d.check_simple_bounds(lb, ub)?;
+            Ok(d.set_simple_bounds(lb, ub))
+        })?;
+        self.asw.structure_changed |= structural;
         self.mark_updated();
         Ok(())
     }
