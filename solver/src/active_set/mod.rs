@@ -20,7 +20,7 @@ pub(crate) mod factor;
 pub(crate) mod working_set;
 
 use crate::linalg::triangular::{backward_solve, forward_solve};
-use crate::linalg::vecops::{dot, dot4, gemv_ld, norm_inf};
+use crate::linalg::vecops::{dot, dot4, norm_inf, trmv};
 use crate::linalg::Arch;
 use crate::problem::{Con, Kind, ProblemData};
 use crate::settings::QpSettings;
@@ -561,7 +561,7 @@ fn primal_point<A: Arch>(arch: A, f: &HessianFactor, w: &mut ActiveSetWorkspace)
         for (u, v) in w.u.iter_mut().zip(&w.v) {
             *u -= v;
         }
-        gemv_ld(arch, &f.linv_t, f.ld, &w.u, &mut w.x);
+        trmv(arch, &f.linv_t, f.ld, false, &w.u, &mut w.x);
         return;
     }
     for ((x, u), v) in w.x.iter_mut().zip(&w.u).zip(&w.v) {
@@ -695,7 +695,7 @@ fn load_linear_term<A: Arch>(
         } else {
             &d.g
         };
-        gemv_ld(arch, &f.linv, f.ld, g, &mut w.v);
+        trmv(arch, &f.linv, f.ld, true, g, &mut w.v);
     } else {
         if eps > 0.0 {
             // g_eff = g − ε x_k

@@ -9,7 +9,7 @@
 //! (Gill, Golub, Murray & Saunders 1974, method C1). Nothing is refactorised per iteration.
 use super::factor::HessianFactor;
 use crate::linalg::triangular::forward_solve;
-use crate::linalg::vecops::{axpy, axpy4, dot, dot4, gemv_ld};
+use crate::linalg::vecops::{axpy, axpy4, dot, dot4, trmv};
 use crate::linalg::Arch;
 use crate::problem::{Con, ProblemData};
 
@@ -138,11 +138,11 @@ impl WorkingSet {
             let (ld, linv) = (f.ld, &f.linv);
             let start = match d.con(idx) {
                 Con::Eq(i) => {
-                    gemv_ld(arch, linv, ld, &d.a_eq[i * n..(i + 1) * n], row);
+                    trmv(arch, linv, ld, true, &d.a_eq[i * n..(i + 1) * n], row);
                     0
                 }
                 Con::Ineq(i) => {
-                    gemv_ld(arch, linv, ld, &d.c[i * n..(i + 1) * n], row);
+                    trmv(arch, linv, ld, true, &d.c[i * n..(i + 1) * n], row);
                     0
                 }
                 Con::Bound(j) => {

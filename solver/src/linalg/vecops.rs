@@ -246,6 +246,86 @@ pub(crate) fn gemv_ld<A: Arch>(arch: A, a: &[f64], lda: usize, x: &[f64], y: &mu
 }
 
 /// $x \leftarrow a x$.
+/// `acc[q] += Σ_{j ∈ cols} x_j · a[j·lda + r + 4q .. +4]` for the chunks `q ∈ Q0..Q1` of one
+/// 32-row block (the others are known to be zero in these columns).
+///
+/// # Safety
+/// Every column of `cols` must have the rows `r..r+32` inside `a` (`pa` its start).
+#[inline(always)]
+unsafe fn block_cols<A: Arch, const Q0: usize, const Q1: usize>(
+    arch: A,
+    acc: &mut [A::V; 8],
+    pa: *const f64,
+    lda: usize,
+    r: usize,
+    cols: std::ops::Range<usize>,
+    x: &[f64],
+) {
+    for j in cols {
+        let xv = arch.splat(x[j]);
+        for q in Q0..Q1 {
+            // SAFETY: the caller's contract.
+            acc[q] = arch.vfma(
+                xv,
+                unsafe { arch.load_ptr(pa.add(j * lda + r + 4 * q)) },
+                acc[q],
+            );
+        }
+    }
+}
+
+/// $y = T x$ for a triangular `n×n` matrix `a` stored column-major with leading dimension `lda`
+/// ≥ n, **with exact zeros on the other side of the diagonal** (lower: above it; upper: below).
+/// Rows in blocks of 32 skip the columns and the four-row chunks that are zero, about half of
+/// the work and of the matrix read; the remaining rows use [`gemv_ld`] (the zeros make it
+/// exact). Allocation: none.
+#[inline(always)]
+pub(crate) fn trmv<A: Arch>(arch: A, a: &[f64], lda: usize, lower: bool, x: &[f64], y: &mut [f64]) {
+    let n = y.len();
+    let x = &x[..n];
+    assert!(lda >= n && a.len() >= lda * n);
+    let pa = a.as_ptr();
+    let mut r = 0;
+    while r + 32 <= n {
+        let mut acc = [arch.zero(); 8];
+        // SAFETY: r + 32 <= n <= lda and every column index is < n, so each access
+        // a[j·lda + r + 4q .. +4] lies inside a (len ≥ lda·n).
+        unsafe {
+            if lower {
+                // columns left of the block: full; inside: chunk q from column group q on
+                block_cols::<A, 0, 8>(arch, &mut acc, pa, lda, r, 0..r, x);
+                block_cols::<A, 0, 8>(arch, &mut acc, pa, lda, r, r..r + 4, x);
+                block_cols::<A, 1, 8>(arch, &mut acc, pa, lda, r, r + 4..r + 8, x);
+                block_cols::<A, 2, 8>(arch, &mut acc, pa, lda, r, r + 8..r + 12, x);
+                block_cols::<A, 3, 8>(arch, &mut acc, pa, lda, r, r + 12..r + 16, x);
+                block_cols::<A, 4, 8>(arch, &mut acc, pa, lda, r, r + 16..r + 20, x);
+                block_cols::<A, 5, 8>(arch, &mut acc, pa, lda, r, r + 20..r + 24, x);
+                block_cols::<A, 6, 8>(arch, &mut acc, pa, lda, r, r + 24..r + 28, x);
+                block_cols::<A, 7, 8>(arch, &mut acc, pa, lda, r, r + 28..r + 32, x);
+            } else {
+                // inside the block: chunk q up to column group q; columns right of it: full
+                block_cols::<A, 0, 1>(arch, &mut acc, pa, lda, r, r..r + 4, x);
+                block_cols::<A, 0, 2>(arch, &mut acc, pa, lda, r, r + 4..r + 8, x);
+                block_cols::<A, 0, 3>(arch, &mut acc, pa, lda, r, r + 8..r + 12, x);
+                block_cols::<A, 0, 4>(arch, &mut acc, pa, lda, r, r + 12..r + 16, x);
+                block_cols::<A, 0, 5>(arch, &mut acc, pa, lda, r, r + 16..r + 20, x);
+                block_cols::<A, 0, 6>(arch, &mut acc, pa, lda, r, r + 20..r + 24, x);
+                block_cols::<A, 0, 7>(arch, &mut acc, pa, lda, r, r + 24..r + 28, x);
+                block_cols::<A, 0, 8>(arch, &mut acc, pa, lda, r, r + 28..r + 32, x);
+                block_cols::<A, 0, 8>(arch, &mut acc, pa, lda, r, r + 32..n, x);
+            }
+            for (q, acc) in acc.iter().enumerate() {
+                arch.store_ptr(*acc, y.as_mut_ptr().add(r + 4 * q));
+            }
+        }
+        r += 32;
+    }
+    if r < n {
+        // the remaining rows, dense (the zeros of the other triangle make it exact)
+        gemv_ld(arch, &a[r..], lda, x, &mut y[r..]);
+    }
+}
+
 #[inline(always)]
 pub(crate) fn scale(a: f64, x: &mut [f64]) {
     for v in x {
@@ -317,6 +397,30 @@ mod tests {
             axpy(Portable, 2.0, &x, &mut z);
             for i in 0..n {
                 assert!((z[i] - (y[i] + 2.0 * x[i])).abs() <= 1e-15);
+            }
+        }
+    }
+
+    #[test]
+    fn trmv_matches_the_dense_product() {
+        for n in [0usize, 1, 5, 31, 32, 33, 40, 64, 70] {
+            let lda = n.div_ceil(4) * 4 + 4;
+            for lower in [true, false] {
+                let mut a = vec![0.0; lda * n];
+                for j in 0..n {
+                    for i in 0..n {
+                        if (lower && i >= j) || (!lower && i <= j) {
+                            a[j * lda + i] = ((i * 7 + j * 3) as f64 * 0.37).sin();
+                        }
+                    }
+                }
+                let x: Vec<f64> = (0..n).map(|i| (i as f64 * 0.91).cos()).collect();
+                let mut y = vec![f64::NAN; n];
+                trmv(Portable, &a, lda, lower, &x, &mut y);
+                for i in 0..n {
+                    let naive: f64 = (0..n).map(|j| a[j * lda + i] * x[j]).sum();
+                    assert!((y[i] - naive).abs() <= 1e-13, "n={n} lower={lower} i={i}");
+                }
             }
         }
     }
