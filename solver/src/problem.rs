@@ -629,15 +629,18 @@ impl ProblemData {
         let (lo, hi, nonzero) = (&self.lo[..m], &self.hi[..m], &self.c_nonzero[..m]);
         // Common case (only the bounds' values moved): every kind is as before, and so are the
         // check list and the counts. One branch-free pass to find out.
-        let mut diff = 0u8;
+        // (In 64-bit lanes, the width of the comparisons, so that the loop vectorises.)
+        let kinds = &self.ineq_kind[..m];
+        let mut diff = 0u64;
         for i in 0..m {
-            let b = Kind::code_of_bounds(lo[i], hi[i]);
-            let new = if (b != 0) & !nonzero[i] {
-                Kind::Zero as u8
-            } else {
-                b
-            };
-            diff |= self.ineq_kind[i] as u8 ^ new;
+            let (l, h) = (lo[i], hi[i]);
+            let lf = (l > f64::NEG_INFINITY) as u64;
+            let hf = (h < f64::INFINITY) as u64;
+            let b = lf | hf << 1 | (lf & hf & (l == h) as u64) << 2;
+            // a row with a finite side but no coefficients is a zero row
+            let zero = ((b != 0) & !nonzero[i]) as u64;
+            let new = (zero * Kind::Zero as u64) | ((1 - zero) * b);
+            diff |= kinds[i] as u64 ^ new;
         }
         if diff == 0 {
             return false;
@@ -701,9 +704,14 @@ impl ProblemData {
         let n = self.n;
         let (lb, ub) = (&self.lb[..n], &self.ub[..n]);
         // Every kind as before: the check list and the counts are too.
-        let mut diff = 0u8;
+        let kinds = &self.bound_kind[..n];
+        let mut diff = 0u64;
         for j in 0..n {
-            diff |= self.bound_kind[j] as u8 ^ Kind::code_of_bounds(lb[j], ub[j]);
+            // Kind::code_of_bounds in 64-bit lanes (the loop vectorises)
+            let (l, u) = (lb[j], ub[j]);
+            let lf = (l > f64::NEG_INFINITY) as u64;
+            let uf = (u < f64::INFINITY) as u64;
+            diff |= kinds[j] as u64 ^ (lf | uf << 1 | (lf & uf & (l == u) as u64) << 2);
         }
         if diff == 0 {
             return false;
