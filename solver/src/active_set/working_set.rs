@@ -16,18 +16,36 @@ use crate::problem::{Con, ProblemData};
 /// Marker for "not in the working set".
 pub(crate) const NONE: usize = usize::MAX;
 
-/// $z \leftarrow L^{-1} z$ for the unit lower `k×k` factor `lg` (row-major, stride `ldg`),
-/// by columns: each finished entry updates the ones below it (short dependency chains; the
-/// row-oriented form waits for a full dot product per row).
+/// $z \leftarrow L^{-1} z$ for the unit lower `k×k` factor `lg` (row-major, stride `ldg`), by
+/// rows, two at a time: $z_q \mathrel{-}= \sum_{i<q} L_{qi} z_i$ accumulates in a register (the
+/// same operations in the same order as the column-wise form, so the same result), and the
+/// second row takes $z_q$ from that register rather than through memory (the store-to-load
+/// round trip per entry was the critical path of the column-wise form).
 #[inline(always)]
 fn lower_solve<A: Arch>(arch: A, lg: &[f64], ldg: usize, k: usize, z: &mut [f64]) {
     let z = &mut z[..k];
-    for i in 0..k {
-        let zi = z[i];
-        for q in i + 1..k {
-            // z_q -= L_qi z_i
-            z[q] = arch.fma(-lg[q * ldg + i], zi, z[q]);
+    let mut q = 1;
+    while q + 1 < k {
+        let r0 = &lg[q * ldg..q * ldg + q];
+        let r1 = &lg[(q + 1) * ldg..(q + 1) * ldg + q + 1];
+        let (mut a0, mut a1) = (z[q], z[q + 1]);
+        for i in 0..q {
+            let zi = z[i];
+            a0 = arch.fma(-r0[i], zi, a0);
+            a1 = arch.fma(-r1[i], zi, a1);
         }
+        a1 = arch.fma(-r1[q], a0, a1);
+        z[q] = a0;
+        z[q + 1] = a1;
+        q += 2;
+    }
+    if q < k {
+        let row = &lg[q * ldg..q * ldg + q];
+        let mut acc = z[q];
+        for (l, zi) in row.iter().zip(&z[..q]) {
+            acc = arch.fma(-l, *zi, acc);
+        }
+        z[q] = acc;
     }
 }
 
