@@ -155,6 +155,10 @@ pub(crate) struct ProblemData {
     pub c: Vec<f64>,
     /// $C$ again, column-major `m×n` as given (for $Cx$ over all rows at once).
     pub c_col: Vec<f64>,
+    /// Per column $j$ of $C$: the first row with a non-zero coefficient ($m$ for none), so
+    /// that $Cx$ skips the leading zeros of each column (the condensed MPC's $C$ is block
+    /// lower triangular). Recomputed with `c_col` by [`Self::set_ineq_matrix`].
+    pub c_col_first: Vec<usize>,
     pub lo: Vec<f64>,
     pub hi: Vec<f64>,
     pub c_inv_norm: Vec<f64>,
@@ -269,6 +273,7 @@ impl ProblemData {
             eq_kind: vec![Kind::Zero; m_eq],
             c: vec![0.0; m * n],
             c_col: vec![0.0; m * n],
+            c_col_first: vec![m; n],
             lo: vec![f64::NEG_INFINITY; m],
             hi: vec![f64::INFINITY; m],
             c_inv_norm: vec![0.0; m],
@@ -610,6 +615,10 @@ impl ProblemData {
             self.c_inv_norm[i] = if norm2 > 0.0 { 1.0 / norm2.sqrt() } else { 0.0 };
         }
         self.c_col.copy_from_slice(c);
+        for j in 0..n {
+            let col = &c[j * m..(j + 1) * m];
+            self.c_col_first[j] = col.iter().position(|&v| v != 0.0).unwrap_or(m);
+        }
         self.classify_ineq()
     }
 

@@ -464,7 +464,7 @@ fn primal_scan<A: Arch>(
     let rows = d.ineq_check();
     if !bland && rows.len() == d.m {
         // Every row is checked: Cx in one column-major pass, then the vectorised test.
-        crate::linalg::vecops::gemv_col(arch, &d.c_col, x, cx);
+        crate::linalg::vecops::gemv_col_skip(arch, &d.c_col, &d.c_col_first, x, cx);
         let inv = Some(&d.c_inv_norm[..]);
         scan_rows(
             arch, &mut sc, &mut best, ws, tol, cx, &d.lo, &d.hi, inv, d.m_eq,

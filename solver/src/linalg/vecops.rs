@@ -274,6 +274,60 @@ unsafe fn block_cols<A: Arch, const Q0: usize, const Q1: usize>(
     }
 }
 
+/// As [`gemv_col`] for a column-major `m×n` matrix whose column $j$ is zero above row
+/// `first[j]`: in each block of 32 rows a column starts at its first non-zero four-row chunk
+/// (or is skipped), the rest of the rows are dense. The skipped products are exact zeros.
+/// Allocation: none.
+#[inline(always)]
+pub(crate) fn gemv_col_skip<A: Arch>(
+    arch: A,
+    a: &[f64],
+    first: &[usize],
+    x: &[f64],
+    y: &mut [f64],
+) {
+    let (m, n) = (y.len(), x.len());
+    let first = &first[..n];
+    let a = &a[..m * n];
+    let pa = a.as_ptr();
+    let mut r = 0;
+    while r + 32 <= m {
+        let mut acc = [arch.zero(); 8];
+        for j in 0..n {
+            let f = first[j];
+            if f >= r + 32 {
+                continue;
+            }
+            let c = j..j + 1;
+            // SAFETY: r + 32 <= m and j < n: the rows r..r+32 of column j lie inside a.
+            unsafe {
+                match f.saturating_sub(r) / 4 {
+                    0 => block_cols::<A, 0, 8>(arch, &mut acc, pa, m, r, c, x),
+                    1 => block_cols::<A, 1, 8>(arch, &mut acc, pa, m, r, c, x),
+                    2 => block_cols::<A, 2, 8>(arch, &mut acc, pa, m, r, c, x),
+                    3 => block_cols::<A, 3, 8>(arch, &mut acc, pa, m, r, c, x),
+                    4 => block_cols::<A, 4, 8>(arch, &mut acc, pa, m, r, c, x),
+                    5 => block_cols::<A, 5, 8>(arch, &mut acc, pa, m, r, c, x),
+                    6 => block_cols::<A, 6, 8>(arch, &mut acc, pa, m, r, c, x),
+                    _ => block_cols::<A, 7, 8>(arch, &mut acc, pa, m, r, c, x),
+                }
+            }
+        }
+        for (q, acc) in acc.iter().enumerate() {
+            // SAFETY: r + 4q + 4 <= m = y.len().
+            unsafe { arch.store_ptr(*acc, y.as_mut_ptr().add(r + 4 * q)) };
+        }
+        r += 32;
+    }
+    if r < m {
+        if n == 0 {
+            y[r..].fill(0.0);
+        } else {
+            gemv_ld(arch, &a[r..], m, x, &mut y[r..]);
+        }
+    }
+}
+
 /// $y = T x$ for a triangular `n×n` matrix `a` stored column-major with leading dimension `lda`
 /// ≥ n, **with exact zeros on the other side of the diagonal** (lower: above it; upper: below).
 /// Rows in blocks of 32 skip the columns and the four-row chunks that are zero, about half of
@@ -420,6 +474,31 @@ mod tests {
                 for i in 0..n {
                     let naive: f64 = (0..n).map(|j| a[j * lda + i] * x[j]).sum();
                     assert!((y[i] - naive).abs() <= 1e-13, "n={n} lower={lower} i={i}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn gemv_col_skip_matches_gemv_col() {
+        for m in [0usize, 3, 32, 36, 64, 70] {
+            for n in [0usize, 1, 7, 32] {
+                let mut a: Vec<f64> = (0..m * n).map(|i| (i as f64 * 0.37).sin()).collect();
+                let mut first = vec![m; n];
+                for j in 0..n {
+                    let f = (j * 5) % (m + 1);
+                    a[j * m..j * m + f].fill(0.0);
+                    first[j] = a[j * m..(j + 1) * m]
+                        .iter()
+                        .position(|&v| v != 0.0)
+                        .unwrap_or(m);
+                }
+                let x: Vec<f64> = (0..n).map(|i| (i as f64 * 0.91).cos()).collect();
+                let (mut y, mut z) = (vec![f64::NAN; m], vec![f64::NAN; m]);
+                gemv_col_skip(Portable, &a, &first, &x, &mut y);
+                gemv_col(Portable, &a, &x, &mut z);
+                for i in 0..m {
+                    assert!((y[i] - z[i]).abs() <= 1e-13, "m={m} n={n} i={i}");
                 }
             }
         }
