@@ -80,21 +80,18 @@ pub(crate) enum Kind {
 impl Kind {
     #[inline(always)]
     pub(crate) fn of_bounds(lo: f64, hi: f64) -> Kind {
-        // Branch-free: bit 0 lower finite, bit 1 upper finite, bit 2 equal.
-        const TABLE: [Kind; 8] = [
-            Kind::Free,
-            Kind::Lower,
-            Kind::Upper,
-            Kind::Range,
-            Kind::Free,
-            Kind::Lower,
-            Kind::Upper,
-            Kind::Equality,
-        ];
-        let code = (lo > f64::NEG_INFINITY) as usize
-            | ((hi < f64::INFINITY) as usize) << 1
-            | ((lo == hi) as usize) << 2;
-        TABLE[code]
+        Kind::of_code(Kind::code_of_bounds(lo, hi))
+    }
+
+    /// `Kind::of_bounds(lo, hi) as u8`, branch-free and without a table (so that loops over
+    /// many rows vectorise): bit 0 lower finite, bit 1 upper finite, bit 2 set (with both
+    /// others) when `lo == hi` and both are finite.
+    #[inline(always)]
+    pub(crate) fn code_of_bounds(lo: f64, hi: f64) -> u8 {
+        let lf = (lo > f64::NEG_INFINITY) as u8;
+        let hf = (hi < f64::INFINITY) as u8;
+        let eq = (lo == hi) as u8;
+        lf | hf << 1 | (lf & hf & eq) << 2
     }
 
     /// The kind of a bound code from [`Kind::of_bounds`] (`0..=3` or `7`).
@@ -140,6 +137,13 @@ pub(crate) struct ProblemData {
     pub m: usize,
     /// $H$, column-major `n×n` as given; only the lower triangle is read.
     pub h: Vec<f64>,
+    /// $H$ with its lower triangle mirrored into the upper one (column-major `n×n`), so that
+    /// the residual's $Hx$ is one dense product instead of a symmetric one. Valid only while
+    /// `h_full_valid`: built by [`Self::build_full_hessian`] when the solver caches the
+    /// factor's inverse (the same $H$ for a second solve), invalidated by
+    /// [`Self::set_hessian`].
+    pub h_full: Vec<f64>,
+    pub h_full_valid: bool,
     pub g: Vec<f64>,
     /// $A_{eq}$, **row-major** `m_eq×n`.
     pub a_eq: Vec<f64>,
@@ -151,6 +155,10 @@ pub(crate) struct ProblemData {
     pub c: Vec<f64>,
     /// $C$ again, column-major `m×n` as given (for $Cx$ over all rows at once).
     pub c_col: Vec<f64>,
+    /// Per column $j$ of $C$: the first row with a non-zero coefficient ($m$ for none), so
+    /// that $Cx$ skips the leading zeros of each column (the condensed MPC's $C$ is block
+    /// lower triangular). Recomputed with `c_col` by [`Self::set_ineq_matrix`].
+    pub c_col_first: Vec<usize>,
     pub lo: Vec<f64>,
     pub hi: Vec<f64>,
     pub c_inv_norm: Vec<f64>,
@@ -168,6 +176,9 @@ pub(crate) struct ProblemData {
     n_bound_check: usize,
     /// $\max(1, \|g\|_\infty)$.
     pub g_scale: f64,
+    /// Bumped (wrapping) whenever the kind of any constraint changes, so that a warm solve can
+    /// tell that the working set's sides are all still finite without looking at them.
+    pub kind_epoch: u64,
     /// Rows of $A_{eq}$ or $C$ that are all zero with some finite bound (they are checked
     /// once per solve for consistency).
     pub n_zero_rows: usize,
@@ -180,6 +191,7 @@ pub(crate) struct ProblemData {
     n_ineq_zero: usize,
 }
 
+#[inline(always)]
 pub(crate) fn check_len(name: &'static str, v: &[f64], expected: usize) -> Result<(), UpdateError> {
     if v.len() == expected {
         Ok(())
@@ -192,6 +204,7 @@ pub(crate) fn check_len(name: &'static str, v: &[f64], expected: usize) -> Resul
     }
 }
 
+#[inline(always)]
 pub(crate) fn check_finite(name: &'static str, v: &[f64]) -> Result<(), UpdateError> {
     // |x| < ∞ fails exactly for a non-finite x: one branch-free pass (it vectorises), a second
     // names the index.
@@ -221,6 +234,7 @@ fn finite_abs_max(m: f64, v: f64) -> f64 {
 
 /// `lo ≤ hi`, no NaN, `lo < +∞`, `hi > -∞` (one branch-free pass; a second one names the
 /// offending index).
+#[inline(always)]
 pub(crate) fn check_bounds(name: &'static str, lo: &[f64], hi: &[f64]) -> Result<(), UpdateError> {
     let mut bad = false;
     for (&l, &h) in lo.iter().zip(hi) {
@@ -250,6 +264,8 @@ impl ProblemData {
             m_eq,
             m,
             h: vec![0.0; n * n],
+            h_full: vec![0.0; n * n],
+            h_full_valid: false,
             g: vec![0.0; n],
             a_eq: vec![0.0; m_eq * n],
             b_eq: vec![0.0; m_eq],
@@ -257,6 +273,7 @@ impl ProblemData {
             eq_kind: vec![Kind::Zero; m_eq],
             c: vec![0.0; m * n],
             c_col: vec![0.0; m * n],
+            c_col_first: vec![m; n],
             lo: vec![f64::NEG_INFINITY; m],
             hi: vec![f64::INFINITY; m],
             c_inv_norm: vec![0.0; m],
@@ -270,6 +287,7 @@ impl ProblemData {
             bound_check: vec![0; n],
             n_bound_check: 0,
             g_scale: 1.0,
+            kind_epoch: 0,
             n_zero_rows: m_eq,
             n_equalities: 0,
             n_eq_equalities: 0,
@@ -310,6 +328,7 @@ impl ProblemData {
     }
 
     /// Stores `g` and its scale.
+    #[inline(always)]
     pub(crate) fn set_linear_cost(&mut self, g: &[f64]) {
         self.g.copy_from_slice(g);
         // max(1, ‖g‖∞) with four independent maxima (g is finite here)
@@ -472,8 +491,36 @@ impl ProblemData {
     /// Stores `h` (only its lower triangle is ever read).
     pub(crate) fn set_hessian(&mut self, h: &[f64]) {
         self.h.copy_from_slice(h);
+        self.h_full_valid = false;
     }
 
+    /// Fills `h_full` from the lower triangle of `h` and marks it valid.
+    pub(crate) fn build_full_hessian(&mut self) {
+        let n = self.n;
+        for j in 0..n {
+            for i in 0..n {
+                self.h_full[j * n + i] = if i >= j {
+                    self.h[j * n + i]
+                } else {
+                    self.h[i * n + j]
+                };
+            }
+        }
+        self.h_full_valid = true;
+    }
+
+    /// $y = Hx$ (from the lower triangle): one dense product when `h_full` is valid, else the
+    /// symmetric product.
+    #[inline(always)]
+    pub(crate) fn hessian_mul<A: Arch>(&self, arch: A, x: &[f64], y: &mut [f64]) {
+        if self.h_full_valid {
+            crate::linalg::vecops::gemv_col(arch, &self.h_full, &x[..self.n], &mut y[..self.n]);
+        } else {
+            crate::linalg::triangular::symv(arch, &self.h, self.n, x, y);
+        }
+    }
+
+    #[inline(always)]
     pub(crate) fn check_linear_cost(&self, g: &[f64]) -> Result<(), UpdateError> {
         check_len("g", g, self.n)?;
         check_finite("g", g)
@@ -519,6 +566,7 @@ impl ProblemData {
             if kind != self.eq_kind[i] {
                 kind_changed = true;
                 self.eq_kind[i] = kind;
+                self.kind_epoch = self.kind_epoch.wrapping_add(1);
             }
         }
         self.n_eq_zero = self.eq_kind.iter().filter(|k| **k == Kind::Zero).count();
@@ -532,6 +580,7 @@ impl ProblemData {
         check_finite("c", c)
     }
 
+    #[inline(always)]
     pub(crate) fn check_ineq_bounds(&self, lo: &[f64], hi: &[f64]) -> Result<(), UpdateError> {
         check_len("lo", lo, self.m)?;
         check_len("hi", hi, self.m)?;
@@ -566,10 +615,15 @@ impl ProblemData {
             self.c_inv_norm[i] = if norm2 > 0.0 { 1.0 / norm2.sqrt() } else { 0.0 };
         }
         self.c_col.copy_from_slice(c);
+        for j in 0..n {
+            let col = &c[j * m..(j + 1) * m];
+            self.c_col_first[j] = col.iter().position(|&v| v != 0.0).unwrap_or(m);
+        }
         self.classify_ineq()
     }
 
     /// Stores `lo`, `hi`; returns whether a row changed between equality and not.
+    #[inline(always)]
     pub(crate) fn set_ineq_bounds(&mut self, lo: &[f64], hi: &[f64]) -> bool {
         self.lo.copy_from_slice(lo);
         self.hi.copy_from_slice(hi);
@@ -578,24 +632,36 @@ impl ProblemData {
 
     /// Recomputes the kinds and the check list of the rows of $C$. Returns whether any row
     /// changed between equality, zero, and inequality (the working set must then be rebuilt).
+    #[inline(always)]
     fn classify_ineq(&mut self) -> bool {
         let m = self.m;
         let (lo, hi, nonzero) = (&self.lo[..m], &self.hi[..m], &self.c_nonzero[..m]);
         // Common case (only the bounds' values moved): every kind is as before, and so are the
         // check list and the counts. One branch-free pass to find out.
-        let mut diff = 0u8;
+        // (In 64-bit lanes, the width of the comparisons, so that the loop vectorises.)
+        let kinds = &self.ineq_kind[..m];
+        let mut diff = 0u64;
         for i in 0..m {
-            let b = Kind::of_bounds(lo[i], hi[i]) as u8;
-            let new = if (b != 0) & !nonzero[i] {
-                Kind::Zero as u8
-            } else {
-                b
-            };
-            diff |= self.ineq_kind[i] as u8 ^ new;
+            let (l, h) = (lo[i], hi[i]);
+            let lf = (l > f64::NEG_INFINITY) as u64;
+            let hf = (h < f64::INFINITY) as u64;
+            let b = lf | hf << 1 | (lf & hf & (l == h) as u64) << 2;
+            // a row with a finite side but no coefficients is a zero row
+            let zero = ((b != 0) & !nonzero[i]) as u64;
+            let new = (zero * Kind::Zero as u64) | ((1 - zero) * b);
+            diff |= kinds[i] as u64 ^ new;
         }
         if diff == 0 {
             return false;
         }
+        self.reclassify_ineq()
+    }
+
+    /// The slow part of [`Self::classify_ineq`]: some kind changed.
+    #[inline(never)]
+    fn reclassify_ineq(&mut self) -> bool {
+        let m = self.m;
+        let (lo, hi, nonzero) = (&self.lo[..m], &self.hi[..m], &self.c_nonzero[..m]);
         let (kinds, check) = (&mut self.ineq_kind[..m], &mut self.ineq_check[..m]);
         let (mut changed, mut count, mut zeros, mut equalities) = (0u8, 0usize, 0usize, 0usize);
         for i in 0..m {
@@ -615,6 +681,7 @@ impl ProblemData {
             equalities += ((new as u8 >> 2) & 1) as usize;
         }
         self.n_ineq_check = count;
+        self.kind_epoch = self.kind_epoch.wrapping_add(1);
         self.n_ineq_zero = zeros;
         self.n_ineq_equalities = equalities;
         self.recount();
@@ -622,6 +689,7 @@ impl ProblemData {
     }
 
     /// Validates simple bounds (`lb`, `ub` of length `n`, or both empty for none).
+    #[inline(always)]
     pub(crate) fn check_simple_bounds(&self, lb: &[f64], ub: &[f64]) -> Result<(), UpdateError> {
         if lb.is_empty() && ub.is_empty() {
             return Ok(());
@@ -633,6 +701,7 @@ impl ProblemData {
 
     /// Stores simple bounds (empty slices: none); returns whether a variable changed between
     /// fixed (`lb == ub`) and not.
+    #[inline(always)]
     pub(crate) fn set_simple_bounds(&mut self, lb: &[f64], ub: &[f64]) -> bool {
         if lb.is_empty() && ub.is_empty() {
             self.lb.fill(f64::NEG_INFINITY);
@@ -644,13 +713,26 @@ impl ProblemData {
         let n = self.n;
         let (lb, ub) = (&self.lb[..n], &self.ub[..n]);
         // Every kind as before: the check list and the counts are too.
-        let mut diff = 0u8;
+        let kinds = &self.bound_kind[..n];
+        let mut diff = 0u64;
         for j in 0..n {
-            diff |= self.bound_kind[j] as u8 ^ Kind::of_bounds(lb[j], ub[j]) as u8;
+            // Kind::code_of_bounds in 64-bit lanes (the loop vectorises)
+            let (l, u) = (lb[j], ub[j]);
+            let lf = (l > f64::NEG_INFINITY) as u64;
+            let uf = (u < f64::INFINITY) as u64;
+            diff |= kinds[j] as u64 ^ (lf | uf << 1 | (lf & uf & (l == u) as u64) << 2);
         }
         if diff == 0 {
             return false;
         }
+        self.reclassify_bounds()
+    }
+
+    /// The slow part of [`Self::set_simple_bounds`]: some kind changed.
+    #[inline(never)]
+    fn reclassify_bounds(&mut self) -> bool {
+        let n = self.n;
+        let (lb, ub) = (&self.lb[..n], &self.ub[..n]);
         let (kinds, check) = (&mut self.bound_kind[..n], &mut self.bound_check[..n]);
         let (mut changed, mut count, mut equalities) = (0u8, 0usize, 0usize);
         for j in 0..n {
@@ -663,6 +745,7 @@ impl ProblemData {
         }
         let structural = changed != 0;
         self.n_bound_check = count;
+        self.kind_epoch = self.kind_epoch.wrapping_add(1);
         self.n_bound_equalities = equalities;
         self.recount();
         structural

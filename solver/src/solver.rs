@@ -328,8 +328,14 @@ impl QpSolver {
     /// # Allocation
     /// None.
     pub fn update_linear_cost(&mut self, g: &[f64]) -> Result<(), UpdateError> {
-        self.data.check_linear_cost(g)?;
-        self.data.set_linear_cost(g);
+        let d = &mut self.data;
+        // Compiled for the detected instruction set (the checks vectorise).
+        dispatch!(self.isa, (d: &mut ProblemData, g: &[f64]) -> Result<(), UpdateError>, |arch| {
+            let _ = arch;
+            d.check_linear_cost(g)?;
+            d.set_linear_cost(g);
+            Ok(())
+        })?;
         self.mark_updated();
         Ok(())
     }
@@ -413,8 +419,14 @@ impl QpSolver {
     /// # Allocation
     /// None.
     pub fn update_ineq_bounds(&mut self, lo: &[f64], hi: &[f64]) -> Result<(), UpdateError> {
-        self.data.check_ineq_bounds(lo, hi)?;
-        self.asw.structure_changed |= self.data.set_ineq_bounds(lo, hi);
+        let d = &mut self.data;
+        // Compiled for the detected instruction set (the checks vectorise).
+        let structural = dispatch!(self.isa, (d: &mut ProblemData, lo: &[f64], hi: &[f64]) -> Result<bool, UpdateError>, |arch| {
+            let _ = arch;
+            d.check_ineq_bounds(lo, hi)?;
+            Ok(d.set_ineq_bounds(lo, hi))
+        })?;
+        self.asw.structure_changed |= structural;
         self.mark_updated();
         Ok(())
     }
@@ -427,8 +439,14 @@ impl QpSolver {
     /// # Allocation
     /// None.
     pub fn update_bounds(&mut self, lb: &[f64], ub: &[f64]) -> Result<(), UpdateError> {
-        self.data.check_simple_bounds(lb, ub)?;
-        self.asw.structure_changed |= self.data.set_simple_bounds(lb, ub);
+        let d = &mut self.data;
+        // Compiled for the detected instruction set (the checks vectorise).
+        let structural = dispatch!(self.isa, (d: &mut ProblemData, lb: &[f64], ub: &[f64]) -> Result<bool, UpdateError>, |arch| {
+            let _ = arch;
+            d.check_simple_bounds(lb, ub)?;
+            Ok(d.set_simple_bounds(lb, ub))
+        })?;
+        self.asw.structure_changed |= structural;
         self.mark_updated();
         Ok(())
     }
@@ -609,6 +627,10 @@ impl QpSolver {
         };
         let status = match self.settings.method {
             QpMethod::ActiveSet => {
+                self.factor.note_solve(arch);
+                if self.factor.inverse_valid && !self.data.h_full_valid {
+                    self.data.build_full_hessian();
+                }
                 let mut budget = Budget {
                     iter: 0,
                     max: self.settings.max_iter,
@@ -667,7 +689,7 @@ impl QpSolver {
         max_viol: f64,
         info: &mut SolveInfo,
     ) -> SolveStatus {
-        self.write_working_set();
+        self.write_working_set(arch);
         let mut res = self.residuals_active(arch, Some(max_viol));
         let gscale = self.data.g_scale;
         let eps = self.factor.eps;
@@ -686,7 +708,7 @@ impl QpSolver {
             }
             active_set::refine(arch, &self.data, &self.factor, &mut self.asw, &self.r);
             info.refinement_steps += 1;
-            self.write_working_set();
+            self.write_working_set(arch);
             res = self.residuals_active(arch, None);
         }
         self.asw.x_prox.copy_from_slice(&self.out.x);
@@ -769,11 +791,19 @@ impl QpSolver {
     /// $x$, $y$ and the states from the working set. Variables whose bound is active are set
     /// to that bound exactly, and every variable is clipped to its bounds (the rounding of the
     /// back substitution, at most a few ulps, is not passed on as a violation).
-    fn write_working_set(&mut self) {
+    #[inline(always)]
+    fn write_working_set<A: Arch>(&mut self, _arch: A) {
         let (d, ws, o) = (&self.data, &self.asw.ws, &mut self.out);
         o.x.copy_from_slice(&self.asw.x);
-        for &j in d.bound_check() {
-            o.x[j] = o.x[j].max(d.lb[j]).min(d.ub[j]);
+        if d.bound_check().len() == d.n {
+            // every variable bounded: one pass the compiler vectorises
+            for ((x, lb), ub) in o.x.iter_mut().zip(&d.lb).zip(&d.ub) {
+                *x = x.max(*lb).min(*ub);
+            }
+        } else {
+            for &j in d.bound_check() {
+                o.x[j] = o.x[j].max(d.lb[j]).min(d.ub[j]);
+            }
         }
         let base = d.m_eq + d.m;
         for pos in 0..ws.k {

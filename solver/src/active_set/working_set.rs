@@ -9,25 +9,43 @@
 //! (Gill, Golub, Murray & Saunders 1974, method C1). Nothing is refactorised per iteration.
 use super::factor::HessianFactor;
 use crate::linalg::triangular::forward_solve;
-use crate::linalg::vecops::{axpy, axpy4, dot, dot4};
+use crate::linalg::vecops::{axpy, axpy4, dot, dot4, trmv};
 use crate::linalg::Arch;
 use crate::problem::{Con, ProblemData};
 
 /// Marker for "not in the working set".
 pub(crate) const NONE: usize = usize::MAX;
 
-/// $z \leftarrow L^{-1} z$ for the unit lower `k×k` factor `lg` (row-major, stride `ldg`),
-/// by columns: each finished entry updates the ones below it (short dependency chains; the
-/// row-oriented form waits for a full dot product per row).
+/// $z \leftarrow L^{-1} z$ for the unit lower `k×k` factor `lg` (row-major, stride `ldg`), by
+/// rows, two at a time: $z_q \mathrel{-}= \sum_{i<q} L_{qi} z_i$ accumulates in a register (the
+/// same operations in the same order as the column-wise form, so the same result), and the
+/// second row takes $z_q$ from that register rather than through memory (the store-to-load
+/// round trip per entry was the critical path of the column-wise form).
 #[inline(always)]
 fn lower_solve<A: Arch>(arch: A, lg: &[f64], ldg: usize, k: usize, z: &mut [f64]) {
     let z = &mut z[..k];
-    for i in 0..k {
-        let zi = z[i];
-        for q in i + 1..k {
-            // z_q -= L_qi z_i
-            z[q] = arch.fma(-lg[q * ldg + i], zi, z[q]);
+    let mut q = 1;
+    while q + 1 < k {
+        let r0 = &lg[q * ldg..q * ldg + q];
+        let r1 = &lg[(q + 1) * ldg..(q + 1) * ldg + q + 1];
+        let (mut a0, mut a1) = (z[q], z[q + 1]);
+        for i in 0..q {
+            let zi = z[i];
+            a0 = arch.fma(-r0[i], zi, a0);
+            a1 = arch.fma(-r1[i], zi, a1);
         }
+        a1 = arch.fma(-r1[q], a0, a1);
+        z[q] = a0;
+        z[q + 1] = a1;
+        q += 2;
+    }
+    if q < k {
+        let row = &lg[q * ldg..q * ldg + q];
+        let mut acc = z[q];
+        for (l, zi) in row.iter().zip(&z[..q]) {
+            acc = arch.fma(-l, *zi, acc);
+        }
+        z[q] = acc;
     }
 }
 
@@ -58,6 +76,8 @@ pub(crate) struct WorkingSet {
     /// Unit lower factor, row-major, stride `ldg`.
     lg: Vec<f64>,
     dg: Vec<f64>,
+    /// $1/D_{ii}$, kept with `dg` (multiplications instead of divisions in the solves).
+    dg_inv: Vec<f64>,
     /// Scratch: $w = L^{-1} r$, $l = D^{-1} w$, singular direction $p$.
     w: Vec<f64>,
     l: Vec<f64>,
@@ -84,6 +104,7 @@ impl WorkingSet {
             free_slots: (0..cap + 1).rev().collect(),
             lg: vec![0.0; cap * cap],
             dg: vec![0.0; cap],
+            dg_inv: vec![0.0; cap],
             w: vec![0.0; cap],
             l: vec![0.0; cap],
             p: vec![0.0; cap],
@@ -130,6 +151,32 @@ impl WorkingSet {
     ) -> f64 {
         let n = self.n;
         let row = &mut self.rows[slot * n..(slot + 1) * n];
+        if f.inverse_valid {
+            // m̃ = s L⁻¹ a as a product with the cached inverse (a bound's is a column of it)
+            let (ld, linv) = (f.ld, &f.linv);
+            let start = match d.con(idx) {
+                Con::Eq(i) => {
+                    trmv(arch, linv, ld, true, &d.a_eq[i * n..(i + 1) * n], row);
+                    0
+                }
+                Con::Ineq(i) => {
+                    trmv(arch, linv, ld, true, &d.c[i * n..(i + 1) * n], row);
+                    0
+                }
+                Con::Bound(j) => {
+                    row.copy_from_slice(&linv[j * ld..j * ld + n]);
+                    j
+                }
+            };
+            if sign < 0.0 {
+                for r in row.iter_mut() {
+                    *r = -*r;
+                }
+            }
+            self.start[slot] = start;
+            let r = &row[start..];
+            return dot(arch, r, r);
+        }
         let start = match d.con(idx) {
             Con::Eq(i) => {
                 for (r, a) in row.iter_mut().zip(&d.a_eq[i * n..(i + 1) * n]) {
@@ -248,7 +295,7 @@ impl WorkingSet {
         // l = D⁻¹ w ; pivot = ‖m̃‖² − wᵀ D⁻¹ w
         let mut pivot = norm2;
         for i in 0..k {
-            let li = self.w[i] / self.dg[i];
+            let li = self.w[i] * self.dg_inv[i];
             self.l[i] = li;
             pivot -= li * self.w[i];
         }
@@ -257,6 +304,7 @@ impl WorkingSet {
         }
         self.lg[k * ldg..k * ldg + k].copy_from_slice(&self.l[..k]);
         self.dg[k] = pivot;
+        self.dg_inv[k] = 1.0 / pivot;
         self.con[k] = idx;
         self.sign[k] = sign;
         self.fixed[k] = fixed;
@@ -289,7 +337,7 @@ impl WorkingSet {
         let (k, ldg) = (self.k, self.ldg);
         lower_solve(arch, &self.lg, ldg, k, z);
         for i in 0..k {
-            z[i] /= self.dg[i];
+            z[i] *= self.dg_inv[i];
         }
         // z ← L⁻ᵀ z by rows from the bottom: z[..q] -= z_q L[q, ..q] (scalar: the next step
         // reads what this one wrote, and k is small)
@@ -334,6 +382,7 @@ impl WorkingSet {
             let beta = p * alpha / dbar;
             alpha = alpha * di / dbar;
             self.dg[i] = dbar;
+            self.dg_inv[i] = 1.0 / dbar;
             for q in i + 1..k {
                 // w_q -= p L_qi ; L̄_qi = L_qi + β w_q
                 let lqi = self.lg[q * ldg + i];
@@ -361,6 +410,7 @@ impl WorkingSet {
             self.lambda_star[i - 1] = self.lambda_star[i];
             self.dt[i - 1] = self.dt[i];
             self.dg[i - 1] = self.dg[i];
+            self.dg_inv[i - 1] = self.dg_inv[i];
             self.pos_of[self.con[i - 1]] = i - 1;
         }
         self.k = k - 1;

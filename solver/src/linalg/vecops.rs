@@ -176,8 +176,16 @@ pub(crate) fn axpy4<A: Arch>(
 /// masked tail. No horizontal sums, unlike a row-major product of dot products.
 #[inline(always)]
 pub(crate) fn gemv_col<A: Arch>(arch: A, a: &[f64], x: &[f64], y: &mut [f64]) {
+    gemv_ld(arch, a, y.len(), x, y);
+}
+
+/// As [`gemv_col`] with leading dimension `lda` ≥ `y.len()`: column $j$ of $A$ is
+/// `a[j*lda .. j*lda + m]`. Allocation: none.
+#[inline(always)]
+pub(crate) fn gemv_ld<A: Arch>(arch: A, a: &[f64], lda: usize, x: &[f64], y: &mut [f64]) {
     let (m, n) = (y.len(), x.len());
-    let a = &a[..m * n];
+    assert!(lda >= m);
+    let a = &a[..(n.max(1) - 1) * lda + if n > 0 { m } else { 0 }];
     let pa = a.as_ptr();
     let py = y.as_mut_ptr();
     let mut r = 0;
@@ -189,7 +197,7 @@ pub(crate) fn gemv_col<A: Arch>(arch: A, a: &[f64], x: &[f64], y: &mut [f64]) {
                 // SAFETY: j < n and r + 4q + 4 <= m, inside the m·n entries of `a`.
                 *acc = arch.vfma(
                     xv,
-                    unsafe { arch.load_ptr(pa.add(j * m + r + 4 * q)) },
+                    unsafe { arch.load_ptr(pa.add(j * lda + r + 4 * q)) },
                     *acc,
                 );
             }
@@ -206,10 +214,10 @@ pub(crate) fn gemv_col<A: Arch>(arch: A, a: &[f64], x: &[f64], y: &mut [f64]) {
         while j + 2 <= n {
             // SAFETY: j + 1 < n and r + 4 <= m.
             unsafe {
-                a0 = arch.vfma(arch.splat(x[j]), arch.load_ptr(pa.add(j * m + r)), a0);
+                a0 = arch.vfma(arch.splat(x[j]), arch.load_ptr(pa.add(j * lda + r)), a0);
                 a1 = arch.vfma(
                     arch.splat(x[j + 1]),
-                    arch.load_ptr(pa.add((j + 1) * m + r)),
+                    arch.load_ptr(pa.add((j + 1) * lda + r)),
                     a1,
                 );
             }
@@ -219,7 +227,7 @@ pub(crate) fn gemv_col<A: Arch>(arch: A, a: &[f64], x: &[f64], y: &mut [f64]) {
             // SAFETY: j < n and r + 4 <= m.
             a0 = arch.vfma(
                 arch.splat(x[j]),
-                unsafe { arch.load_ptr(pa.add(j * m + r)) },
+                unsafe { arch.load_ptr(pa.add(j * lda + r)) },
                 a0,
             );
         }
@@ -230,7 +238,7 @@ pub(crate) fn gemv_col<A: Arch>(arch: A, a: &[f64], x: &[f64], y: &mut [f64]) {
     if r < m {
         let mut acc = arch.zero();
         for (j, &xj) in x.iter().enumerate() {
-            let col = &a[j * m + r..(j + 1) * m];
+            let col = &a[j * lda + r..j * lda + m];
             acc = arch.vfma(arch.splat(xj), arch.load_partial(col), acc);
         }
         arch.store_partial(acc, &mut y[r..]);
@@ -238,6 +246,140 @@ pub(crate) fn gemv_col<A: Arch>(arch: A, a: &[f64], x: &[f64], y: &mut [f64]) {
 }
 
 /// $x \leftarrow a x$.
+/// `acc[q] += Σ_{j ∈ cols} x_j · a[j·lda + r + 4q .. +4]` for the chunks `q ∈ Q0..Q1` of one
+/// 32-row block (the others are known to be zero in these columns).
+///
+/// # Safety
+/// Every column of `cols` must have the rows `r..r+32` inside `a` (`pa` its start).
+#[inline(always)]
+unsafe fn block_cols<A: Arch, const Q0: usize, const Q1: usize>(
+    arch: A,
+    acc: &mut [A::V; 8],
+    pa: *const f64,
+    lda: usize,
+    r: usize,
+    cols: std::ops::Range<usize>,
+    x: &[f64],
+) {
+    for j in cols {
+        let xv = arch.splat(x[j]);
+        for q in Q0..Q1 {
+            // SAFETY: the caller's contract.
+            acc[q] = arch.vfma(
+                xv,
+                unsafe { arch.load_ptr(pa.add(j * lda + r + 4 * q)) },
+                acc[q],
+            );
+        }
+    }
+}
+
+/// As [`gemv_col`] for a column-major `m×n` matrix whose column $j$ is zero above row
+/// `first[j]`: in each block of 32 rows a column starts at its first non-zero four-row chunk
+/// (or is skipped), the rest of the rows are dense. The skipped products are exact zeros.
+/// Allocation: none.
+#[inline(always)]
+pub(crate) fn gemv_col_skip<A: Arch>(
+    arch: A,
+    a: &[f64],
+    first: &[usize],
+    x: &[f64],
+    y: &mut [f64],
+) {
+    let (m, n) = (y.len(), x.len());
+    let first = &first[..n];
+    let a = &a[..m * n];
+    let pa = a.as_ptr();
+    let mut r = 0;
+    while r + 32 <= m {
+        let mut acc = [arch.zero(); 8];
+        for j in 0..n {
+            let f = first[j];
+            if f >= r + 32 {
+                continue;
+            }
+            let c = j..j + 1;
+            // SAFETY: r + 32 <= m and j < n: the rows r..r+32 of column j lie inside a.
+            unsafe {
+                match f.saturating_sub(r) / 4 {
+                    0 => block_cols::<A, 0, 8>(arch, &mut acc, pa, m, r, c, x),
+                    1 => block_cols::<A, 1, 8>(arch, &mut acc, pa, m, r, c, x),
+                    2 => block_cols::<A, 2, 8>(arch, &mut acc, pa, m, r, c, x),
+                    3 => block_cols::<A, 3, 8>(arch, &mut acc, pa, m, r, c, x),
+                    4 => block_cols::<A, 4, 8>(arch, &mut acc, pa, m, r, c, x),
+                    5 => block_cols::<A, 5, 8>(arch, &mut acc, pa, m, r, c, x),
+                    6 => block_cols::<A, 6, 8>(arch, &mut acc, pa, m, r, c, x),
+                    _ => block_cols::<A, 7, 8>(arch, &mut acc, pa, m, r, c, x),
+                }
+            }
+        }
+        for (q, acc) in acc.iter().enumerate() {
+            // SAFETY: r + 4q + 4 <= m = y.len().
+            unsafe { arch.store_ptr(*acc, y.as_mut_ptr().add(r + 4 * q)) };
+        }
+        r += 32;
+    }
+    if r < m {
+        if n == 0 {
+            y[r..].fill(0.0);
+        } else {
+            gemv_ld(arch, &a[r..], m, x, &mut y[r..]);
+        }
+    }
+}
+
+/// $y = T x$ for a triangular `n×n` matrix `a` stored column-major with leading dimension `lda`
+/// ≥ n, **with exact zeros on the other side of the diagonal** (lower: above it; upper: below).
+/// Rows in blocks of 32 skip the columns and the four-row chunks that are zero, about half of
+/// the work and of the matrix read; the remaining rows use [`gemv_ld`] (the zeros make it
+/// exact). Allocation: none.
+#[inline(always)]
+pub(crate) fn trmv<A: Arch>(arch: A, a: &[f64], lda: usize, lower: bool, x: &[f64], y: &mut [f64]) {
+    let n = y.len();
+    let x = &x[..n];
+    assert!(lda >= n && a.len() >= lda * n);
+    let pa = a.as_ptr();
+    let mut r = 0;
+    while r + 32 <= n {
+        let mut acc = [arch.zero(); 8];
+        // SAFETY: r + 32 <= n <= lda and every column index is < n, so each access
+        // a[j·lda + r + 4q .. +4] lies inside a (len ≥ lda·n).
+        unsafe {
+            if lower {
+                // columns left of the block: full; inside: chunk q from column group q on
+                block_cols::<A, 0, 8>(arch, &mut acc, pa, lda, r, 0..r, x);
+                block_cols::<A, 0, 8>(arch, &mut acc, pa, lda, r, r..r + 4, x);
+                block_cols::<A, 1, 8>(arch, &mut acc, pa, lda, r, r + 4..r + 8, x);
+                block_cols::<A, 2, 8>(arch, &mut acc, pa, lda, r, r + 8..r + 12, x);
+                block_cols::<A, 3, 8>(arch, &mut acc, pa, lda, r, r + 12..r + 16, x);
+                block_cols::<A, 4, 8>(arch, &mut acc, pa, lda, r, r + 16..r + 20, x);
+                block_cols::<A, 5, 8>(arch, &mut acc, pa, lda, r, r + 20..r + 24, x);
+                block_cols::<A, 6, 8>(arch, &mut acc, pa, lda, r, r + 24..r + 28, x);
+                block_cols::<A, 7, 8>(arch, &mut acc, pa, lda, r, r + 28..r + 32, x);
+            } else {
+                // inside the block: chunk q up to column group q; columns right of it: full
+                block_cols::<A, 0, 1>(arch, &mut acc, pa, lda, r, r..r + 4, x);
+                block_cols::<A, 0, 2>(arch, &mut acc, pa, lda, r, r + 4..r + 8, x);
+                block_cols::<A, 0, 3>(arch, &mut acc, pa, lda, r, r + 8..r + 12, x);
+                block_cols::<A, 0, 4>(arch, &mut acc, pa, lda, r, r + 12..r + 16, x);
+                block_cols::<A, 0, 5>(arch, &mut acc, pa, lda, r, r + 16..r + 20, x);
+                block_cols::<A, 0, 6>(arch, &mut acc, pa, lda, r, r + 20..r + 24, x);
+                block_cols::<A, 0, 7>(arch, &mut acc, pa, lda, r, r + 24..r + 28, x);
+                block_cols::<A, 0, 8>(arch, &mut acc, pa, lda, r, r + 28..r + 32, x);
+                block_cols::<A, 0, 8>(arch, &mut acc, pa, lda, r, r + 32..n, x);
+            }
+            for (q, acc) in acc.iter().enumerate() {
+                arch.store_ptr(*acc, y.as_mut_ptr().add(r + 4 * q));
+            }
+        }
+        r += 32;
+    }
+    if r < n {
+        // the remaining rows, dense (the zeros of the other triangle make it exact)
+        gemv_ld(arch, &a[r..], lda, x, &mut y[r..]);
+    }
+}
+
 #[inline(always)]
 pub(crate) fn scale(a: f64, x: &mut [f64]) {
     for v in x {
@@ -246,6 +388,35 @@ pub(crate) fn scale(a: f64, x: &mut [f64]) {
 }
 
 /// $\|x\|_\infty$ (0 for an empty slice; NaN if an entry is NaN).
+/// [`norm_inf`] four lanes at a time; a NaN or an overflowing sum of the entries sends it to
+/// the scalar form, so that the result is the same. Allocation: none.
+#[inline(always)]
+pub(crate) fn norm_inf_v<A: Arch>(arch: A, x: &[f64]) -> f64 {
+    let n = x.len();
+    let px = x.as_ptr();
+    let (mut m, mut s) = (arch.zero(), arch.zero());
+    let mut o = 0;
+    while o + 4 <= n {
+        // SAFETY: o + 4 <= n.
+        let v = unsafe { arch.load_ptr(px.add(o)) };
+        m = arch.vmax_abs(m, v);
+        s = arch.vadd(s, v);
+        o += 4;
+    }
+    let mut r = arch.hmax(m);
+    let mut sum = arch.hsum(s);
+    for &v in &x[o..] {
+        let a = v.abs();
+        r = if a > r { a } else { r };
+        sum += v;
+    }
+    if sum.is_finite() {
+        r
+    } else {
+        norm_inf(x)
+    }
+}
+
 #[inline(always)]
 pub(crate) fn norm_inf(x: &[f64]) -> f64 {
     let mut m = 0.0f64;
@@ -280,6 +451,55 @@ mod tests {
             axpy(Portable, 2.0, &x, &mut z);
             for i in 0..n {
                 assert!((z[i] - (y[i] + 2.0 * x[i])).abs() <= 1e-15);
+            }
+        }
+    }
+
+    #[test]
+    fn trmv_matches_the_dense_product() {
+        for n in [0usize, 1, 5, 31, 32, 33, 40, 64, 70] {
+            let lda = n.div_ceil(4) * 4 + 4;
+            for lower in [true, false] {
+                let mut a = vec![0.0; lda * n];
+                for j in 0..n {
+                    for i in 0..n {
+                        if (lower && i >= j) || (!lower && i <= j) {
+                            a[j * lda + i] = ((i * 7 + j * 3) as f64 * 0.37).sin();
+                        }
+                    }
+                }
+                let x: Vec<f64> = (0..n).map(|i| (i as f64 * 0.91).cos()).collect();
+                let mut y = vec![f64::NAN; n];
+                trmv(Portable, &a, lda, lower, &x, &mut y);
+                for i in 0..n {
+                    let naive: f64 = (0..n).map(|j| a[j * lda + i] * x[j]).sum();
+                    assert!((y[i] - naive).abs() <= 1e-13, "n={n} lower={lower} i={i}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn gemv_col_skip_matches_gemv_col() {
+        for m in [0usize, 3, 32, 36, 64, 70] {
+            for n in [0usize, 1, 7, 32] {
+                let mut a: Vec<f64> = (0..m * n).map(|i| (i as f64 * 0.37).sin()).collect();
+                let mut first = vec![m; n];
+                for j in 0..n {
+                    let f = (j * 5) % (m + 1);
+                    a[j * m..j * m + f].fill(0.0);
+                    first[j] = a[j * m..(j + 1) * m]
+                        .iter()
+                        .position(|&v| v != 0.0)
+                        .unwrap_or(m);
+                }
+                let x: Vec<f64> = (0..n).map(|i| (i as f64 * 0.91).cos()).collect();
+                let (mut y, mut z) = (vec![f64::NAN; m], vec![f64::NAN; m]);
+                gemv_col_skip(Portable, &a, &first, &x, &mut y);
+                gemv_col(Portable, &a, &x, &mut z);
+                for i in 0..m {
+                    assert!((y[i] - z[i]).abs() <= 1e-13, "m={m} n={n} i={i}");
+                }
             }
         }
     }
