@@ -94,6 +94,15 @@ impl Kind {
         lf | hf << 1 | (lf & hf & eq) << 2
     }
 
+    /// [`Kind::code_of_bounds`] in 64-bit lanes, the width of the comparisons, so that a loop
+    /// over many rows vectorises.
+    #[inline(always)]
+    pub(crate) fn code_of_bounds_u64(lo: f64, hi: f64) -> u64 {
+        let lf = (lo > f64::NEG_INFINITY) as u64;
+        let hf = (hi < f64::INFINITY) as u64;
+        lf | hf << 1 | (lf & hf & (lo == hi) as u64) << 2
+    }
+
     /// The kind of a bound code from [`Kind::of_bounds`] (`0..=3` or `7`).
     #[inline(always)]
     pub(crate) fn of_code(code: u8) -> Kind {
@@ -642,10 +651,7 @@ impl ProblemData {
         let kinds = &self.ineq_kind[..m];
         let mut diff = 0u64;
         for i in 0..m {
-            let (l, h) = (lo[i], hi[i]);
-            let lf = (l > f64::NEG_INFINITY) as u64;
-            let hf = (h < f64::INFINITY) as u64;
-            let b = lf | hf << 1 | (lf & hf & (l == h) as u64) << 2;
+            let b = Kind::code_of_bounds_u64(lo[i], hi[i]);
             // a row with a finite side but no coefficients is a zero row
             let zero = ((b != 0) & !nonzero[i]) as u64;
             let new = (zero * Kind::Zero as u64) | ((1 - zero) * b);
@@ -716,11 +722,7 @@ impl ProblemData {
         let kinds = &self.bound_kind[..n];
         let mut diff = 0u64;
         for j in 0..n {
-            // Kind::code_of_bounds in 64-bit lanes (the loop vectorises)
-            let (l, u) = (lb[j], ub[j]);
-            let lf = (l > f64::NEG_INFINITY) as u64;
-            let uf = (u < f64::INFINITY) as u64;
-            diff |= kinds[j] as u64 ^ (lf | uf << 1 | (lf & uf & (l == u) as u64) << 2);
+            diff |= kinds[j] as u64 ^ Kind::code_of_bounds_u64(lb[j], ub[j]);
         }
         if diff == 0 {
             return false;
