@@ -2,8 +2,8 @@
 //! 1 kHz, the controller at 200 Hz on the state estimator, obstacles from the perception model.
 //!
 //! `thin-plane`, `long-bricks`, `drive`, `moonwalk` and `walk` pass every check of their `[checks]`
-//! table. `bound` falls in its two-wheel phase; its full check is
-//! `#[ignore]`d and documented.
+//! table. `bound` balances through its two-wheel phase (tested) but falls at the front
+//! touchdown; its full check is `#[ignore]`d and documented.
 
 use hylo::run::{run_scenario, RunOptions, ScenarioResult};
 use hylo::scenario::Scenario;
@@ -73,11 +73,65 @@ fn moonwalk_passes_its_checks() {
     assert_all_pass("moonwalk");
 }
 
-/// The bound's two-wheel phase is statically unstable for a position-controlled robot: the CoM
-/// must balance over the hind axle for about 3 s; without balance feedback through the wheels the
-/// closed loop falls (see the README's "Known limits").
+/// Largest |pitch| (rad) of the bound while the front pair swings, up to 0.3 s before its planned
+/// touchdown (the touchdown itself is where the bound still falls), and how long that swing is.
+fn bound_front_swing_pitch(balance_gain: f64) -> (f64, f64) {
+    let s = Scenario::shipped("bound")
+        .expect("shipped scenario")
+        .expect("parses");
+    let mut options = RunOptions::default();
+    options.controller.balance.gain = balance_gain;
+    let r = run_scenario(&s, &options).expect("runs");
+    // legs in the description's order: lf, rf, lh, rh
+    let front_up = |x: &hylo::run::Sample| !x.support[0] && !x.support[1];
+    let start = r
+        .samples
+        .iter()
+        .position(front_up)
+        .expect("the front pair lifts");
+    let len = r.samples[start..]
+        .iter()
+        .position(|x| !front_up(x))
+        .unwrap_or(r.samples.len() - start);
+    let (t0, t1) = (r.samples[start].time, r.samples[start + len - 1].time);
+    let pitch = r.samples[start..start + len]
+        .iter()
+        .filter(|x| x.time <= t1 - 0.3)
+        .map(|x| x.roll_pitch[1].abs())
+        .fold(0.0, f64::max);
+    (pitch, t1 - t0)
+}
+
+/// The line-support balance carries the robot on its hind axle through the whole front-pair swing
+/// of the bound (4.4 s): within 8° of pitch (5.6° at the lift-off transient, 2-3° after it),
+/// where without it the robot tips over.
 #[test]
-#[ignore = "bound falls in its two-wheel phase (no balance feedback yet); run with --ignored"]
+fn bound_balances_on_the_hind_axle_through_the_front_swing() {
+    let (pitch, swing) = bound_front_swing_pitch(4.0);
+    println!(
+        "with the balance: front swing {swing:.2} s, max |pitch| {:.2}°",
+        pitch.to_degrees()
+    );
+    assert!(swing > 3.0, "the front pair swung only {swing} s");
+    assert!(
+        pitch < 8f64.to_radians(),
+        "pitch reached {:.1}°",
+        pitch.to_degrees()
+    );
+    let (pitch, _) = bound_front_swing_pitch(0.0);
+    println!("without: max |pitch| {:.2}°", pitch.to_degrees());
+    assert!(
+        pitch > 10f64.to_radians(),
+        "without the balance the pitch stayed at {:.1}°",
+        pitch.to_degrees()
+    );
+}
+
+/// The bound still falls at the front pair's touchdown: the hind pair lifts 0.7 s later, and the
+/// CoM's rush from the hind to the front axle pitches the robot back (see the README's "Known
+/// limits").
+#[test]
+#[ignore = "bound falls at the front pair's touchdown; run with --ignored"]
 fn bound_passes_its_checks() {
     assert_all_pass("bound");
 }

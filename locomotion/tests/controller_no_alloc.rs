@@ -61,6 +61,9 @@ fn timeline() -> Vec<(f64, ControlCommand)> {
         (2.0, c(ControlMode::Stop, 0.0, 0.0, 0.0)),
         (14.0, c(ControlMode::HybridCrossing, 0.15, 0.0, 0.0)),
         (2.0, c(ControlMode::Stop, 0.0, 0.0, 0.0)),
+        // a plane across both sides: the front pair, then the hind pair (line-support balance)
+        (14.0, c(ControlMode::HybridCrossing, 0.15, 0.0, 0.0)),
+        (2.0, c(ControlMode::Stop, 0.0, 0.0, 0.0)),
         (8.0, c(ControlMode::Walk, 0.1, 0.0, 0.0)),
         (8.0, c(ControlMode::Moonwalk, 0.1, 0.0, 0.0)),
         (2.0, c(ControlMode::Home, 0.0, 0.0, 0.0)),
@@ -99,6 +102,8 @@ fn run<K: Kinematics + Clone>(name: &str, kin: K) -> usize {
     let mut faults = 0usize;
     let mut first_allocating_tick = None;
     let mut swing_ticks = [0usize; 3];
+    let mut balance_ticks = 0usize;
+    let mut crossings = 0usize;
 
     let timeline = timeline();
     COUNTING.store(true, Ordering::SeqCst);
@@ -112,7 +117,14 @@ fn run<K: Kinematics + Clone>(name: &str, kin: K) -> usize {
                 c.position.x + 1.0 * co - 0.3 * s,
                 c.position.y + 1.0 * s + 0.3 * co,
             );
-            obstacles[0] = Obstacle::resting(x, y, 0.0, c.yaw, Vector3::new(0.05, 0.4, 0.1));
+            // first a thin plane on the left, then a plane across both sides
+            obstacles[0] = if crossings == 0 {
+                Obstacle::resting(x, y, 0.0, c.yaw, Vector3::new(0.05, 0.4, 0.1))
+            } else {
+                let (x, y) = (c.position.x + 1.0 * co, c.position.y + 1.0 * s);
+                Obstacle::resting(x, y, 0.0, c.yaw, Vector3::new(0.05, 1.2, 0.05))
+            };
+            crossings += 1;
         }
         for k in 0..n {
             // Perception re-reports the obstacles at 20 Hz.
@@ -150,6 +162,9 @@ fn run<K: Kinematics + Clone>(name: &str, kin: K) -> usize {
                 first_allocating_tick = Some(ticks);
             }
             assert!(out.command.is_finite());
+            if out.report.balance.is_some() {
+                balance_ticks += 1;
+            }
             if ctrl.contacts().any(|c| !c) {
                 match cmd.mode {
                     ControlMode::HybridCrossing => swing_ticks[0] += 1,
@@ -176,6 +191,10 @@ fn run<K: Kinematics + Clone>(name: &str, kin: K) -> usize {
         "{name}: swing ticks {swing_ticks:?}"
     );
     assert_eq!(faults, 1, "{name}: exactly the corrupted tick faults");
+    assert!(
+        balance_ticks > 50,
+        "{name}: the plane across gave {balance_ticks} line-support balance ticks"
+    );
     allocations
 }
 

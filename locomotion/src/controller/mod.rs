@@ -24,10 +24,13 @@
 //! (the last safe posture, wheels braking to zero speed), says why in [`TickReport::fault`], and the
 //! next good tick restarts the layers from the measured state. A command is never NaN.
 
+mod balance;
 mod command;
 mod report;
 mod settings;
 
+use balance::LineBalance;
+pub use balance::{BalanceReport, BalanceSettings};
 pub use command::{ControlCommand, ControlMode, JointCommand, MeasuredState};
 pub use report::{ControllerFault, MpcSummary, TickReport};
 pub use settings::{BaseFeedback, ControllerSettings, ControllerSettingsError};
@@ -126,6 +129,8 @@ impl TickStage {
 pub struct Controller<K: Kinematics> {
     kin: K,
     kin_ws: K::Workspace,
+    /// The line-support balance's state and buffers.
+    balance: LineBalance<K::Workspace>,
     description: ResolvedDescription,
     settings: ControllerSettings,
     dt: f64,
@@ -225,6 +230,7 @@ impl<K: Kinematics> Controller<K> {
         let home = description.home.clone();
         Ok(Self {
             kin_ws,
+            balance: LineBalance::new(kin.new_workspace(), n_legs, nv),
             dt,
             planner,
             mpc,
@@ -549,6 +555,21 @@ impl<K: Kinematics> Controller<K> {
             t.ground_normal = n;
         }
 
+        // --- Balance on a line support: the robot rolls off the plan under its capture point
+        self.report.balance = self
+            .balance
+            .tick(
+                &self.kin,
+                &self.description,
+                &self.settings.balance,
+                &self.planner.output().feet,
+                measured,
+                &com_ref.state,
+                &self.v_ref,
+                terrain,
+                &self.targets,
+            )
+            .map_err(ControllerFault::Kinematics)?;
         // --- Whole-body IK (paper Sec. III, Eq. 14)
         self.ik
             .assemble(&self.ik_model, &fk, &self.targets, self.dt)
@@ -572,6 +593,10 @@ impl<K: Kinematics> Controller<K> {
         )
         .map_err(ControllerFault::Kinematics)?;
         std::mem::swap(&mut self.q_ref, &mut self.q_next);
+        // the balance's rolling: the wheels turn further than the IK's plan
+        for (leg, rate) in self.description.legs.iter().zip(self.balance.wheel_rates()) {
+            self.q_ref[leg.wheel_q] += rate * self.dt;
+        }
         let (bq, bv, dof) = (self.kin.base().nq(), self.kin.base().nv(), self.kin.dof());
         self.command
             .position
@@ -586,6 +611,16 @@ impl<K: Kinematics> Controller<K> {
             .zip(&self.description.legs)
         {
             *w = self.v_ref[leg.wheel_v];
+        }
+        for (i, (leg, rate)) in self
+            .description
+            .legs
+            .iter()
+            .zip(self.balance.wheel_rates())
+            .enumerate()
+        {
+            self.command.wheel_velocity[i] += rate;
+            self.command.velocity[leg.wheel_v - bv] += rate;
         }
         self.report.time = time;
         observer(TickStage::Output);
@@ -686,6 +721,7 @@ impl<K: Kinematics> Controller<K> {
             .map_err(ControllerFault::Planner)?;
         self.mpc.reset();
         self.ik.reset();
+        self.balance.reset();
         self.clock = Some(time);
         self.faulted = false;
         self.report.initialised = true;
@@ -716,7 +752,11 @@ impl<K: Kinematics> Controller<K> {
         // the gaits take the heading only: the IMU's yaw does not drift with the steps, the leg
         // odometry's position does (it cannot see stance wheels creeping), and re-registering to it
         // made the moonwalk's tracking 2.4 times worse (8 -> 19 mm RMS) for a 15 % gain in the walk
-        let delta = if whole_plan {
+        // on a line support the balance rolls the wheels under the robot, and registering the IK's
+        // base to the robot there would roll them back (the base feedback resumes once more
+        // wheels are down)
+        let balancing = self.report.balance.is_some();
+        let delta = if whole_plan || balancing {
             Vector2::zeros()
         } else {
             a * (Vector2::new(m.q[0], m.q[1]) - pivot)

@@ -106,6 +106,8 @@ pub struct TickReport {
     pub mpc: Option<MpcSummary>,
     /// The IK's report.
     pub ik: Option<IkReport>,
+    /// The line-support balance, on ticks with two wheels on the ground.
+    pub balance: Option<super::BalanceReport>,
 }
 
 impl TickReport {

@@ -2,6 +2,7 @@
 
 use hylo_solver::QpSettings;
 
+use super::BalanceSettings;
 use crate::com_mpc::{ComMpcSettings, ZmpReference};
 use crate::footstep::PlannerSettings;
 use crate::wbik::WholeBodyIkSettings;
@@ -75,6 +76,8 @@ pub struct ControllerSettings {
     pub gait_zmp_reference: ZmpReference,
     /// The whole-body IK's weights and gains (paper Sec. III, Table I).
     pub ik: WholeBodyIkSettings,
+    /// Capture-point feedback through the wheels while two wheels carry the robot (the bound).
+    pub balance: BalanceSettings,
     /// The IK's QP solver settings. *Setup-only.*
     #[cfg_attr(feature = "serde", serde(skip))]
     pub ik_solver: QpSettings,
@@ -96,6 +99,7 @@ impl Default for ControllerSettings {
             mpc: ComMpcSettings::default(),
             gait_zmp_reference: ZmpReference::Inset { margin: 0.05 },
             ik: WholeBodyIkSettings::default(),
+            balance: BalanceSettings::default(),
             ik_solver: QpSettings::default(),
         }
     }
@@ -179,6 +183,31 @@ impl ControllerSettings {
                     reason: "must be a finite positive number",
                 });
             }
+        }
+        let b = self.balance;
+        if !(b.gain.is_finite() && b.gain >= 0.0) {
+            return Err(ControllerSettingsError::OutOfRange {
+                name: "balance.gain",
+                reason: "must be a finite non-negative number",
+            });
+        }
+        if !(b.position_gain.is_finite() && b.position_gain >= 0.0) {
+            return Err(ControllerSettingsError::OutOfRange {
+                name: "balance.position_gain",
+                reason: "must be a finite non-negative number",
+            });
+        }
+        if !(b.lift_clearance.is_finite() && b.lift_clearance >= 0.0) {
+            return Err(ControllerSettingsError::OutOfRange {
+                name: "balance.lift_clearance",
+                reason: "must be a finite non-negative number",
+            });
+        }
+        if !(b.max_speed.is_finite() && b.max_speed > 0.0) {
+            return Err(ControllerSettingsError::OutOfRange {
+                name: "balance.max_speed",
+                reason: "must be a finite positive number",
+            });
         }
         self.ik.validate()?;
         Ok(())
