@@ -109,6 +109,9 @@ pub struct Sample {
     pub normal_force: Vec<f64>,
     /// The tick ended in a fault.
     pub fault: bool,
+    /// The line-support balance's extra rolling speed across its segment (m/s), on ticks it
+    /// acted (two wheels carrying the robot); NaN otherwise.
+    pub balance_speed: f64,
 }
 
 /// RMS tracking errors (m) between the three curves of paper Fig. 6.
@@ -170,6 +173,8 @@ pub struct Figures {
     pub first_fault: Option<String>,
     /// Ticks the IK solved its relaxed fallback.
     pub relaxed_ik_ticks: usize,
+    /// Ticks the line-support balance acted (two wheels carrying the robot).
+    pub balance_ticks: usize,
     /// Lift-offs per leg.
     pub swings: Vec<usize>,
     /// Crossing patterns the planner used.
@@ -264,6 +269,9 @@ pub fn run_scenario(scenario: &Scenario, options: &RunOptions) -> Result<Scenari
                 figures.relaxed_ik_ticks += 1;
             }
         }
+        if report.balance.is_some() {
+            figures.balance_ticks += 1;
+        }
         if let Some(f) = &report.fault {
             figures.fault_ticks += 1;
             if figures.first_fault.is_none() {
@@ -335,6 +343,7 @@ pub fn run_scenario(scenario: &Scenario, options: &RunOptions) -> Result<Scenari
                 .map(|i| wheel_of_leg[i].map_or(f64::NAN, |w| wheels[w].normal_force))
                 .collect(),
             fault: report.fault.is_some(),
+            balance_speed: report.balance.map_or(f64::NAN, |b| b.speed),
         });
         if let Some(p) = options.progress {
             if k % 200 == 0 || k + 1 == ticks {

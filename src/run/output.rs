@@ -86,7 +86,7 @@ pub fn trace_csv(result: &ScenarioResult) -> String {
             ",support_{leg},slip_long_{leg},slip_lat_{leg},force_{leg}"
         );
     }
-    s.push_str(",roll,pitch,base_height,est_err_x,est_err_y,est_err_z,fault\n");
+    s.push_str(",roll,pitch,base_height,est_err_x,est_err_y,est_err_z,fault,balance_speed\n");
     for r in &result.samples {
         let _ = write!(s, "{:.4}", r.time);
         for v in &r.com {
@@ -107,14 +107,15 @@ pub fn trace_csv(result: &ScenarioResult) -> String {
         let e = r.estimator_error;
         let _ = writeln!(
             s,
-            ",{:.5},{:.5},{:.5},{:.5},{:.5},{:.5},{}",
+            ",{:.5},{:.5},{:.5},{:.5},{:.5},{:.5},{},{:.4}",
             r.roll_pitch[0],
             r.roll_pitch[1],
             r.base_height,
             e.x,
             e.y,
             e.z,
-            u8::from(r.fault)
+            u8::from(r.fault),
+            r.balance_speed
         );
     }
     s

@@ -23,9 +23,10 @@
 //! (registering it to the robot would roll the wheels back onto the plan, the opposite of what
 //! balances it: with it, the robot fell as before); the feedback resumes once more wheels are down.
 //!
-//! Which wheels carry the robot is measured, not planned: the two planned supporting wheels
-//! balance only once every other wheel's measured contact point is
-//! [`BalanceSettings::lift_clearance`] above the terrain, until one touches down again.
+//! Which wheels carry the robot is measured, not planned: it balances whenever exactly two
+//! wheels are down, every other wheel's measured contact point
+//! [`BalanceSettings::lift_clearance`] above the terrain (a planned lift-off counts once the
+//! wheels are up indeed, a planned touchdown once they are down).
 
 use hylo_dynamics::Terrain;
 use hylo_robot::{Kinematics, Placements};
@@ -34,11 +35,14 @@ use nalgebra::{DMatrix, Vector2, Vector3};
 use super::MeasuredState;
 use crate::com_mpc::ComState;
 use crate::description::ResolvedDescription;
-use crate::footstep::FootReference;
 use crate::wbik::IkTargets;
 
 /// Gravity (m/s²) of the pendulum's ω = √(g/h).
 const GRAVITY: f64 = 9.81;
+
+/// Tilt rate (rad/s) of the measured base against the IK's above which the wheels' heights are
+/// looked at although the plan has every wheel down (a robot tipping off two of its wheels).
+const TIPPING_RATE: f64 = 0.1;
 
 /// Smallest |cos| between a wheel's rolling direction and the segment's normal for that wheel to
 /// take part: a wheel rolling along the segment cannot move it across.
@@ -203,11 +207,11 @@ impl<W> LineBalance<W> {
         &self.wheel_rates
     }
 
-    /// One tick: when exactly two wheels carry the robot — planned to support, and every other
-    /// wheel measured at least [`BalanceSettings::lift_clearance`] above the terrain (after a
-    /// planned lift-off until the wheel is up indeed, and after a planned touchdown until it is
-    /// down) — their extra rates from [`line_support`]. Returns what it did, `None` when not
-    /// balancing (the rates are then zero).
+    /// One tick: when exactly two wheels carry the robot — every other wheel measured at least
+    /// [`BalanceSettings::lift_clearance`] above the terrain, whatever the plan says (a planned
+    /// lift-off counts once the wheel is up indeed, a planned touchdown once it is down, and a
+    /// robot tipping off two of its wheels is caught) — their extra rates from [`line_support`].
+    /// Returns what it did, `None` when not balancing (the rates are then zero).
     ///
     /// # Errors
     /// The kinematics refuse the measured configuration.
@@ -217,7 +221,7 @@ impl<W> LineBalance<W> {
         kin: &K,
         description: &ResolvedDescription,
         settings: &BalanceSettings,
-        feet: &[FootReference],
+        feet_in_contact: usize,
         m: &MeasuredState<'_>,
         com_ref: &ComState,
         v_ik: &[f64],
@@ -226,22 +230,23 @@ impl<W> LineBalance<W> {
     ) -> Result<Option<BalanceReport>, hylo_robot::StateError> {
         let was_balancing = self.wheel_rates.iter().any(|&w| w != 0.0);
         self.wheel_rates.fill(0.0);
-        let planned = feet.iter().filter(|f| f.in_contact).count();
-        if settings.gain <= 0.0 || planned < 2 || (planned == feet.len() && !was_balancing) {
+        let tilt_rate =
+            Vector3::new(m.v[3], m.v[4], m.v[5]) - Vector3::new(v_ik[3], v_ik[4], v_ik[5]);
+        // all wheels planned down, none lifted before, the robot not tipping: nothing to look at
+        let all_planned = feet_in_contact == description.legs.len();
+        if settings.gain <= 0.0
+            || (all_planned && !was_balancing && tilt_rate.norm() < TIPPING_RATE)
+        {
             return Ok(None);
         }
         let fk = kin.forward_kinematics(&mut self.kin_ws, m.q)?;
         let r = description.wheel_radius;
         let mut pair = [usize::MAX; 2];
         let mut count = 0;
-        for (i, (leg, f)) in description.legs.iter().zip(feet).enumerate() {
+        for (i, leg) in description.legs.iter().enumerate() {
             let hub = fk.frame_pose(leg.hub).translation.vector;
             let up = hub.z - r - terrain.height_at(hub.x, hub.y) >= settings.lift_clearance;
             if !up {
-                if !f.in_contact {
-                    // planned to swing, still down: the robot stands on more than a segment
-                    return Ok(None);
-                }
                 if count < 2 {
                     pair[count] = i;
                 }
@@ -272,8 +277,7 @@ impl<W> LineBalance<W> {
             planned_com_velocity: com_ref.velocity,
             measured_com: fk.com(),
             measured_com_velocity: com_velocity,
-            tilt_rate: Vector3::new(m.v[3], m.v[4], m.v[5])
-                - Vector3::new(v_ik[3], v_ik[4], v_ik[5]),
+            tilt_rate,
         };
         Ok(line_support(settings, r, &wheels, &state).map(|a| {
             for (&i, rate) in pair.iter().zip(a.wheel_rates) {

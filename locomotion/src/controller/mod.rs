@@ -562,7 +562,12 @@ impl<K: Kinematics> Controller<K> {
                 &self.kin,
                 &self.description,
                 &self.settings.balance,
-                &self.planner.output().feet,
+                self.planner
+                    .output()
+                    .feet
+                    .iter()
+                    .filter(|f| f.in_contact)
+                    .count(),
                 measured,
                 &com_ref.state,
                 &self.v_ref,
