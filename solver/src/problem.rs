@@ -156,7 +156,6 @@ pub(crate) struct ProblemData {
     pub g: Vec<f64>,
     /// $A_{eq}$, **row-major** `m_eq×n`.
     pub a_eq: Vec<f64>,
-    pub b_eq: Vec<f64>,
     /// $1/\|a_i\|$ (0 for a zero row).
     pub eq_inv_norm: Vec<f64>,
     pub eq_kind: Vec<Kind>,
@@ -168,8 +167,12 @@ pub(crate) struct ProblemData {
     /// that $Cx$ skips the leading zeros of each column (the condensed MPC's $C$ is block
     /// lower triangular). Recomputed with `c_col` by [`Self::set_ineq_matrix`].
     pub c_col_first: Vec<usize>,
-    pub lo: Vec<f64>,
-    pub hi: Vec<f64>,
+    /// Lower and upper sides of every constraint by index (`0..m_eq` $b_{eq}$ in both, then
+    /// $lo$/$hi$, then $lb$/$ub$), so that the side a working-set entry is active on is one
+    /// indexed load and a select (see [`Self::lo`], [`Self::hi`], [`Self::lb`], [`Self::ub`],
+    /// [`Self::b_eq`] for the parts).
+    pub lo_all: Vec<f64>,
+    pub hi_all: Vec<f64>,
     pub c_inv_norm: Vec<f64>,
     pub c_nonzero: Vec<bool>,
     pub ineq_kind: Vec<Kind>,
@@ -177,8 +180,6 @@ pub(crate) struct ProblemData {
     /// `n_ineq_check` entries.
     ineq_check: Vec<usize>,
     n_ineq_check: usize,
-    pub lb: Vec<f64>,
-    pub ub: Vec<f64>,
     pub bound_kind: Vec<Kind>,
     /// Variables with at least one finite bound: the first `n_bound_check` entries.
     bound_check: Vec<usize>,
@@ -277,21 +278,18 @@ impl ProblemData {
             h_full_valid: false,
             g: vec![0.0; n],
             a_eq: vec![0.0; m_eq * n],
-            b_eq: vec![0.0; m_eq],
             eq_inv_norm: vec![0.0; m_eq],
             eq_kind: vec![Kind::Zero; m_eq],
             c: vec![0.0; m * n],
             c_col: vec![0.0; m * n],
             c_col_first: vec![m; n],
-            lo: vec![f64::NEG_INFINITY; m],
-            hi: vec![f64::INFINITY; m],
+            lo_all: [vec![0.0; m_eq], vec![f64::NEG_INFINITY; m + n]].concat(),
+            hi_all: [vec![0.0; m_eq], vec![f64::INFINITY; m + n]].concat(),
             c_inv_norm: vec![0.0; m],
             c_nonzero: vec![false; m],
             ineq_kind: vec![Kind::Free; m],
             ineq_check: vec![0; m],
             n_ineq_check: 0,
-            lb: vec![f64::NEG_INFINITY; n],
-            ub: vec![f64::INFINITY; n],
             bound_kind: vec![Kind::Free; n],
             bound_check: vec![0; n],
             n_bound_check: 0,
@@ -305,6 +303,36 @@ impl ProblemData {
             n_eq_zero: m_eq,
             n_ineq_zero: 0,
         }
+    }
+
+    /// $b_{eq}$.
+    #[inline(always)]
+    pub(crate) fn b_eq(&self) -> &[f64] {
+        &self.lo_all[..self.m_eq]
+    }
+
+    /// $lo$ (length $m$).
+    #[inline(always)]
+    pub(crate) fn lo(&self) -> &[f64] {
+        &self.lo_all[self.m_eq..self.m_eq + self.m]
+    }
+
+    /// $hi$ (length $m$).
+    #[inline(always)]
+    pub(crate) fn hi(&self) -> &[f64] {
+        &self.hi_all[self.m_eq..self.m_eq + self.m]
+    }
+
+    /// $lb$ (length $n$).
+    #[inline(always)]
+    pub(crate) fn lb(&self) -> &[f64] {
+        &self.lo_all[self.m_eq + self.m..]
+    }
+
+    /// $ub$ (length $n$).
+    #[inline(always)]
+    pub(crate) fn ub(&self) -> &[f64] {
+        &self.hi_all[self.m_eq + self.m..]
     }
 
     /// Rows of $C$ with at least one finite bound and a non-zero row, ascending.
@@ -323,7 +351,7 @@ impl ProblemData {
     /// when a residual is above the unscaled tolerance).
     pub(crate) fn rhs_scale(&self) -> f64 {
         let mut s = 1.0f64;
-        for v in [&self.b_eq, &self.lo, &self.hi, &self.lb, &self.ub] {
+        for v in [&self.lo_all, &self.hi_all] {
             for &b in v.iter() {
                 s = finite_abs_max(s, b);
             }
@@ -357,7 +385,9 @@ impl ProblemData {
 
     /// Stores `b_eq`.
     pub(crate) fn set_eq_rhs(&mut self, b_eq: &[f64]) {
-        self.b_eq.copy_from_slice(b_eq);
+        let m_eq = self.m_eq;
+        self.lo_all[..m_eq].copy_from_slice(b_eq);
+        self.hi_all[..m_eq].copy_from_slice(b_eq);
     }
 
     /// Total number of constraints (equality rows, inequality rows, bounds).
@@ -389,22 +419,12 @@ impl ProblemData {
     /// The bound on the side `sign` (+1 upper, -1 lower) of constraint `idx`.
     #[inline(always)]
     pub(crate) fn side_bound(&self, idx: usize, sign: f64) -> f64 {
-        match self.con(idx) {
-            Con::Eq(i) => self.b_eq[i],
-            Con::Ineq(i) => {
-                if sign > 0.0 {
-                    self.hi[i]
-                } else {
-                    self.lo[i]
-                }
-            }
-            Con::Bound(j) => {
-                if sign > 0.0 {
-                    self.ub[j]
-                } else {
-                    self.lb[j]
-                }
-            }
+        // both loads, then a select (no branch on the side)
+        let (lo, hi) = (self.lo_all[idx], self.hi_all[idx]);
+        if sign > 0.0 {
+            hi
+        } else {
+            lo
         }
     }
 
@@ -634,8 +654,9 @@ impl ProblemData {
     /// Stores `lo`, `hi`; returns whether a row changed between equality and not.
     #[inline(always)]
     pub(crate) fn set_ineq_bounds(&mut self, lo: &[f64], hi: &[f64]) -> bool {
-        self.lo.copy_from_slice(lo);
-        self.hi.copy_from_slice(hi);
+        let (a, b) = (self.m_eq, self.m_eq + self.m);
+        self.lo_all[a..b].copy_from_slice(lo);
+        self.hi_all[a..b].copy_from_slice(hi);
         self.classify_ineq()
     }
 
@@ -644,7 +665,8 @@ impl ProblemData {
     #[inline(always)]
     fn classify_ineq(&mut self) -> bool {
         let m = self.m;
-        let (lo, hi, nonzero) = (&self.lo[..m], &self.hi[..m], &self.c_nonzero[..m]);
+        let (a, b) = (self.m_eq, self.m_eq + m);
+        let (lo, hi, nonzero) = (&self.lo_all[a..b], &self.hi_all[a..b], &self.c_nonzero[..m]);
         // Common case (only the bounds' values moved): every kind is as before, and so are the
         // check list and the counts. One branch-free pass to find out.
         // (In 64-bit lanes, the width of the comparisons, so that the loop vectorises.)
@@ -667,7 +689,8 @@ impl ProblemData {
     #[inline(never)]
     fn reclassify_ineq(&mut self) -> bool {
         let m = self.m;
-        let (lo, hi, nonzero) = (&self.lo[..m], &self.hi[..m], &self.c_nonzero[..m]);
+        let (a, b) = (self.m_eq, self.m_eq + m);
+        let (lo, hi, nonzero) = (&self.lo_all[a..b], &self.hi_all[a..b], &self.c_nonzero[..m]);
         let (kinds, check) = (&mut self.ineq_kind[..m], &mut self.ineq_check[..m]);
         let (mut changed, mut count, mut zeros, mut equalities) = (0u8, 0usize, 0usize, 0usize);
         for i in 0..m {
@@ -709,15 +732,16 @@ impl ProblemData {
     /// fixed (`lb == ub`) and not.
     #[inline(always)]
     pub(crate) fn set_simple_bounds(&mut self, lb: &[f64], ub: &[f64]) -> bool {
+        let base = self.m_eq + self.m;
         if lb.is_empty() && ub.is_empty() {
-            self.lb.fill(f64::NEG_INFINITY);
-            self.ub.fill(f64::INFINITY);
+            self.lo_all[base..].fill(f64::NEG_INFINITY);
+            self.hi_all[base..].fill(f64::INFINITY);
         } else {
-            self.lb.copy_from_slice(lb);
-            self.ub.copy_from_slice(ub);
+            self.lo_all[base..].copy_from_slice(lb);
+            self.hi_all[base..].copy_from_slice(ub);
         }
         let n = self.n;
-        let (lb, ub) = (&self.lb[..n], &self.ub[..n]);
+        let (lb, ub) = (&self.lo_all[base..base + n], &self.hi_all[base..base + n]);
         // Every kind as before: the check list and the counts are too.
         let kinds = &self.bound_kind[..n];
         let mut diff = 0u64;
@@ -734,7 +758,8 @@ impl ProblemData {
     #[inline(never)]
     fn reclassify_bounds(&mut self) -> bool {
         let n = self.n;
-        let (lb, ub) = (&self.lb[..n], &self.ub[..n]);
+        let base = self.m_eq + self.m;
+        let (lb, ub) = (&self.lo_all[base..base + n], &self.hi_all[base..base + n]);
         let (kinds, check) = (&mut self.bound_kind[..n], &mut self.bound_check[..n]);
         let (mut changed, mut count, mut equalities) = (0u8, 0usize, 0usize);
         for j in 0..n {

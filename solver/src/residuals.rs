@@ -21,7 +21,7 @@ pub(crate) fn primal_residual<A: Arch>(arch: A, d: &ProblemData, x: &[f64]) -> f
     let mut r = 0.0f64;
     for i in 0..d.m_eq {
         // |a_iᵀx − b_i|
-        let v = (dot(arch, &d.a_eq[i * n..(i + 1) * n], x) - d.b_eq[i]).abs();
+        let v = (dot(arch, &d.a_eq[i * n..(i + 1) * n], x) - d.b_eq()[i]).abs();
         r = r.max(v);
     }
     for i in 0..d.m {
@@ -29,10 +29,10 @@ pub(crate) fn primal_residual<A: Arch>(arch: A, d: &ProblemData, x: &[f64]) -> f
             continue;
         }
         let ax = dot(arch, &d.c[i * n..(i + 1) * n], x);
-        r = r.max(d.lo[i] - ax).max(ax - d.hi[i]);
+        r = r.max(d.lo()[i] - ax).max(ax - d.hi()[i]);
     }
     for &j in d.bound_check() {
-        r = r.max(d.lb[j] - x[j]).max(x[j] - d.ub[j]);
+        r = r.max(d.lb()[j] - x[j]).max(x[j] - d.ub()[j]);
     }
     r
 }
@@ -67,7 +67,7 @@ pub(crate) fn kkt_residuals<A: Arch>(
         if y_eq[i] != 0.0 {
             let row = &d.a_eq[i * n..(i + 1) * n];
             axpy(arch, y_eq[i], row, r);
-            compl = compl.max((y_eq[i] * (dot(arch, row, x) - d.b_eq[i])).abs());
+            compl = compl.max((y_eq[i] * (dot(arch, row, x) - d.b_eq()[i])).abs());
         }
     }
     for i in 0..d.m {
@@ -75,7 +75,7 @@ pub(crate) fn kkt_residuals<A: Arch>(
         if y != 0.0 {
             let row = &d.c[i * n..(i + 1) * n];
             axpy(arch, y, row, r);
-            let b = if y > 0.0 { d.hi[i] } else { d.lo[i] };
+            let b = if y > 0.0 { d.hi()[i] } else { d.lo()[i] };
             let gap = if b.is_finite() {
                 dot(arch, row, x) - b
             } else {
@@ -88,7 +88,7 @@ pub(crate) fn kkt_residuals<A: Arch>(
     for j in 0..n {
         let y = y_b[j];
         if y != 0.0 {
-            let b = if y > 0.0 { d.ub[j] } else { d.lb[j] };
+            let b = if y > 0.0 { d.ub()[j] } else { d.lb()[j] };
             let gap = if b.is_finite() {
                 x[j] - b
             } else {
@@ -111,8 +111,9 @@ pub(crate) fn kkt_residuals<A: Arch>(
 }
 
 /// As [`kkt_residuals`] for a solution whose only non-zero multipliers are those of the
-/// working set (`cons[p]` with multiplier `ys[p]`): costs $n^2 + k n$ instead of a pass over
-/// every constraint.
+/// working set (`cons[p]` with multiplier `ys[p]`; `bound_pos` lists the positions that are
+/// simple bounds, `row_pos` the others): costs $n^2 + k n$ instead of a pass over every
+/// constraint.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn kkt_residuals_active<A: Arch>(
@@ -121,59 +122,71 @@ pub(crate) fn kkt_residuals_active<A: Arch>(
     x: &[f64],
     cons: &[usize],
     ys: &[f64],
+    bound_pos: &[usize],
+    row_pos: &[usize],
     hx: &mut [f64],
     r: &mut [f64],
     primal: f64,
 ) -> Residuals {
     let n = d.n;
+    let (x, hx, r, g) = (&x[..n], &mut hx[..n], &mut r[..n], &d.g[..n]);
     // hx = H x ; objective = ½ xᵀHx + gᵀx
     d.hessian_mul(arch, x, hx);
-    let objective = 0.5 * dot(arch, x, hx) + dot(arch, &d.g, x);
+    let objective = 0.5 * dot(arch, x, hx) + dot(arch, g, x);
     // r = Hx + g + Σ_W y_i a_i
-    for j in 0..n {
-        r[j] = hx[j] + d.g[j];
+    for ((r, h), g) in r.iter_mut().zip(hx.iter()).zip(g) {
+        *r = h + g;
     }
     let mut compl = 0.0f64;
-    // Rows of A_eq and C go four at a time (one pass over r and x for four rows).
-    let empty: &[f64] = &[];
-    let mut rows = [empty; 4];
-    let (mut yq, mut bq) = ([0.0f64; 4], [0.0f64; 4]);
-    let mut np = 0;
-    for (&idx, &y) in cons.iter().zip(ys) {
-        let (row, b) = match d.con(idx) {
-            crate::problem::Con::Eq(i) => (&d.a_eq[i * n..(i + 1) * n], d.b_eq[i]),
-            crate::problem::Con::Ineq(i) => (
-                &d.c[i * n..(i + 1) * n],
-                if y > 0.0 { d.hi[i] } else { d.lo[i] },
-            ),
-            crate::problem::Con::Bound(j) => {
-                r[j] += y;
-                let b = if y > 0.0 { d.ub[j] } else { d.lb[j] };
-                if y != 0.0 {
-                    compl = compl.max((y * (x[j] - b)).abs());
-                }
-                continue;
-            }
-        };
-        rows[np] = row;
-        yq[np] = y;
-        bq[np] = b;
-        np += 1;
-        if np == 4 {
-            axpy4(arch, yq, rows[0], rows[1], rows[2], rows[3], r);
-            let ax = dot4(arch, rows[0], rows[1], rows[2], rows[3], x);
-            for q in 0..4 {
-                if yq[q] != 0.0 {
-                    compl = compl.max((yq[q] * (ax[q] - bq[q])).abs());
-                }
-            }
-            np = 0;
+    let base = d.m_eq + d.m;
+    for &pos in bound_pos {
+        let idx = cons[pos];
+        let y = ys[pos];
+        let j = idx - base;
+        r[j] += y;
+        // the side y's sign is attached to (a zero y adds nothing)
+        let (lo, hi) = (d.lo_all[idx], d.hi_all[idx]);
+        let b = if y > 0.0 { hi } else { lo };
+        if y != 0.0 {
+            compl = compl.max((y * (x[j] - b)).abs());
         }
     }
-    for q in 0..np {
-        axpy(arch, yq[q], rows[q], r);
-        if yq[q] != 0.0 {
-            compl = compl.max((yq[q] * (dot(arch, rows[q], x) - bq[q])).abs());
+    // Rows of A_eq and C go four at a time (one pass over r and x for four rows).
+    let row = |idx: usize| -> &[f64] {
+        if idx < d.m_eq {
+            &d.a_eq[idx * n..(idx + 1) * n]
+        } else {
+            let i = idx - d.m_eq;
+            &d.c[i * n..(i + 1) * n]
+        }
+    };
+    let side = |idx: usize, y: f64| {
+        let (lo, hi) = (d.lo_all[idx], d.hi_all[idx]);
+        if y > 0.0 {
+            hi
+        } else {
+            lo
+        }
+    };
+    let mut chunks = row_pos.chunks_exact(4);
+    for p in &mut chunks {
+        let idx = [cons[p[0]], cons[p[1]], cons[p[2]], cons[p[3]]];
+        let yq = [ys[p[0]], ys[p[1]], ys[p[2]], ys[p[3]]];
+        let rows = [row(idx[0]), row(idx[1]), row(idx[2]), row(idx[3])];
+        axpy4(arch, yq, rows[0], rows[1], rows[2], rows[3], r);
+        let ax = dot4(arch, rows[0], rows[1], rows[2], rows[3], x);
+        for q in 0..4 {
+            if yq[q] != 0.0 {
+                compl = compl.max((yq[q] * (ax[q] - side(idx[q], yq[q]))).abs());
+            }
+        }
+    }
+    for &pos in chunks.remainder() {
+        let (idx, y) = (cons[pos], ys[pos]);
+        let rw = row(idx);
+        axpy(arch, y, rw, r);
+        if y != 0.0 {
+            compl = compl.max((y * (dot(arch, rw, x) - side(idx, y))).abs());
         }
     }
     Residuals {

@@ -27,89 +27,93 @@ pub struct WarmDuals<'a> {
 struct Output {
     status: SolveStatus,
     x: Vec<f64>,
-    y_eq: Vec<f64>,
-    y_ineq: Vec<f64>,
-    y_bounds: Vec<f64>,
-    eq_state: Vec<ConstraintState>,
-    ineq_state: Vec<ConstraintState>,
-    bound_state: Vec<ConstraintState>,
+    /// Multipliers and states of every constraint by index (`0..m_eq` the equality rows, then
+    /// the `m` inequality rows, then the `n` bounds; [`Solution`] borrows the three parts), so
+    /// that a working-set entry writes its own without asking which kind it is.
+    y: Vec<f64>,
+    state: Vec<ConstraintState>,
+    m_eq: usize,
+    m: usize,
     iterations: usize,
     objective: f64,
     /// Inequality rows and bounds whose multiplier or state may be non-zero (so that clearing
     /// costs what the active set costs, not $m + n$), unless `all_dirty`.
-    touched_ineq: Vec<usize>,
-    n_touched_ineq: usize,
-    touched_bounds: Vec<usize>,
-    n_touched_bounds: usize,
+    touched: Vec<usize>,
+    n_touched: usize,
     all_dirty: bool,
 }
 
 impl Output {
     fn new(d: QpDims) -> Self {
+        let n_con = d.m_eq + d.m + d.n;
         Self {
             status: SolveStatus::Unsolved,
             x: vec![0.0; d.n],
-            y_eq: vec![0.0; d.m_eq],
-            y_ineq: vec![0.0; d.m],
-            y_bounds: vec![0.0; d.n],
-            eq_state: vec![ConstraintState::Inactive; d.m_eq],
-            ineq_state: vec![ConstraintState::Inactive; d.m],
-            bound_state: vec![ConstraintState::Inactive; d.n],
+            y: vec![0.0; n_con],
+            state: vec![ConstraintState::Inactive; n_con],
+            m_eq: d.m_eq,
+            m: d.m,
             iterations: 0,
             objective: 0.0,
-            touched_ineq: vec![0; d.m],
-            n_touched_ineq: 0,
-            touched_bounds: vec![0; d.n],
-            n_touched_bounds: 0,
+            touched: vec![0; n_con + d.n],
+            n_touched: 0,
             all_dirty: false,
         }
     }
 
-    #[inline]
-    fn set_ineq(&mut self, i: usize, y: f64, state: ConstraintState) {
-        self.y_ineq[i] = y;
-        self.ineq_state[i] = state;
-        if self.n_touched_ineq < self.touched_ineq.len() {
-            self.touched_ineq[self.n_touched_ineq] = i;
-            self.n_touched_ineq += 1;
+    fn y_eq(&self) -> &[f64] {
+        &self.y[..self.m_eq]
+    }
+
+    fn y_ineq(&self) -> &[f64] {
+        &self.y[self.m_eq..self.m_eq + self.m]
+    }
+
+    fn y_bounds(&self) -> &[f64] {
+        &self.y[self.m_eq + self.m..]
+    }
+
+    fn eq_state(&self) -> &[ConstraintState] {
+        &self.state[..self.m_eq]
+    }
+
+    fn ineq_state(&self) -> &[ConstraintState] {
+        &self.state[self.m_eq..self.m_eq + self.m]
+    }
+
+    fn bound_state(&self) -> &[ConstraintState] {
+        &self.state[self.m_eq + self.m..]
+    }
+
+    /// Sets the multiplier and state of constraint `idx` (any kind).
+    #[inline(always)]
+    fn set(&mut self, idx: usize, y: f64, state: ConstraintState) {
+        self.y[idx] = y;
+        self.state[idx] = state;
+        if self.n_touched < self.touched.len() {
+            self.touched[self.n_touched] = idx;
+            self.n_touched += 1;
         } else {
             self.all_dirty = true;
         }
     }
 
-    #[inline]
-    fn set_bound(&mut self, j: usize, y: f64, state: ConstraintState) {
-        self.y_bounds[j] = y;
-        self.bound_state[j] = state;
-        if self.n_touched_bounds < self.touched_bounds.len() {
-            self.touched_bounds[self.n_touched_bounds] = j;
-            self.n_touched_bounds += 1;
-        } else {
-            self.all_dirty = true;
-        }
-    }
-
+    /// Every multiplier zero, every state `Inactive`.
+    #[inline(always)]
     fn clear_duals(&mut self) {
-        self.y_eq.fill(0.0);
-        self.eq_state.fill(ConstraintState::Inactive);
         if self.all_dirty {
-            self.y_ineq.fill(0.0);
-            self.y_bounds.fill(0.0);
-            self.ineq_state.fill(ConstraintState::Inactive);
-            self.bound_state.fill(ConstraintState::Inactive);
+            self.y.fill(0.0);
+            self.state.fill(ConstraintState::Inactive);
             self.all_dirty = false;
         } else {
-            for &i in &self.touched_ineq[..self.n_touched_ineq] {
-                self.y_ineq[i] = 0.0;
-                self.ineq_state[i] = ConstraintState::Inactive;
-            }
-            for &j in &self.touched_bounds[..self.n_touched_bounds] {
-                self.y_bounds[j] = 0.0;
-                self.bound_state[j] = ConstraintState::Inactive;
+            self.y[..self.m_eq].fill(0.0);
+            self.state[..self.m_eq].fill(ConstraintState::Inactive);
+            for &i in &self.touched[..self.n_touched] {
+                self.y[i] = 0.0;
+                self.state[i] = ConstraintState::Inactive;
             }
         }
-        self.n_touched_ineq = 0;
-        self.n_touched_bounds = 0;
+        self.n_touched = 0;
     }
 }
 
@@ -149,6 +153,13 @@ pub struct QpSolver {
     r: Vec<f64>,
     /// Multipliers of the working set by position (scratch of the residuals).
     y_ws: Vec<f64>,
+    /// Working-set positions that are simple bounds (the first `n_ws_bounds`) and rows (the
+    /// first `n_ws_rows`), split once per solve so that the write-out and the residuals loop
+    /// over each without asking every entry its kind.
+    ws_bound_pos: Vec<usize>,
+    n_ws_bounds: usize,
+    ws_row_pos: Vec<usize>,
+    n_ws_rows: usize,
 }
 
 fn factorize(
@@ -227,6 +238,10 @@ impl QpSolver {
             hx: vec![0.0; dims.n],
             r: vec![0.0; dims.n],
             y_ws: vec![0.0; dims.n.max(1)],
+            ws_bound_pos: vec![0; dims.n + 1],
+            n_ws_bounds: 0,
+            ws_row_pos: vec![0; dims.n + 1],
+            n_ws_rows: 0,
             data,
         })
     }
@@ -501,16 +516,16 @@ impl QpSolver {
                 let near = |a: f64, b: f64| (a - b).abs() <= 1e-7 * b.abs().max(1.0);
                 for &i in d.ineq_check() {
                     let ax: f64 = (0..n).map(|j| d.c[i * n + j] * x[j]).sum();
-                    if d.hi[i].is_finite() && near(ax, d.hi[i]) {
+                    if d.hi()[i].is_finite() && near(ax, d.hi()[i]) {
                         self.asw.push_guess(m_eq + i, 1.0, 0.0);
-                    } else if d.lo[i].is_finite() && near(ax, d.lo[i]) {
+                    } else if d.lo()[i].is_finite() && near(ax, d.lo()[i]) {
                         self.asw.push_guess(m_eq + i, -1.0, 0.0);
                     }
                 }
                 for &j in d.bound_check() {
-                    if d.ub[j].is_finite() && near(x[j], d.ub[j]) {
+                    if d.ub()[j].is_finite() && near(x[j], d.ub()[j]) {
                         self.asw.push_guess(m_eq + m + j, 1.0, 0.0);
-                    } else if d.lb[j].is_finite() && near(x[j], d.lb[j]) {
+                    } else if d.lb()[j].is_finite() && near(x[j], d.lb()[j]) {
                         self.asw.push_guess(m_eq + m + j, -1.0, 0.0);
                     }
                 }
@@ -602,12 +617,12 @@ impl QpSolver {
         Solution {
             status: o.status,
             x: &o.x,
-            y_eq: &o.y_eq,
-            y_ineq: &o.y_ineq,
-            y_bounds: &o.y_bounds,
-            eq_state: &o.eq_state,
-            ineq_state: &o.ineq_state,
-            bound_state: &o.bound_state,
+            y_eq: o.y_eq(),
+            y_ineq: o.y_ineq(),
+            y_bounds: o.y_bounds(),
+            eq_state: o.eq_state(),
+            ineq_state: o.ineq_state(),
+            bound_state: o.bound_state(),
             iterations: o.iterations,
             objective: o.objective,
         }
@@ -660,7 +675,7 @@ impl QpSolver {
                     info.fallback_used = true;
                     if !self.admm.have_warm && self.out.x.iter().all(|v| v.is_finite()) {
                         let o = &self.out;
-                        self.admm.set_warm(&o.x, &o.y_eq, &o.y_ineq, &o.y_bounds);
+                        self.admm.set_warm(&o.x, o.y_eq(), o.y_ineq(), o.y_bounds());
                     }
                     self.run_admm(arch, deadline, &mut info)
                 } else {
@@ -689,6 +704,7 @@ impl QpSolver {
         max_viol: f64,
         info: &mut SolveInfo,
     ) -> SolveStatus {
+        self.split_working_set();
         self.write_working_set(arch);
         let mut res = self.residuals_active(arch, Some(max_viol));
         let gscale = self.data.g_scale;
@@ -749,6 +765,25 @@ impl QpSolver {
         info.complementarity = res.complementarity;
     }
 
+    /// Fills `ws_bound_pos` and `ws_row_pos` from the working set (branch-free: each position
+    /// is written to both lists and counted in one).
+    #[inline(always)]
+    fn split_working_set(&mut self) {
+        let ws = &self.asw.ws;
+        let base = self.data.m_eq + self.data.m;
+        let (bp, rp) = (&mut self.ws_bound_pos[..], &mut self.ws_row_pos[..]);
+        let (mut nb, mut nr) = (0usize, 0usize);
+        for (pos, &idx) in ws.con[..ws.k].iter().enumerate() {
+            let bound = (idx >= base) as usize;
+            bp[nb] = pos;
+            rp[nr] = pos;
+            nb += bound;
+            nr += 1 - bound;
+        }
+        self.n_ws_bounds = nb;
+        self.n_ws_rows = nr;
+    }
+
     #[inline(always)]
     /// Residuals of the working set's solution (only its multipliers are non-zero).
     fn residuals_active<A: Arch>(&mut self, arch: A, primal: Option<f64>) -> Residuals {
@@ -767,6 +802,8 @@ impl QpSolver {
             &self.out.x,
             &ws.con[..k],
             &self.y_ws[..k],
+            &self.ws_bound_pos[..self.n_ws_bounds],
+            &self.ws_row_pos[..self.n_ws_rows],
             &mut self.hx,
             &mut self.r,
             primal,
@@ -779,9 +816,9 @@ impl QpSolver {
             arch,
             &self.data,
             &o.x,
-            &o.y_eq,
-            &o.y_ineq,
-            &o.y_bounds,
+            o.y_eq(),
+            o.y_ineq(),
+            o.y_bounds(),
             &mut self.hx,
             &mut self.r,
             primal,
@@ -797,57 +834,50 @@ impl QpSolver {
         o.x.copy_from_slice(&self.asw.x);
         if d.bound_check().len() == d.n {
             // every variable bounded: one pass the compiler vectorises
-            for ((x, lb), ub) in o.x.iter_mut().zip(&d.lb).zip(&d.ub) {
+            for ((x, lb), ub) in o.x.iter_mut().zip(d.lb()).zip(d.ub()) {
                 *x = x.max(*lb).min(*ub);
             }
         } else {
             for &j in d.bound_check() {
-                o.x[j] = o.x[j].max(d.lb[j]).min(d.ub[j]);
+                o.x[j] = o.x[j].max(d.lb()[j]).min(d.ub()[j]);
             }
         }
+        // active bounds: x_j exactly at its bound
         let base = d.m_eq + d.m;
-        for pos in 0..ws.k {
-            if let Some(j) = ws.con[pos].checked_sub(base) {
-                o.x[j] = d.side_bound(ws.con[pos], ws.sign[pos]);
-            }
+        for &pos in &self.ws_bound_pos[..self.n_ws_bounds] {
+            let idx = ws.con[pos];
+            o.x[idx - base] = d.side_bound(idx, ws.sign[pos]);
         }
         o.clear_duals();
         // Equalities outside the working set are redundant; those inside are overwritten below.
-        o.eq_state.fill(ConstraintState::Redundant);
+        o.state[..d.m_eq].fill(ConstraintState::Redundant);
         if d.n_ineq_equalities > 0 {
             for i in 0..d.m {
                 if d.ineq_kind[i] == Kind::Equality {
-                    o.set_ineq(i, 0.0, ConstraintState::Redundant);
+                    o.set(d.m_eq + i, 0.0, ConstraintState::Redundant);
                 }
             }
         }
         if d.n_bound_equalities > 0 {
             for j in 0..d.n {
                 if d.bound_kind[j] == Kind::Equality {
-                    o.set_bound(j, 0.0, ConstraintState::Redundant);
+                    o.set(base + j, 0.0, ConstraintState::Redundant);
                 }
             }
         }
+        // [lower, upper, fixed, fixed] by (fixed, upper side)
+        const STATE: [ConstraintState; 4] = [
+            ConstraintState::AtLower,
+            ConstraintState::AtUpper,
+            ConstraintState::Equality,
+            ConstraintState::Equality,
+        ];
         for pos in 0..ws.k {
-            let idx = ws.con[pos];
             let sign = ws.sign[pos];
             // y = s λ (OSQP's sign: positive at the upper bound)
             let y = sign * ws.lambda[pos];
-            let state = if ws.fixed[pos] {
-                ConstraintState::Equality
-            } else if sign > 0.0 {
-                ConstraintState::AtUpper
-            } else {
-                ConstraintState::AtLower
-            };
-            match d.con(idx) {
-                crate::problem::Con::Eq(i) => {
-                    o.y_eq[i] = y;
-                    o.eq_state[i] = state;
-                }
-                crate::problem::Con::Ineq(i) => o.set_ineq(i, y, state),
-                crate::problem::Con::Bound(j) => o.set_bound(j, y, state),
-            }
+            let state = STATE[(ws.fixed[pos] as usize) << 1 | (sign > 0.0) as usize];
+            o.set(ws.con[pos], y, state);
         }
     }
 
@@ -860,7 +890,7 @@ impl QpSolver {
             self.out.x.copy_from_slice(src);
         } else {
             for j in 0..self.data.n {
-                self.out.x[j] = 0.0f64.max(self.data.lb[j]).min(self.data.ub[j]);
+                self.out.x[j] = 0.0f64.max(self.data.lb()[j]).min(self.data.ub()[j]);
             }
         }
         self.out.clear_duals();
@@ -925,11 +955,8 @@ impl QpSolver {
                 self.write_admm();
                 let res = self.residuals(arch, None);
                 self.set_residuals(info, &res);
-                info.active_constraints = self
-                    .out
-                    .ineq_state
+                info.active_constraints = self.out.state[self.data.m_eq..]
                     .iter()
-                    .chain(&self.out.bound_state)
                     .filter(|s| s.is_active())
                     .count()
                     + self.data.m_eq;
@@ -964,9 +991,9 @@ impl QpSolver {
                 continue;
             }
             let (z, y) = (w.z_c[i], w.y_c[i]);
-            if d.lo[i].is_finite() && z - d.lo[i] < -y {
+            if d.lo()[i].is_finite() && z - d.lo()[i] < -y {
                 self.asw.push_guess(d.m_eq + i, -1.0, -y);
-            } else if d.hi[i].is_finite() && d.hi[i] - z < y {
+            } else if d.hi()[i].is_finite() && d.hi()[i] - z < y {
                 self.asw.push_guess(d.m_eq + i, 1.0, y);
             }
         }
@@ -975,9 +1002,9 @@ impl QpSolver {
                 continue;
             }
             let (z, y) = (w.z_b[j], w.y_b[j]);
-            if d.lb[j].is_finite() && z - d.lb[j] < -y {
+            if d.lb()[j].is_finite() && z - d.lb()[j] < -y {
                 self.asw.push_guess(d.m_eq + d.m + j, -1.0, -y);
-            } else if d.ub[j].is_finite() && d.ub[j] - z < y {
+            } else if d.ub()[j].is_finite() && d.ub()[j] - z < y {
                 self.asw.push_guess(d.m_eq + d.m + j, 1.0, y);
             }
         }
@@ -990,9 +1017,10 @@ impl QpSolver {
         let (d, w, o) = (&self.data, &self.admm, &mut self.out);
         o.all_dirty = true;
         o.x.copy_from_slice(&w.x);
-        o.y_eq.copy_from_slice(&w.y_eq);
-        o.y_ineq.copy_from_slice(&w.y_c);
-        o.y_bounds.copy_from_slice(&w.y_b);
+        let (m_eq, m) = (d.m_eq, d.m);
+        o.y[..m_eq].copy_from_slice(&w.y_eq);
+        o.y[m_eq..m_eq + m].copy_from_slice(&w.y_c);
+        o.y[m_eq + m..].copy_from_slice(&w.y_b);
         let state = |kind: Kind, y: f64| match kind {
             Kind::Equality => ConstraintState::Equality,
             _ if y > 0.0 => ConstraintState::AtUpper,
@@ -1000,13 +1028,13 @@ impl QpSolver {
             _ => ConstraintState::Inactive,
         };
         for i in 0..d.m_eq {
-            o.eq_state[i] = ConstraintState::Equality;
+            o.state[i] = ConstraintState::Equality;
         }
         for i in 0..d.m {
-            o.ineq_state[i] = state(d.ineq_kind[i], w.y_c[i]);
+            o.state[m_eq + i] = state(d.ineq_kind[i], w.y_c[i]);
         }
         for j in 0..d.n {
-            o.bound_state[j] = state(d.bound_kind[j], w.y_b[j]);
+            o.state[m_eq + m + j] = state(d.bound_kind[j], w.y_b[j]);
         }
     }
 }

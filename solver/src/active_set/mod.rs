@@ -143,12 +143,12 @@ fn trivially_infeasible(d: &ProblemData, s: &QpSettings) -> bool {
         return false;
     }
     for i in 0..d.m_eq {
-        if d.eq_kind[i] == Kind::Zero && d.b_eq[i].abs() > s.primal_tol {
+        if d.eq_kind[i] == Kind::Zero && d.b_eq()[i].abs() > s.primal_tol {
             return true;
         }
     }
     for i in 0..d.m {
-        if d.ineq_kind[i] == Kind::Zero && (d.lo[i] > s.primal_tol || d.hi[i] < -s.primal_tol) {
+        if d.ineq_kind[i] == Kind::Zero && (d.lo()[i] > s.primal_tol || d.hi()[i] < -s.primal_tol) {
             return true;
         }
     }
@@ -301,7 +301,7 @@ fn consider_row(
     i: usize,
     ax: f64,
 ) {
-    let (lo, hi) = (d.lo[i], d.hi[i]);
+    let (lo, hi) = (d.lo()[i], d.hi()[i]);
     // Branch-free violation of the nearer side (an infinite side gives −∞); the rare
     // violated row takes the branch.
     let (vh, vl) = (ax - hi, lo - ax);
@@ -444,14 +444,14 @@ fn primal_scan<A: Arch>(
             continue;
         }
         // r = a_iᵀx − b_i
-        let r = dot(arch, &d.a_eq[i * n..(i + 1) * n], x) - d.b_eq[i];
+        let r = dot(arch, &d.a_eq[i * n..(i + 1) * n], x) - d.b_eq()[i];
         let sign = if r > 0.0 { 1.0 } else { -1.0 };
         consider(
             &mut sc,
             &mut best,
             ws.pos_of[i] != NONE,
             r.abs(),
-            d.b_eq[i],
+            d.b_eq()[i],
             d.eq_inv_norm[i],
             tol,
             i,
@@ -467,7 +467,16 @@ fn primal_scan<A: Arch>(
         crate::linalg::vecops::gemv_col_skip(arch, &d.c_col, &d.c_col_first, x, cx);
         let inv = Some(&d.c_inv_norm[..]);
         scan_rows(
-            arch, &mut sc, &mut best, ws, tol, cx, &d.lo, &d.hi, inv, d.m_eq,
+            arch,
+            &mut sc,
+            &mut best,
+            ws,
+            tol,
+            cx,
+            d.lo(),
+            d.hi(),
+            inv,
+            d.m_eq,
         );
     } else if 2 * rows.len() >= d.m {
         // Most rows are checked: Cx for every row in one column-major pass.
@@ -513,32 +522,41 @@ fn primal_scan<A: Arch>(
     let base = d.m_eq + d.m;
     if !bland && d.bound_check().len() == n {
         scan_rows(
-            arch, &mut sc, &mut best, ws, tol, x, &d.lb, &d.ub, None, base,
+            arch,
+            &mut sc,
+            &mut best,
+            ws,
+            tol,
+            x,
+            d.lb(),
+            d.ub(),
+            None,
+            base,
         );
         return sc;
     }
     for &j in d.bound_check() {
         let idx = base + j;
         let xj = x[j];
-        if xj > d.ub[j] {
+        if xj > d.ub()[j] {
             consider(
                 &mut sc,
                 &mut best,
                 ws.pos_of[idx] != NONE,
-                xj - d.ub[j],
-                d.ub[j],
+                xj - d.ub()[j],
+                d.ub()[j],
                 1.0,
                 tol,
                 idx,
                 1.0,
             );
-        } else if xj < d.lb[j] {
+        } else if xj < d.lb()[j] {
             consider(
                 &mut sc,
                 &mut best,
                 ws.pos_of[idx] != NONE,
-                d.lb[j] - xj,
-                d.lb[j],
+                d.lb()[j] - xj,
+                d.lb()[j],
                 1.0,
                 tol,
                 idx,
@@ -739,12 +757,12 @@ fn is_unbounded_ray<A: Arch>(arch: A, d: &ProblemData, dir: &[f64], hd: &mut [f6
         let row = &d.c[i * n..(i + 1) * n];
         let a = dot(arch, row, dir);
         let t = tol * (1.0 + norm_inf(row));
-        if (d.hi[i].is_finite() && a > t) || (d.lo[i].is_finite() && a < -t) {
+        if (d.hi()[i].is_finite() && a > t) || (d.lo()[i].is_finite() && a < -t) {
             return false;
         }
     }
     for &j in d.bound_check() {
-        if (d.ub[j].is_finite() && dir[j] > tol) || (d.lb[j].is_finite() && dir[j] < -tol) {
+        if (d.ub()[j].is_finite() && dir[j] > tol) || (d.lb()[j].is_finite() && dir[j] < -tol) {
             return false;
         }
     }

@@ -250,9 +250,9 @@ fn primal_infeasible<A: Arch>(arch: A, d: &ProblemData, w: &mut AdmmWorkspace, e
     }
     let mut support = 0.0;
     let terms = [
-        (&w.y_prev_eq, &d.b_eq, &d.b_eq),
-        (&w.y_prev_c, &d.lo, &d.hi),
-        (&w.y_prev_b, &d.lb, &d.ub),
+        (&w.y_prev_eq, d.b_eq(), d.b_eq()),
+        (&w.y_prev_c, d.lo(), d.hi()),
+        (&w.y_prev_b, d.lb(), d.ub()),
     ];
     for (dy, lo, hi) in terms {
         for i in 0..dy.len() {
@@ -313,13 +313,13 @@ fn dual_infeasible<A: Arch>(arch: A, d: &ProblemData, w: &mut AdmmWorkspace, eps
             continue;
         }
         let a = dot(arch, &d.c[i * n..(i + 1) * n], &w.x_prev);
-        if (d.hi[i].is_finite() && a > tol) || (d.lo[i].is_finite() && a < -tol) {
+        if (d.hi()[i].is_finite() && a > tol) || (d.lo()[i].is_finite() && a < -tol) {
             return false;
         }
     }
     for j in 0..n {
         let a = w.x_prev[j];
-        if (d.ub[j].is_finite() && a > tol) || (d.lb[j].is_finite() && a < -tol) {
+        if (d.ub()[j].is_finite() && a > tol) || (d.lb()[j].is_finite() && a < -tol) {
             return false;
         }
     }
@@ -357,12 +357,12 @@ pub(crate) fn solve<A: Arch>(
     }
     // z = Π(A x)
     constraint_values(arch, d, &w.x, &mut w.ax_eq, &mut w.ax_c);
-    w.z_eq.copy_from_slice(&d.b_eq);
+    w.z_eq.copy_from_slice(d.b_eq());
     for i in 0..d.m {
-        w.z_c[i] = clamp(w.ax_c[i], d.lo[i], d.hi[i]);
+        w.z_c[i] = clamp(w.ax_c[i], d.lo()[i], d.hi()[i]);
     }
     for j in 0..n {
-        w.z_b[j] = clamp(w.x[j], d.lb[j], d.ub[j]);
+        w.z_b[j] = clamp(w.x[j], d.lb()[j], d.ub()[j]);
     }
     let (sigma, alpha) = (s.sigma, s.alpha);
     let adapt_every = 5 * s.check_interval;
@@ -408,7 +408,7 @@ pub(crate) fn solve<A: Arch>(
         for i in 0..d.m_eq {
             let r = w.rho_eq[i];
             let zh = alpha * w.ax_eq[i] + (1.0 - alpha) * w.z_eq[i];
-            let z = d.b_eq[i];
+            let z = d.b_eq()[i];
             w.y_eq[i] += r * (zh - z);
             w.z_eq[i] = z;
         }
@@ -419,7 +419,7 @@ pub(crate) fn solve<A: Arch>(
                 continue;
             }
             let zh = alpha * w.ax_c[i] + (1.0 - alpha) * w.z_c[i];
-            let z = clamp(zh + w.y_c[i] / r, d.lo[i], d.hi[i]);
+            let z = clamp(zh + w.y_c[i] / r, d.lo()[i], d.hi()[i]);
             w.y_c[i] += r * (zh - z);
             w.z_c[i] = z;
         }
@@ -431,7 +431,7 @@ pub(crate) fn solve<A: Arch>(
                 continue;
             }
             let zh = alpha * w.xt[j] + (1.0 - alpha) * w.z_b[j];
-            let z = clamp(zh + w.y_b[j] / r, d.lb[j], d.ub[j]);
+            let z = clamp(zh + w.y_b[j] / r, d.lb()[j], d.ub()[j]);
             w.y_b[j] += r * (zh - z);
             w.z_b[j] = z;
         }
