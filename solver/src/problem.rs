@@ -1,5 +1,6 @@
 //! The problem as the caller gives it ([`QpProblem`], column-major slices) and as the solver
 //! stores it (row-major rows, classified constraints).
+use crate::linalg::aligned::AVec;
 use crate::linalg::Arch;
 use crate::status::UpdateError;
 
@@ -145,35 +146,41 @@ pub(crate) struct ProblemData {
     pub m_eq: usize,
     pub m: usize,
     /// $H$, column-major `n×n` as given; only the lower triangle is read.
-    pub h: Vec<f64>,
+    pub h: AVec,
     /// $H$ with its lower triangle mirrored into the upper one (column-major `n×n`), so that
     /// the residual's $Hx$ is one dense product instead of a symmetric one. Valid only while
     /// `h_full_valid`: built by [`Self::build_full_hessian`] when the solver caches the
     /// factor's inverse (the same $H$ for a second solve), invalidated by
     /// [`Self::set_hessian`].
-    pub h_full: Vec<f64>,
+    pub h_full: AVec,
     pub h_full_valid: bool,
-    pub g: Vec<f64>,
+    pub g: AVec,
     /// $A_{eq}$, **row-major** `m_eq×n`.
-    pub a_eq: Vec<f64>,
+    pub a_eq: AVec,
     /// $1/\|a_i\|$ (0 for a zero row).
-    pub eq_inv_norm: Vec<f64>,
+    pub eq_inv_norm: AVec,
     pub eq_kind: Vec<Kind>,
     /// $C$, **row-major** `m×n`.
-    pub c: Vec<f64>,
+    pub c: AVec,
     /// $C$ again, column-major `m×n` as given (for $Cx$ over all rows at once).
-    pub c_col: Vec<f64>,
+    pub c_col: AVec,
     /// Per column $j$ of $C$: the first row with a non-zero coefficient ($m$ for none), so
     /// that $Cx$ skips the leading zeros of each column (the condensed MPC's $C$ is block
     /// lower triangular). Recomputed with `c_col` by [`Self::set_ineq_matrix`].
     pub c_col_first: Vec<usize>,
+    /// The same as a schedule for [`crate::linalg::vecops::gemv_col_sched`]: per block of 32
+    /// rows, the columns with a non-zero entry in it grouped by the first non-zero four-row
+    /// chunk of the block (`c_sched_ptr[9 b + q] .. c_sched_ptr[9 b + q + 1]` index
+    /// `c_sched`), so that $Cx$ needs no per-column decision.
+    pub c_sched: Vec<u32>,
+    pub c_sched_ptr: Vec<usize>,
     /// Lower and upper sides of every constraint by index (`0..m_eq` $b_{eq}$ in both, then
     /// $lo$/$hi$, then $lb$/$ub$), so that the side a working-set entry is active on is one
     /// indexed load and a select (see [`Self::lo`], [`Self::hi`], [`Self::lb`], [`Self::ub`],
     /// [`Self::b_eq`] for the parts).
-    pub lo_all: Vec<f64>,
-    pub hi_all: Vec<f64>,
-    pub c_inv_norm: Vec<f64>,
+    pub lo_all: AVec,
+    pub hi_all: AVec,
+    pub c_inv_norm: AVec,
     pub c_nonzero: Vec<bool>,
     pub ineq_kind: Vec<Kind>,
     /// Rows of $C$ that need checking (kind neither `Free` nor `Zero`): the first
@@ -273,19 +280,21 @@ impl ProblemData {
             n,
             m_eq,
             m,
-            h: vec![0.0; n * n],
-            h_full: vec![0.0; n * n],
+            h: AVec::filled(0.0, n * n),
+            h_full: AVec::filled(0.0, n * n),
             h_full_valid: false,
-            g: vec![0.0; n],
-            a_eq: vec![0.0; m_eq * n],
-            eq_inv_norm: vec![0.0; m_eq],
+            g: AVec::filled(0.0, n),
+            a_eq: AVec::filled(0.0, m_eq * n),
+            eq_inv_norm: AVec::filled(0.0, m_eq),
             eq_kind: vec![Kind::Zero; m_eq],
-            c: vec![0.0; m * n],
-            c_col: vec![0.0; m * n],
+            c: AVec::filled(0.0, m * n),
+            c_col: AVec::filled(0.0, m * n),
             c_col_first: vec![m; n],
-            lo_all: [vec![0.0; m_eq], vec![f64::NEG_INFINITY; m + n]].concat(),
-            hi_all: [vec![0.0; m_eq], vec![f64::INFINITY; m + n]].concat(),
-            c_inv_norm: vec![0.0; m],
+            c_sched: vec![0; (m / 32) * n],
+            c_sched_ptr: vec![0; (m / 32) * 9],
+            lo_all: AVec::from_slice(&[vec![0.0; m_eq], vec![f64::NEG_INFINITY; m + n]].concat()),
+            hi_all: AVec::from_slice(&[vec![0.0; m_eq], vec![f64::INFINITY; m + n]].concat()),
+            c_inv_norm: AVec::filled(0.0, m),
             c_nonzero: vec![false; m],
             ineq_kind: vec![Kind::Free; m],
             ineq_check: vec![0; m],
@@ -648,6 +657,12 @@ impl ProblemData {
             let col = &c[j * m..(j + 1) * m];
             self.c_col_first[j] = col.iter().position(|&v| v != 0.0).unwrap_or(m);
         }
+        crate::linalg::vecops::col_schedule(
+            &self.c_col_first,
+            m,
+            &mut self.c_sched,
+            &mut self.c_sched_ptr,
+        );
         self.classify_ineq()
     }
 

@@ -4,6 +4,7 @@ use crate::active_set::working_set::NONE;
 use crate::active_set::{self, ActiveSetWorkspace, Budget};
 use crate::admm::{self, AdmmWorkspace};
 use crate::info::SolveInfo;
+use crate::linalg::aligned::AVec;
 use crate::linalg::{dispatch, Arch, Isa};
 use crate::problem::{check_finite, check_len, Kind, ProblemData, QpDims, QpProblem};
 use crate::residuals::{kkt_residuals, Residuals};
@@ -26,11 +27,11 @@ pub struct WarmDuals<'a> {
 #[derive(Clone, Debug)]
 struct Output {
     status: SolveStatus,
-    x: Vec<f64>,
+    x: AVec,
     /// Multipliers and states of every constraint by index (`0..m_eq` the equality rows, then
     /// the `m` inequality rows, then the `n` bounds; [`Solution`] borrows the three parts), so
     /// that a working-set entry writes its own without asking which kind it is.
-    y: Vec<f64>,
+    y: AVec,
     state: Vec<ConstraintState>,
     m_eq: usize,
     m: usize,
@@ -48,8 +49,8 @@ impl Output {
         let n_con = d.m_eq + d.m + d.n;
         Self {
             status: SolveStatus::Unsolved,
-            x: vec![0.0; d.n],
-            y: vec![0.0; n_con],
+            x: AVec::filled(0.0, d.n),
+            y: AVec::filled(0.0, n_con),
             state: vec![ConstraintState::Inactive; n_con],
             m_eq: d.m_eq,
             m: d.m,
@@ -149,10 +150,10 @@ pub struct QpSolver {
     admm: AdmmWorkspace,
     out: Output,
     info: SolveInfo,
-    hx: Vec<f64>,
-    r: Vec<f64>,
+    hx: AVec,
+    r: AVec,
     /// Multipliers of the working set by position (scratch of the residuals).
-    y_ws: Vec<f64>,
+    y_ws: AVec,
     /// Working-set positions that are simple bounds (the first `n_ws_bounds`) and rows (the
     /// first `n_ws_rows`), split once per solve so that the write-out and the residuals loop
     /// over each without asking every entry its kind.
@@ -235,9 +236,9 @@ impl QpSolver {
             admm: AdmmWorkspace::new(dims.n, dims.m_eq, dims.m),
             out: Output::new(dims),
             info: SolveInfo::default(),
-            hx: vec![0.0; dims.n],
-            r: vec![0.0; dims.n],
-            y_ws: vec![0.0; dims.n.max(1)],
+            hx: AVec::filled(0.0, dims.n),
+            r: AVec::filled(0.0, dims.n),
+            y_ws: AVec::filled(0.0, dims.n.max(1)),
             ws_bound_pos: vec![0; dims.n + 1],
             n_ws_bounds: 0,
             ws_row_pos: vec![0; dims.n + 1],
@@ -885,7 +886,7 @@ impl QpSolver {
     /// else the origin clipped to the bounds; multipliers zero.
     #[inline(always)]
     fn write_unusable<A: Arch>(&mut self, arch: A, info: &mut SolveInfo, from_admm: bool) {
-        let src = if from_admm { &self.admm.x } else { &self.asw.x };
+        let src: &[f64] = if from_admm { &self.admm.x } else { &self.asw.x };
         if src.iter().all(|v| v.is_finite()) {
             self.out.x.copy_from_slice(src);
         } else {

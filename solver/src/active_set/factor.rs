@@ -1,5 +1,6 @@
 //! The Cholesky factor of the Hessian, $H + \varepsilon I = L L^\top$, that maps the QP to its
 //! least-distance form (DAQP: $u = L^\top x + L^{-1} g$).
+use crate::linalg::aligned::AVec;
 use crate::linalg::cholesky::{cholesky_in_place, padded_ld};
 use crate::linalg::triangular::forward_solve;
 use crate::linalg::Arch;
@@ -14,9 +15,9 @@ pub(crate) struct HessianFactor {
     /// Leading dimension of `l` (`n` rounded up to four).
     pub ld: usize,
     /// $L$, column-major `ld×n`, lower triangle (the upper triangle holds scratch).
-    pub l: Vec<f64>,
+    pub l: AVec,
     /// $1/L_{jj}$.
-    pub inv_diag: Vec<f64>,
+    pub inv_diag: AVec,
     /// Proximal weight $\varepsilon$ (0: $H$ strictly convex, no proximal term).
     pub eps: f64,
     /// Cached explicit inverse $L^{-1}$, column-major `ld×n`, exact zeros above the diagonal
@@ -26,13 +27,13 @@ pub(crate) struct HessianFactor {
     /// built by [`Self::build_inverse`] when a solve finds the factor already used by an
     /// earlier solve (H unchanged between ticks, as in the MPC), and invalidated by every
     /// successful [`Self::factorize`] (a new $H$, `prox_eps` or `pd_tol`).
-    pub linv: Vec<f64>,
-    pub linv_t: Vec<f64>,
+    pub linv: AVec,
+    pub linv_t: AVec,
     pub inverse_valid: bool,
     /// Solves that ran with the current factor (saturating); reset by [`Self::factorize`].
     pub uses: u32,
-    l_next: Vec<f64>,
-    inv_diag_next: Vec<f64>,
+    l_next: AVec,
+    inv_diag_next: AVec,
 }
 
 impl HessianFactor {
@@ -41,15 +42,15 @@ impl HessianFactor {
         Self {
             n,
             ld,
-            l: vec![0.0; ld * n],
-            inv_diag: vec![0.0; n],
+            l: AVec::filled(0.0, ld * n),
+            inv_diag: AVec::filled(0.0, n),
             eps: 0.0,
-            linv: vec![0.0; ld * n],
-            linv_t: vec![0.0; ld * n],
+            linv: AVec::filled(0.0, ld * n),
+            linv_t: AVec::filled(0.0, ld * n),
             inverse_valid: false,
             uses: 0,
-            l_next: vec![0.0; ld * n],
-            inv_diag_next: vec![0.0; n],
+            l_next: AVec::filled(0.0, ld * n),
+            inv_diag_next: AVec::filled(0.0, n),
         }
     }
 

@@ -19,6 +19,7 @@
 pub(crate) mod factor;
 pub(crate) mod working_set;
 
+use crate::linalg::aligned::AVec;
 use crate::linalg::triangular::{backward_solve, forward_solve};
 use crate::linalg::vecops::{dot, dot4, norm_inf, trmv};
 use crate::linalg::Arch;
@@ -52,16 +53,16 @@ impl Budget {
 pub(crate) struct ActiveSetWorkspace {
     pub ws: WorkingSet,
     /// $v = L^{-1} g_{\mathrm{eff}}$.
-    pub v: Vec<f64>,
-    pub u: Vec<f64>,
+    pub v: AVec,
+    pub u: AVec,
     /// Current primal point.
-    pub x: Vec<f64>,
+    pub x: AVec,
     /// Proximal centre $x_k$.
-    pub x_prox: Vec<f64>,
-    pub dx_prev: Vec<f64>,
-    pub q: Vec<f64>,
+    pub x_prox: AVec,
+    pub dx_prev: AVec,
+    pub q: AVec,
     /// $Cx$ (scratch of the scan, length $m$).
-    pub cx: Vec<f64>,
+    pub cx: AVec,
     /// The working set's rows match the current factor and constraint rows.
     pub rows_valid: bool,
     /// A constraint changed between equality and inequality (or zero and non-zero): the
@@ -87,13 +88,13 @@ impl ActiveSetWorkspace {
         let cap = n.max(1);
         Self {
             ws: WorkingSet::new(n, n_con),
-            cx: vec![0.0; m],
-            v: vec![0.0; n],
-            u: vec![0.0; n],
-            x: vec![0.0; n],
-            x_prox: vec![0.0; n],
-            dx_prev: vec![0.0; n],
-            q: vec![0.0; n],
+            cx: AVec::filled(0.0, m),
+            v: AVec::filled(0.0, n),
+            u: AVec::filled(0.0, n),
+            x: AVec::filled(0.0, n),
+            x_prox: AVec::filled(0.0, n),
+            dx_prev: AVec::filled(0.0, n),
+            q: AVec::filled(0.0, n),
             rows_valid: false,
             structure_changed: true,
             have_warm: false,
@@ -464,7 +465,7 @@ fn primal_scan<A: Arch>(
     let rows = d.ineq_check();
     if !bland && rows.len() == d.m {
         // Every row is checked: Cx in one column-major pass, then the vectorised test.
-        crate::linalg::vecops::gemv_col_skip(arch, &d.c_col, &d.c_col_first, x, cx);
+        crate::linalg::vecops::gemv_col_sched(arch, &d.c_col, &d.c_sched, &d.c_sched_ptr, x, cx);
         let inv = Some(&d.c_inv_norm[..]);
         scan_rows(
             arch,

@@ -8,6 +8,7 @@
 //! entry to $D$; removing one is a rank-one update of the trailing block
 //! (Gill, Golub, Murray & Saunders 1974, method C1). Nothing is refactorised per iteration.
 use super::factor::HessianFactor;
+use crate::linalg::aligned::AVec;
 use crate::linalg::triangular::forward_solve;
 use crate::linalg::vecops::{axpy, axpy4, dot, dot4, trmv};
 use crate::linalg::Arch;
@@ -58,30 +59,30 @@ pub(crate) struct WorkingSet {
     pub k: usize,
     /// Per position: constraint index, side, whether it is an (immutable) equality, row slot.
     pub con: Vec<usize>,
-    pub sign: Vec<f64>,
+    pub sign: AVec,
     pub fixed: Vec<bool>,
     pub slot: Vec<usize>,
     /// Per position: current multiplier $\lambda$, trial multiplier $\lambda^*$, offset $\tilde d$.
-    pub lambda: Vec<f64>,
-    pub lambda_star: Vec<f64>,
-    pub dt: Vec<f64>,
+    pub lambda: AVec,
+    pub lambda_star: AVec,
+    pub dt: AVec,
     /// Per constraint: position in the working set or [`NONE`].
     pub pos_of: Vec<usize>,
     /// Row slots (`n + 1` of them, `n` wide): $\tilde m$ vectors.
-    rows: Vec<f64>,
+    rows: AVec,
     /// First index of a slot's row that may be non-zero (a bound on $x_j$ starts at $j$); the
     /// entries before it are zero.
     start: Vec<usize>,
     free_slots: Vec<usize>,
     /// Unit lower factor, row-major, stride `ldg`.
-    lg: Vec<f64>,
-    dg: Vec<f64>,
+    lg: AVec,
+    dg: AVec,
     /// $1/D_{ii}$, kept with `dg` (multiplications instead of divisions in the solves).
-    dg_inv: Vec<f64>,
+    dg_inv: AVec,
     /// Scratch: $w = L^{-1} r$, $l = D^{-1} w$, singular direction $p$.
-    w: Vec<f64>,
-    l: Vec<f64>,
-    pub p: Vec<f64>,
+    w: AVec,
+    l: AVec,
+    pub p: AVec,
 }
 
 impl WorkingSet {
@@ -92,22 +93,22 @@ impl WorkingSet {
             ldg: cap,
             k: 0,
             con: vec![NONE; cap],
-            sign: vec![0.0; cap],
+            sign: AVec::filled(0.0, cap),
             fixed: vec![false; cap],
             slot: vec![0; cap],
-            lambda: vec![0.0; cap],
-            lambda_star: vec![0.0; cap],
-            dt: vec![0.0; cap],
+            lambda: AVec::filled(0.0, cap),
+            lambda_star: AVec::filled(0.0, cap),
+            dt: AVec::filled(0.0, cap),
             pos_of: vec![NONE; n_con],
-            rows: vec![0.0; (cap + 1) * n],
+            rows: AVec::filled(0.0, (cap + 1) * n),
             start: vec![0; cap + 1],
             free_slots: (0..cap + 1).rev().collect(),
-            lg: vec![0.0; cap * cap],
-            dg: vec![0.0; cap],
-            dg_inv: vec![0.0; cap],
-            w: vec![0.0; cap],
-            l: vec![0.0; cap],
-            p: vec![0.0; cap],
+            lg: AVec::filled(0.0, cap * cap),
+            dg: AVec::filled(0.0, cap),
+            dg_inv: AVec::filled(0.0, cap),
+            w: AVec::filled(0.0, cap),
+            l: AVec::filled(0.0, cap),
+            p: AVec::filled(0.0, cap),
         }
     }
 

@@ -10,6 +10,7 @@
 // Numeric kernels index several arrays in lockstep; iterator chains would hide the formulas.
 #![allow(clippy::needless_range_loop)]
 
+pub(crate) mod aligned;
 pub(crate) mod cholesky;
 pub use cholesky::{padded_ld, NotPositiveDefinite};
 pub(crate) mod triangular;

@@ -274,51 +274,99 @@ unsafe fn block_cols<A: Arch, const Q0: usize, const Q1: usize>(
     }
 }
 
-/// As [`gemv_col`] for a column-major `m×n` matrix whose column $j$ is zero above row
-/// `first[j]`: in each block of 32 rows a column starts at its first non-zero four-row chunk
-/// (or is skipped), the rest of the rows are dense. The skipped products are exact zeros.
-/// Allocation: none.
+/// The schedule of [`gemv_col_sched`] for an `m`-row column-major matrix whose column $j$ is
+/// zero above row `first[j]`: for each block `b` of 32 rows (`m / 32` of them), the columns
+/// with a non-zero entry in the block, ascending within groups of the same first non-zero
+/// four-row chunk `q` of the block; group `q` is `sched[ptr[9 b + q] .. ptr[9 b + q + 1]]`.
+/// `sched` holds `(m / 32) · n` entries and `ptr` `(m / 32) · 9`. Allocation: none.
+pub(crate) fn col_schedule(first: &[usize], m: usize, sched: &mut [u32], ptr: &mut [usize]) {
+    let mut len = 0;
+    for b in 0..m / 32 {
+        let r = 32 * b;
+        for q in 0..8 {
+            ptr[9 * b + q] = len;
+            for (j, &f) in first.iter().enumerate() {
+                if f < r + 32 && f.saturating_sub(r) / 4 == q {
+                    sched[len] = j as u32;
+                    len += 1;
+                }
+            }
+        }
+        ptr[9 * b + 8] = len;
+    }
+}
+
+/// `acc[q] += x_j · a[j·lda + r + 4q .. +4]` for `q ∈ Q0..8` and every column `j` of `cols`.
+///
+/// # Safety
+/// Every column of `cols` must be `< x.len()` and have the rows `r..r+32` inside `a` (`pa` its
+/// start).
 #[inline(always)]
-pub(crate) fn gemv_col_skip<A: Arch>(
+unsafe fn sched_cols<A: Arch, const Q0: usize>(
+    arch: A,
+    acc: &mut [A::V; 8],
+    pa: *const f64,
+    lda: usize,
+    r: usize,
+    cols: &[u32],
+    x: &[f64],
+) {
+    for &j in cols {
+        let j = j as usize;
+        // SAFETY: the caller's contract (j < x.len()).
+        let xv = arch.splat(unsafe { *x.get_unchecked(j) });
+        for q in Q0..8 {
+            // SAFETY: the caller's contract.
+            acc[q] = arch.vfma(
+                xv,
+                unsafe { arch.load_ptr(pa.add(j * lda + r + 4 * q)) },
+                acc[q],
+            );
+        }
+    }
+}
+
+/// $y = A x$ for a column-major `m×n` matrix whose column $j$ is zero above row `first[j]`,
+/// with the column schedule of [`col_schedule`] built from those first non-zero rows: in each block of 32 rows the columns go in groups of the same first
+/// chunk, each group a loop without a per-column branch; the rows past the last whole block
+/// are dense. The skipped products are exact zeros. Allocation: none.
+#[inline(always)]
+pub(crate) fn gemv_col_sched<A: Arch>(
     arch: A,
     a: &[f64],
-    first: &[usize],
+    sched: &[u32],
+    ptr: &[usize],
     x: &[f64],
     y: &mut [f64],
 ) {
     let (m, n) = (y.len(), x.len());
-    let first = &first[..n];
     let a = &a[..m * n];
+    let blocks = m / 32;
+    let ptr = &ptr[..9 * blocks];
     let pa = a.as_ptr();
-    let mut r = 0;
-    while r + 32 <= m {
+    for b in 0..blocks {
+        let r = 32 * b;
+        let p = &ptr[9 * b..9 * b + 9];
+        let cols = |q: usize| &sched[p[q]..p[q + 1]];
         let mut acc = [arch.zero(); 8];
-        for j in 0..n {
-            let f = first[j];
-            if f >= r + 32 {
-                continue;
-            }
-            let c = j..j + 1;
-            // SAFETY: r + 32 <= m and j < n: the rows r..r+32 of column j lie inside a.
-            unsafe {
-                match f.saturating_sub(r) / 4 {
-                    0 => block_cols::<A, 0, 8>(arch, &mut acc, pa, m, r, c, x),
-                    1 => block_cols::<A, 1, 8>(arch, &mut acc, pa, m, r, c, x),
-                    2 => block_cols::<A, 2, 8>(arch, &mut acc, pa, m, r, c, x),
-                    3 => block_cols::<A, 3, 8>(arch, &mut acc, pa, m, r, c, x),
-                    4 => block_cols::<A, 4, 8>(arch, &mut acc, pa, m, r, c, x),
-                    5 => block_cols::<A, 5, 8>(arch, &mut acc, pa, m, r, c, x),
-                    6 => block_cols::<A, 6, 8>(arch, &mut acc, pa, m, r, c, x),
-                    _ => block_cols::<A, 7, 8>(arch, &mut acc, pa, m, r, c, x),
-                }
-            }
+        // SAFETY: the schedule holds column indices < n (col_schedule over `first[..n]`), and
+        // r + 32 <= m: the rows r..r+32 of every column lie inside a (m·n entries).
+        unsafe {
+            sched_cols::<A, 0>(arch, &mut acc, pa, m, r, cols(0), x);
+            sched_cols::<A, 1>(arch, &mut acc, pa, m, r, cols(1), x);
+            sched_cols::<A, 2>(arch, &mut acc, pa, m, r, cols(2), x);
+            sched_cols::<A, 3>(arch, &mut acc, pa, m, r, cols(3), x);
+            sched_cols::<A, 4>(arch, &mut acc, pa, m, r, cols(4), x);
+            sched_cols::<A, 5>(arch, &mut acc, pa, m, r, cols(5), x);
+            sched_cols::<A, 6>(arch, &mut acc, pa, m, r, cols(6), x);
+            sched_cols::<A, 7>(arch, &mut acc, pa, m, r, cols(7), x);
         }
         for (q, acc) in acc.iter().enumerate() {
             // SAFETY: r + 4q + 4 <= m = y.len().
             unsafe { arch.store_ptr(*acc, y.as_mut_ptr().add(r + 4 * q)) };
         }
-        r += 32;
     }
+    let r = 32 * blocks;
     if r < m {
         if n == 0 {
             y[r..].fill(0.0);
@@ -480,8 +528,8 @@ mod tests {
     }
 
     #[test]
-    fn gemv_col_skip_matches_gemv_col() {
-        for m in [0usize, 3, 32, 36, 64, 70] {
+    fn gemv_col_sched_matches_gemv_col() {
+        for m in [0usize, 3, 32, 36, 64, 70, 96] {
             for n in [0usize, 1, 7, 32] {
                 let mut a: Vec<f64> = (0..m * n).map(|i| (i as f64 * 0.37).sin()).collect();
                 let mut first = vec![m; n];
@@ -493,9 +541,11 @@ mod tests {
                         .position(|&v| v != 0.0)
                         .unwrap_or(m);
                 }
+                let (mut sched, mut ptr) = (vec![0u32; (m / 32) * n], vec![0; (m / 32) * 9]);
+                col_schedule(&first, m, &mut sched, &mut ptr);
                 let x: Vec<f64> = (0..n).map(|i| (i as f64 * 0.91).cos()).collect();
                 let (mut y, mut z) = (vec![f64::NAN; m], vec![f64::NAN; m]);
-                gemv_col_skip(Portable, &a, &first, &x, &mut y);
+                gemv_col_sched(Portable, &a, &sched, &ptr, &x, &mut y);
                 gemv_col(Portable, &a, &x, &mut z);
                 for i in 0..m {
                     assert!((y[i] - z[i]).abs() <= 1e-13, "m={m} n={n} i={i}");
