@@ -392,6 +392,36 @@ impl ProblemData {
         self.g_scale = m.iter().fold(1.0f64, |a, &b| if b > a { b } else { a });
     }
 
+    /// [`Self::check_linear_cost`] and [`Self::set_linear_cost`] in one pass over `g` (the
+    /// finiteness test and the scale together). Same results and errors; on error nothing
+    /// changes.
+    #[inline(always)]
+    pub(crate) fn check_set_linear_cost(&mut self, g: &[f64]) -> Result<(), UpdateError> {
+        check_len("g", g, self.n)?;
+        // |x| < ∞ fails exactly for a non-finite x; max(1, ‖g‖∞) with four independent maxima
+        let (mut bad, mut m) = ([false; 4], [1.0f64; 4]);
+        let chunks = g.chunks_exact(4);
+        let tail = chunks.remainder();
+        for c in chunks {
+            for q in 0..4 {
+                let a = c[q].abs();
+                bad[q] |= !(a < f64::INFINITY);
+                m[q] = if a > m[q] { a } else { m[q] };
+            }
+        }
+        for &v in tail {
+            let a = v.abs();
+            bad[0] |= !(a < f64::INFINITY);
+            m[0] = if a > m[0] { a } else { m[0] };
+        }
+        if bad.iter().any(|&b| b) {
+            check_finite("g", g)?;
+        }
+        self.g.copy_from_slice(g);
+        self.g_scale = m.iter().fold(1.0f64, |a, &b| if b > a { b } else { a });
+        Ok(())
+    }
+
     /// Stores `b_eq`.
     pub(crate) fn set_eq_rhs(&mut self, b_eq: &[f64]) {
         let m_eq = self.m_eq;
@@ -675,6 +705,40 @@ impl ProblemData {
         self.classify_ineq()
     }
 
+    /// [`Self::check_ineq_bounds`] and [`Self::set_ineq_bounds`] in one pass over the input:
+    /// the validity test and the unchanged-kinds test together, then the copy. Same results
+    /// and errors; on error nothing changes.
+    #[inline(always)]
+    pub(crate) fn check_set_ineq_bounds(
+        &mut self,
+        lo: &[f64],
+        hi: &[f64],
+    ) -> Result<bool, UpdateError> {
+        let m = self.m;
+        check_len("lo", lo, m)?;
+        check_len("hi", hi, m)?;
+        let (kinds, nonzero) = (&self.ineq_kind[..m], &self.c_nonzero[..m]);
+        let (mut bad, mut diff) = (0u64, 0u64);
+        for i in 0..m {
+            let (l, h) = (lo[i], hi[i]);
+            // as check_bounds (NaN makes `l <= h` false)
+            bad |= (!(l <= h) | (l == f64::INFINITY) | (h == f64::NEG_INFINITY)) as u64;
+            // as classify_ineq
+            let b = Kind::code_of_bounds_u64(l, h);
+            let zero = ((b != 0) & !nonzero[i]) as u64;
+            let new = (zero * Kind::Zero as u64) | ((1 - zero) * b);
+            diff |= kinds[i] as u64 ^ new;
+        }
+        if bad != 0 {
+            // names the offending index
+            check_bounds("lo/hi", lo, hi)?;
+        }
+        let (a, b) = (self.m_eq, self.m_eq + m);
+        self.lo_all[a..b].copy_from_slice(lo);
+        self.hi_all[a..b].copy_from_slice(hi);
+        Ok(diff != 0 && self.reclassify_ineq())
+    }
+
     /// Recomputes the kinds and the check list of the rows of $C$. Returns whether any row
     /// changed between equality, zero, and inequality (the working set must then be rebuilt).
     #[inline(always)]
@@ -767,6 +831,37 @@ impl ProblemData {
             return false;
         }
         self.reclassify_bounds()
+    }
+
+    /// [`Self::check_simple_bounds`] and [`Self::set_simple_bounds`] in one pass over the
+    /// input (as [`Self::check_set_ineq_bounds`]). Same results and errors; on error nothing
+    /// changes.
+    #[inline(always)]
+    pub(crate) fn check_set_simple_bounds(
+        &mut self,
+        lb: &[f64],
+        ub: &[f64],
+    ) -> Result<bool, UpdateError> {
+        if lb.is_empty() && ub.is_empty() {
+            return Ok(self.set_simple_bounds(lb, ub));
+        }
+        let n = self.n;
+        check_len("lb", lb, n)?;
+        check_len("ub", ub, n)?;
+        let kinds = &self.bound_kind[..n];
+        let (mut bad, mut diff) = (0u64, 0u64);
+        for j in 0..n {
+            let (l, u) = (lb[j], ub[j]);
+            bad |= (!(l <= u) | (l == f64::INFINITY) | (u == f64::NEG_INFINITY)) as u64;
+            diff |= kinds[j] as u64 ^ Kind::code_of_bounds_u64(l, u);
+        }
+        if bad != 0 {
+            check_bounds("lb/ub", lb, ub)?;
+        }
+        let base = self.m_eq + self.m;
+        self.lo_all[base..].copy_from_slice(lb);
+        self.hi_all[base..].copy_from_slice(ub);
+        Ok(diff != 0 && self.reclassify_bounds())
     }
 
     /// The slow part of [`Self::set_simple_bounds`]: some kind changed.

@@ -348,9 +348,7 @@ impl QpSolver {
         // Compiled for the detected instruction set (the checks vectorise).
         dispatch!(self.isa, (d: &mut ProblemData, g: &[f64]) -> Result<(), UpdateError>, |arch| {
             let _ = arch;
-            d.check_linear_cost(g)?;
-            d.set_linear_cost(g);
-            Ok(())
+            d.check_set_linear_cost(g)
         })?;
         self.mark_updated();
         Ok(())
@@ -439,8 +437,7 @@ impl QpSolver {
         // Compiled for the detected instruction set (the checks vectorise).
         let structural = dispatch!(self.isa, (d: &mut ProblemData, lo: &[f64], hi: &[f64]) -> Result<bool, UpdateError>, |arch| {
             let _ = arch;
-            d.check_ineq_bounds(lo, hi)?;
-            Ok(d.set_ineq_bounds(lo, hi))
+            d.check_set_ineq_bounds(lo, hi)
         })?;
         self.asw.structure_changed |= structural;
         self.mark_updated();
@@ -459,8 +456,7 @@ impl QpSolver {
         // Compiled for the detected instruction set (the checks vectorise).
         let structural = dispatch!(self.isa, (d: &mut ProblemData, lb: &[f64], ub: &[f64]) -> Result<bool, UpdateError>, |arch| {
             let _ = arch;
-            d.check_simple_bounds(lb, ub)?;
-            Ok(d.set_simple_bounds(lb, ub))
+            d.check_set_simple_bounds(lb, ub)
         })?;
         self.asw.structure_changed |= structural;
         self.mark_updated();

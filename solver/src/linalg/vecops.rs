@@ -327,9 +327,9 @@ unsafe fn sched_cols<A: Arch, const Q0: usize>(
 }
 
 /// $y = A x$ for a column-major `m×n` matrix whose column $j$ is zero above row `first[j]`,
-/// with the column schedule of [`col_schedule`] built from those first non-zero rows: in each block of 32 rows the columns go in groups of the same first
-/// chunk, each group a loop without a per-column branch; the rows past the last whole block
-/// are dense. The skipped products are exact zeros. Allocation: none.
+/// with the column schedule of [`col_schedule`] built from those first non-zero rows: in each
+/// block of 32 rows the columns go in groups of the same first chunk, each group a loop
+/// without a per-column branch; the rows past the last whole block are dense. The skipped products are exact zeros. Allocation: none.
 #[inline(always)]
 pub(crate) fn gemv_col_sched<A: Arch>(
     arch: A,
