@@ -110,6 +110,17 @@ pub(crate) fn kkt_residuals<A: Arch>(
     }
 }
 
+/// `m.max(v)` for a non-NaN `m` (the result keeps `m` when `v` is NaN, as `f64::max` does) in
+/// one compare-select, without `f64::max`'s test of `m` for NaN.
+#[inline(always)]
+fn max_nan_keeps(m: f64, v: f64) -> f64 {
+    if v > m {
+        v
+    } else {
+        m
+    }
+}
+
 /// As [`kkt_residuals`] for a solution whose only non-zero multipliers are those of the
 /// working set (`cons[p]` with multiplier `ys[p]`; `bound_pos` lists the positions that are
 /// simple bounds, `row_pos` the others): costs $n^2 + k n$ instead of a pass over every
@@ -148,7 +159,7 @@ pub(crate) fn kkt_residuals_active<A: Arch>(
         let (lo, hi) = (d.lo_all[idx], d.hi_all[idx]);
         let b = if y > 0.0 { hi } else { lo };
         if y != 0.0 {
-            compl = compl.max((y * (x[j] - b)).abs());
+            compl = max_nan_keeps(compl, (y * (x[j] - b)).abs());
         }
     }
     // Rows of A_eq and C go four at a time (one pass over r and x for four rows).
@@ -177,7 +188,7 @@ pub(crate) fn kkt_residuals_active<A: Arch>(
         let ax = dot4(arch, rows[0], rows[1], rows[2], rows[3], x);
         for q in 0..4 {
             if yq[q] != 0.0 {
-                compl = compl.max((yq[q] * (ax[q] - side(idx[q], yq[q]))).abs());
+                compl = max_nan_keeps(compl, (yq[q] * (ax[q] - side(idx[q], yq[q]))).abs());
             }
         }
     }
@@ -186,7 +197,7 @@ pub(crate) fn kkt_residuals_active<A: Arch>(
         let rw = row(idx);
         axpy(arch, y, rw, r);
         if y != 0.0 {
-            compl = compl.max((y * (dot(arch, rw, x) - side(idx, y))).abs());
+            compl = max_nan_keeps(compl, (y * (dot(arch, rw, x) - side(idx, y))).abs());
         }
     }
     Residuals {
