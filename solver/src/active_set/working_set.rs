@@ -22,10 +22,12 @@ pub(crate) const NONE: usize = usize::MAX;
 /// same operations in the same order as the column-wise form, so the same result), and the
 /// second row takes $z_q$ from that register rather than through memory (the store-to-load
 /// round trip per entry was the critical path of the column-wise form).
+///
+/// Rows before `from` are taken as already solved (`z[..from]` holds their result).
 #[inline(always)]
-fn lower_solve<A: Arch>(arch: A, lg: &[f64], ldg: usize, k: usize, z: &mut [f64]) {
+fn lower_solve<A: Arch>(arch: A, lg: &[f64], ldg: usize, k: usize, z: &mut [f64], from: usize) {
     let z = &mut z[..k];
-    let mut q = 1;
+    let mut q = from.max(1);
     while q + 1 < k {
         let r0 = &lg[q * ldg..q * ldg + q];
         let r1 = &lg[(q + 1) * ldg..(q + 1) * ldg + q + 1];
@@ -50,6 +52,18 @@ fn lower_solve<A: Arch>(arch: A, lg: &[f64], ldg: usize, k: usize, z: &mut [f64]
     }
 }
 
+/// `v[dst..dst + len] = v[src..src + len]` for `src > dst`, front to back (so that it is right
+/// for overlapping ranges too), as plain loads and stores.
+#[inline(always)]
+fn move_up(v: &mut [f64], dst: usize, src: usize, len: usize) {
+    debug_assert!(src > dst);
+    let v = &mut v[dst..src + len];
+    let off = src - dst;
+    for t in 0..len {
+        v[t] = v[t + off];
+    }
+}
+
 #[derive(Clone, Debug)]
 pub(crate) struct WorkingSet {
     n: usize,
@@ -66,6 +80,9 @@ pub(crate) struct WorkingSet {
     pub lambda: AVec,
     pub lambda_star: AVec,
     pub dt: AVec,
+    /// $L^{-1}(-\tilde d)$ of the first `n_fwd` positions (see [`Self::trial_multipliers`]).
+    fwd: AVec,
+    n_fwd: usize,
     /// Per constraint: position in the working set or [`NONE`].
     pub pos_of: Vec<usize>,
     /// Row slots (`n + 1` of them, `n` wide): $\tilde m$ vectors.
@@ -99,6 +116,8 @@ impl WorkingSet {
             lambda: AVec::filled(0.0, cap),
             lambda_star: AVec::filled(0.0, cap),
             dt: AVec::filled(0.0, cap),
+            fwd: AVec::filled(0.0, cap),
+            n_fwd: 0,
             pos_of: vec![NONE; n_con],
             rows: AVec::filled(0.0, (cap + 1) * n),
             start: vec![0; cap + 1],
@@ -120,6 +139,7 @@ impl WorkingSet {
             self.free_slots.push(s);
         }
         self.k = 0;
+        self.n_fwd = 0;
     }
 
     #[inline]
@@ -218,6 +238,7 @@ impl WorkingSet {
     #[inline(always)]
     pub(crate) fn all_offsets<A: Arch>(&mut self, arch: A, d: &ProblemData, v: &[f64]) {
         let (n, k) = (self.n, self.k);
+        self.n_fwd = 0;
         let mut pos = 0;
         while pos + 4 <= k {
             let sl = [
@@ -292,7 +313,7 @@ impl WorkingSet {
             i += 1;
         }
         // w = L⁻¹ r (unit lower, row-major)
-        lower_solve(arch, &self.lg, ldg, k, &mut self.w);
+        lower_solve(arch, &self.lg, ldg, k, &mut self.w, 0);
         // l = D⁻¹ w ; pivot = ‖m̃‖² − wᵀ D⁻¹ w
         let mut pivot = norm2;
         for i in 0..k {
@@ -314,6 +335,7 @@ impl WorkingSet {
         self.dt[k] = 0.0;
         self.pos_of[idx] = k;
         self.k = k + 1;
+        self.invalidate_forward(k);
         true
     }
 
@@ -335,11 +357,25 @@ impl WorkingSet {
     /// $z \leftarrow G^{-1} z$ for the first `k` entries.
     #[inline(always)]
     pub(crate) fn solve_gram<A: Arch>(&self, arch: A, z: &mut [f64]) {
-        let (k, ldg) = (self.k, self.ldg);
-        lower_solve(arch, &self.lg, ldg, k, z);
+        lower_solve(arch, &self.lg, self.ldg, self.k, z, 0);
+        self.solve_gram_after_forward(arch, z);
+    }
+
+    /// The rest of [`Self::solve_gram`] after the forward substitution: $z \leftarrow L^{-\top}
+    /// D^{-1} z$.
+    #[inline(always)]
+    fn solve_gram_after_forward<A: Arch>(&self, arch: A, z: &mut [f64]) {
+        let k = self.k;
         for i in 0..k {
             z[i] *= self.dg_inv[i];
         }
+        self.backward(arch, z);
+    }
+
+    /// $z \leftarrow L^{-\top} z$ for the first `k` entries.
+    #[inline(always)]
+    fn backward<A: Arch>(&self, arch: A, z: &mut [f64]) {
+        let (k, ldg) = (self.k, self.ldg);
         // z ← L⁻ᵀ z by rows from the bottom: z[..q] -= z_q L[q, ..q] (scalar: the next step
         // reads what this one wrote, and k is small)
         let z = &mut z[..k];
@@ -352,16 +388,34 @@ impl WorkingSet {
         }
     }
 
-    /// $\lambda^* = -G^{-1} \tilde d$ into `lambda_star`.
+    /// $\lambda^* = -G^{-1} \tilde d$ into `lambda_star`. The forward substitution
+    /// $L^{-1}(-\tilde d)$ of the positions before `n_fwd` is kept from the previous call
+    /// (their rows of $L$ and their $\tilde d$ are unchanged: an append or a removal only
+    /// touches the positions from its own on), so after an append only the new row is
+    /// substituted. Same operations on the same numbers as a full substitution.
     #[inline(always)]
     pub(crate) fn trial_multipliers<A: Arch>(&mut self, arch: A) {
         let k = self.k;
+        let from = self.n_fwd.min(k);
+        // the substitution runs in `fwd` (which keeps it), D⁻¹ on the way to λ*
+        for i in from..k {
+            self.fwd[i] = -self.dt[i];
+        }
+        lower_solve(arch, &self.lg, self.ldg, k, &mut self.fwd, from);
+        self.n_fwd = k;
         let mut z = std::mem::take(&mut self.lambda_star);
         for i in 0..k {
-            z[i] = -self.dt[i];
+            z[i] = self.fwd[i] * self.dg_inv[i];
         }
-        self.solve_gram(arch, &mut z);
+        self.backward(arch, &mut z);
         self.lambda_star = z;
+    }
+
+    /// Marks the kept forward substitution of [`Self::trial_multipliers`] stale from position
+    /// `pos` on (the offsets $\tilde d$ or rows of $L$ from `pos` on change).
+    #[inline(always)]
+    pub(crate) fn invalidate_forward(&mut self, pos: usize) {
+        self.n_fwd = self.n_fwd.min(pos);
     }
 
     /// Removes position `pos`: rank-one update $L_{22} D_{22} L_{22}^\top + d_r w w^\top$ of the
@@ -370,6 +424,7 @@ impl WorkingSet {
     pub(crate) fn remove(&mut self, pos: usize) {
         let (k, ldg) = (self.k, self.ldg);
         let r = pos;
+        self.invalidate_forward(r);
         // w = L[r+1..k, r]
         for i in r + 1..k {
             self.w[i] = self.lg[i * ldg + r];
@@ -392,12 +447,13 @@ impl WorkingSet {
                 self.lg[q * ldg + i] = lqi + beta * wq;
             }
         }
-        // Row i moves to i−1 without column r.
+        // Row i moves to i−1 without column r (inline copies: a memmove call per row cost
+        // more than the copy).
         for i in r + 1..k {
             let src = i * ldg;
             let dst = (i - 1) * ldg;
-            self.lg.copy_within(src..src + r, dst);
-            self.lg.copy_within(src + r + 1..src + i, dst + r);
+            move_up(&mut self.lg, dst, src, r);
+            move_up(&mut self.lg, dst + r, src + r + 1, i - 1 - r);
         }
         self.pos_of[self.con[r]] = NONE;
         let s = self.slot[r];
@@ -484,6 +540,57 @@ mod tests {
     use crate::settings::QpSettings;
     use rand::{Rng, SeedableRng};
     use rand_chacha::ChaCha8Rng;
+
+    /// The forward substitution kept by `trial_multipliers` across appends and removals gives
+    /// bit for bit the multipliers of a full solve.
+    #[test]
+    fn kept_forward_substitution_is_exact() {
+        let mut rng = ChaCha8Rng::seed_from_u64(5);
+        for n in [3usize, 8, 17, 32] {
+            let m = 2 * n;
+            let mut d = ProblemData::zeros(QpDims { n, m_eq: 0, m });
+            let c: Vec<f64> = (0..m * n).map(|_| rng.gen_range(-1.0..1.0)).collect();
+            d.set_ineq_matrix(&c, |_, _| {});
+            let mut h = vec![0.0; n * n];
+            for i in 0..n {
+                h[i * n + i] = 2.0 + i as f64 * 0.1;
+            }
+            let mut f = HessianFactor::new(n);
+            f.factorize(Portable, &h, &QpSettings::default()).unwrap();
+            let mut ws = WorkingSet::new(n, m + n);
+            for _ in 0..6 * n {
+                if ws.k > 0 && (ws.k == n || rng.gen_bool(0.4)) {
+                    let pos = rng.gen_range(0..ws.k);
+                    ws.remove(pos);
+                } else {
+                    let idx = rng.gen_range(0..m + n);
+                    if ws.pos_of[idx] != NONE {
+                        continue;
+                    }
+                    let slot = ws.take_slot();
+                    let norm2 = ws.compute_row(Portable, &d, &f, idx, 1.0, slot);
+                    if ws.try_append(Portable, idx, 1.0, false, slot, norm2, 1e-11) {
+                        ws.dt[ws.k - 1] = rng.gen_range(-1.0..1.0);
+                    } else {
+                        ws.give_slot(slot);
+                    }
+                }
+                if rng.gen_bool(0.1) {
+                    // as all_offsets: every offset new
+                    ws.n_fwd = 0;
+                    for pos in 0..ws.k {
+                        ws.dt[pos] = rng.gen_range(-1.0..1.0);
+                    }
+                }
+                ws.trial_multipliers(Portable);
+                let mut z: Vec<f64> = ws.dt[..ws.k].iter().map(|v| -v).collect();
+                ws.solve_gram(Portable, &mut z);
+                for pos in 0..ws.k {
+                    assert_eq!(ws.lambda_star[pos].to_bits(), z[pos].to_bits());
+                }
+            }
+        }
+    }
 
     /// Random adds (rows and bounds) and removals keep $L D L^\top = \tilde M_W \tilde M_W^\top$
     /// (faer `llt/update.rs`: check by reconstruction).
