@@ -182,6 +182,8 @@ pub(crate) struct ProblemData {
     pub hi_all: AVec,
     pub c_inv_norm: AVec,
     pub c_nonzero: Vec<bool>,
+    /// Rows of $C$ that are all zero (`c_nonzero` false).
+    n_c_zero_rows: usize,
     pub ineq_kind: Vec<Kind>,
     /// Rows of $C$ that need checking (kind neither `Free` nor `Zero`): the first
     /// `n_ineq_check` entries.
@@ -236,6 +238,16 @@ pub(crate) fn check_finite(name: &'static str, v: &[f64]) -> Result<(), UpdateEr
         None => Ok(()),
         Some(index) => Err(UpdateError::NotFinite { name, index }),
     }
+}
+
+/// Whether every entry is finite, in one branch-free pass (it vectorises).
+#[inline(always)]
+pub(crate) fn all_finite(v: &[f64]) -> bool {
+    let mut bad = false;
+    for &x in v {
+        bad |= !(x.abs() < f64::INFINITY);
+    }
+    !bad
 }
 
 /// $\max(m, |v|)$ when $v$ is finite, else $m$.
@@ -296,6 +308,7 @@ impl ProblemData {
             hi_all: AVec::from_slice(&[vec![0.0; m_eq], vec![f64::INFINITY; m + n]].concat()),
             c_inv_norm: AVec::filled(0.0, m),
             c_nonzero: vec![false; m],
+            n_c_zero_rows: m,
             ineq_kind: vec![Kind::Free; m],
             ineq_check: vec![0; m],
             n_ineq_check: 0,
@@ -682,6 +695,7 @@ impl ProblemData {
             self.c_nonzero[i] = norm2 > 0.0;
             self.c_inv_norm[i] = if norm2 > 0.0 { 1.0 / norm2.sqrt() } else { 0.0 };
         }
+        self.n_c_zero_rows = self.c_nonzero.iter().filter(|&&nz| !nz).count();
         self.c_col.copy_from_slice(c);
         for j in 0..n {
             let col = &c[j * m..(j + 1) * m];
@@ -719,15 +733,24 @@ impl ProblemData {
         check_len("hi", hi, m)?;
         let (kinds, nonzero) = (&self.ineq_kind[..m], &self.c_nonzero[..m]);
         let (mut bad, mut diff) = (0u64, 0u64);
-        for i in 0..m {
-            let (l, h) = (lo[i], hi[i]);
-            // as check_bounds (NaN makes `l <= h` false)
-            bad |= (!(l <= h) | (l == f64::INFINITY) | (h == f64::NEG_INFINITY)) as u64;
-            // as classify_ineq
-            let b = Kind::code_of_bounds_u64(l, h);
-            let zero = ((b != 0) & !nonzero[i]) as u64;
-            let new = (zero * Kind::Zero as u64) | ((1 - zero) * b);
-            diff |= kinds[i] as u64 ^ new;
+        if self.n_c_zero_rows == 0 {
+            // no all-zero row of C: the kind is the bound code
+            for i in 0..m {
+                let (l, h) = (lo[i], hi[i]);
+                bad |= (!(l <= h) | (l == f64::INFINITY) | (h == f64::NEG_INFINITY)) as u64;
+                diff |= kinds[i] as u64 ^ Kind::code_of_bounds_u64(l, h);
+            }
+        } else {
+            for i in 0..m {
+                let (l, h) = (lo[i], hi[i]);
+                // as check_bounds (NaN makes `l <= h` false)
+                bad |= (!(l <= h) | (l == f64::INFINITY) | (h == f64::NEG_INFINITY)) as u64;
+                // as classify_ineq
+                let b = Kind::code_of_bounds_u64(l, h);
+                let zero = ((b != 0) & !nonzero[i]) as u64;
+                let new = (zero * Kind::Zero as u64) | ((1 - zero) * b);
+                diff |= kinds[i] as u64 ^ new;
+            }
         }
         if bad != 0 {
             // names the offending index

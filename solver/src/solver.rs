@@ -741,7 +741,7 @@ impl QpSolver {
         };
         let finite = res.primal.is_finite()
             && res.dual.is_finite()
-            && self.out.x.iter().all(|v| v.is_finite());
+            && crate::problem::all_finite(&self.out.x);
         if !finite {
             SolveStatus::NumericalError
         } else if res.dual <= s.stationarity_tol * gscale
