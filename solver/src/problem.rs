@@ -1,5 +1,6 @@
 //! The problem as the caller gives it ([`QpProblem`], column-major slices) and as the solver
 //! stores it (row-major rows, classified constraints).
+use crate::linalg::aligned::AVec;
 use crate::linalg::Arch;
 use crate::status::UpdateError;
 
@@ -145,40 +146,49 @@ pub(crate) struct ProblemData {
     pub m_eq: usize,
     pub m: usize,
     /// $H$, column-major `n×n` as given; only the lower triangle is read.
-    pub h: Vec<f64>,
+    pub h: AVec,
     /// $H$ with its lower triangle mirrored into the upper one (column-major `n×n`), so that
     /// the residual's $Hx$ is one dense product instead of a symmetric one. Valid only while
     /// `h_full_valid`: built by [`Self::build_full_hessian`] when the solver caches the
     /// factor's inverse (the same $H$ for a second solve), invalidated by
     /// [`Self::set_hessian`].
-    pub h_full: Vec<f64>,
+    pub h_full: AVec,
     pub h_full_valid: bool,
-    pub g: Vec<f64>,
+    pub g: AVec,
     /// $A_{eq}$, **row-major** `m_eq×n`.
-    pub a_eq: Vec<f64>,
-    pub b_eq: Vec<f64>,
+    pub a_eq: AVec,
     /// $1/\|a_i\|$ (0 for a zero row).
-    pub eq_inv_norm: Vec<f64>,
+    pub eq_inv_norm: AVec,
     pub eq_kind: Vec<Kind>,
     /// $C$, **row-major** `m×n`.
-    pub c: Vec<f64>,
+    pub c: AVec,
     /// $C$ again, column-major `m×n` as given (for $Cx$ over all rows at once).
-    pub c_col: Vec<f64>,
+    pub c_col: AVec,
     /// Per column $j$ of $C$: the first row with a non-zero coefficient ($m$ for none), so
     /// that $Cx$ skips the leading zeros of each column (the condensed MPC's $C$ is block
     /// lower triangular). Recomputed with `c_col` by [`Self::set_ineq_matrix`].
     pub c_col_first: Vec<usize>,
-    pub lo: Vec<f64>,
-    pub hi: Vec<f64>,
-    pub c_inv_norm: Vec<f64>,
+    /// The same as a schedule for [`crate::linalg::vecops::gemv_col_sched`]: per block of 32
+    /// rows, the columns with a non-zero entry in it grouped by the first non-zero four-row
+    /// chunk of the block (`c_sched_ptr[9 b + q] .. c_sched_ptr[9 b + q + 1]` index
+    /// `c_sched`), so that $Cx$ needs no per-column decision.
+    pub c_sched: Vec<u32>,
+    pub c_sched_ptr: Vec<usize>,
+    /// Lower and upper sides of every constraint by index (`0..m_eq` $b_{eq}$ in both, then
+    /// $lo$/$hi$, then $lb$/$ub$), so that the side a working-set entry is active on is one
+    /// indexed load and a select (see [`Self::lo`], [`Self::hi`], [`Self::lb`], [`Self::ub`],
+    /// [`Self::b_eq`] for the parts).
+    pub lo_all: AVec,
+    pub hi_all: AVec,
+    pub c_inv_norm: AVec,
     pub c_nonzero: Vec<bool>,
+    /// Rows of $C$ that are all zero (`c_nonzero` false).
+    n_c_zero_rows: usize,
     pub ineq_kind: Vec<Kind>,
     /// Rows of $C$ that need checking (kind neither `Free` nor `Zero`): the first
     /// `n_ineq_check` entries.
     ineq_check: Vec<usize>,
     n_ineq_check: usize,
-    pub lb: Vec<f64>,
-    pub ub: Vec<f64>,
     pub bound_kind: Vec<Kind>,
     /// Variables with at least one finite bound: the first `n_bound_check` entries.
     bound_check: Vec<usize>,
@@ -230,6 +240,16 @@ pub(crate) fn check_finite(name: &'static str, v: &[f64]) -> Result<(), UpdateEr
     }
 }
 
+/// Whether every entry is finite, in one branch-free pass (it vectorises).
+#[inline(always)]
+pub(crate) fn all_finite(v: &[f64]) -> bool {
+    let mut bad = false;
+    for &x in v {
+        bad |= !(x.abs() < f64::INFINITY);
+    }
+    !bad
+}
+
 /// $\max(m, |v|)$ when $v$ is finite, else $m$.
 #[inline(always)]
 fn finite_abs_max(m: f64, v: f64) -> f64 {
@@ -272,26 +292,26 @@ impl ProblemData {
             n,
             m_eq,
             m,
-            h: vec![0.0; n * n],
-            h_full: vec![0.0; n * n],
+            h: AVec::filled(0.0, n * n),
+            h_full: AVec::filled(0.0, n * n),
             h_full_valid: false,
-            g: vec![0.0; n],
-            a_eq: vec![0.0; m_eq * n],
-            b_eq: vec![0.0; m_eq],
-            eq_inv_norm: vec![0.0; m_eq],
+            g: AVec::filled(0.0, n),
+            a_eq: AVec::filled(0.0, m_eq * n),
+            eq_inv_norm: AVec::filled(0.0, m_eq),
             eq_kind: vec![Kind::Zero; m_eq],
-            c: vec![0.0; m * n],
-            c_col: vec![0.0; m * n],
+            c: AVec::filled(0.0, m * n),
+            c_col: AVec::filled(0.0, m * n),
             c_col_first: vec![m; n],
-            lo: vec![f64::NEG_INFINITY; m],
-            hi: vec![f64::INFINITY; m],
-            c_inv_norm: vec![0.0; m],
+            c_sched: vec![0; (m / 32) * n],
+            c_sched_ptr: vec![0; (m / 32) * 9],
+            lo_all: AVec::from_slice(&[vec![0.0; m_eq], vec![f64::NEG_INFINITY; m + n]].concat()),
+            hi_all: AVec::from_slice(&[vec![0.0; m_eq], vec![f64::INFINITY; m + n]].concat()),
+            c_inv_norm: AVec::filled(0.0, m),
             c_nonzero: vec![false; m],
+            n_c_zero_rows: m,
             ineq_kind: vec![Kind::Free; m],
             ineq_check: vec![0; m],
             n_ineq_check: 0,
-            lb: vec![f64::NEG_INFINITY; n],
-            ub: vec![f64::INFINITY; n],
             bound_kind: vec![Kind::Free; n],
             bound_check: vec![0; n],
             n_bound_check: 0,
@@ -305,6 +325,36 @@ impl ProblemData {
             n_eq_zero: m_eq,
             n_ineq_zero: 0,
         }
+    }
+
+    /// $b_{eq}$.
+    #[inline(always)]
+    pub(crate) fn b_eq(&self) -> &[f64] {
+        &self.lo_all[..self.m_eq]
+    }
+
+    /// $lo$ (length $m$).
+    #[inline(always)]
+    pub(crate) fn lo(&self) -> &[f64] {
+        &self.lo_all[self.m_eq..self.m_eq + self.m]
+    }
+
+    /// $hi$ (length $m$).
+    #[inline(always)]
+    pub(crate) fn hi(&self) -> &[f64] {
+        &self.hi_all[self.m_eq..self.m_eq + self.m]
+    }
+
+    /// $lb$ (length $n$).
+    #[inline(always)]
+    pub(crate) fn lb(&self) -> &[f64] {
+        &self.lo_all[self.m_eq + self.m..]
+    }
+
+    /// $ub$ (length $n$).
+    #[inline(always)]
+    pub(crate) fn ub(&self) -> &[f64] {
+        &self.hi_all[self.m_eq + self.m..]
     }
 
     /// Rows of $C$ with at least one finite bound and a non-zero row, ascending.
@@ -323,7 +373,7 @@ impl ProblemData {
     /// when a residual is above the unscaled tolerance).
     pub(crate) fn rhs_scale(&self) -> f64 {
         let mut s = 1.0f64;
-        for v in [&self.b_eq, &self.lo, &self.hi, &self.lb, &self.ub] {
+        for v in [&self.lo_all, &self.hi_all] {
             for &b in v.iter() {
                 s = finite_abs_max(s, b);
             }
@@ -355,9 +405,41 @@ impl ProblemData {
         self.g_scale = m.iter().fold(1.0f64, |a, &b| if b > a { b } else { a });
     }
 
+    /// [`Self::check_linear_cost`] and [`Self::set_linear_cost`] in one pass over `g` (the
+    /// finiteness test and the scale together). Same results and errors; on error nothing
+    /// changes.
+    #[inline(always)]
+    pub(crate) fn check_set_linear_cost(&mut self, g: &[f64]) -> Result<(), UpdateError> {
+        check_len("g", g, self.n)?;
+        // |x| < ∞ fails exactly for a non-finite x; max(1, ‖g‖∞) with four independent maxima
+        let (mut bad, mut m) = ([false; 4], [1.0f64; 4]);
+        let chunks = g.chunks_exact(4);
+        let tail = chunks.remainder();
+        for c in chunks {
+            for q in 0..4 {
+                let a = c[q].abs();
+                bad[q] |= !(a < f64::INFINITY);
+                m[q] = if a > m[q] { a } else { m[q] };
+            }
+        }
+        for &v in tail {
+            let a = v.abs();
+            bad[0] |= !(a < f64::INFINITY);
+            m[0] = if a > m[0] { a } else { m[0] };
+        }
+        if bad.iter().any(|&b| b) {
+            check_finite("g", g)?;
+        }
+        self.g.copy_from_slice(g);
+        self.g_scale = m.iter().fold(1.0f64, |a, &b| if b > a { b } else { a });
+        Ok(())
+    }
+
     /// Stores `b_eq`.
     pub(crate) fn set_eq_rhs(&mut self, b_eq: &[f64]) {
-        self.b_eq.copy_from_slice(b_eq);
+        let m_eq = self.m_eq;
+        self.lo_all[..m_eq].copy_from_slice(b_eq);
+        self.hi_all[..m_eq].copy_from_slice(b_eq);
     }
 
     /// Total number of constraints (equality rows, inequality rows, bounds).
@@ -389,22 +471,12 @@ impl ProblemData {
     /// The bound on the side `sign` (+1 upper, -1 lower) of constraint `idx`.
     #[inline(always)]
     pub(crate) fn side_bound(&self, idx: usize, sign: f64) -> f64 {
-        match self.con(idx) {
-            Con::Eq(i) => self.b_eq[i],
-            Con::Ineq(i) => {
-                if sign > 0.0 {
-                    self.hi[i]
-                } else {
-                    self.lo[i]
-                }
-            }
-            Con::Bound(j) => {
-                if sign > 0.0 {
-                    self.ub[j]
-                } else {
-                    self.lb[j]
-                }
-            }
+        // both loads, then a select (no branch on the side)
+        let (lo, hi) = (self.lo_all[idx], self.hi_all[idx]);
+        if sign > 0.0 {
+            hi
+        } else {
+            lo
         }
     }
 
@@ -623,20 +695,71 @@ impl ProblemData {
             self.c_nonzero[i] = norm2 > 0.0;
             self.c_inv_norm[i] = if norm2 > 0.0 { 1.0 / norm2.sqrt() } else { 0.0 };
         }
+        self.n_c_zero_rows = self.c_nonzero.iter().filter(|&&nz| !nz).count();
         self.c_col.copy_from_slice(c);
         for j in 0..n {
             let col = &c[j * m..(j + 1) * m];
             self.c_col_first[j] = col.iter().position(|&v| v != 0.0).unwrap_or(m);
         }
+        crate::linalg::vecops::col_schedule(
+            &self.c_col_first,
+            m,
+            &mut self.c_sched,
+            &mut self.c_sched_ptr,
+        );
         self.classify_ineq()
     }
 
     /// Stores `lo`, `hi`; returns whether a row changed between equality and not.
     #[inline(always)]
     pub(crate) fn set_ineq_bounds(&mut self, lo: &[f64], hi: &[f64]) -> bool {
-        self.lo.copy_from_slice(lo);
-        self.hi.copy_from_slice(hi);
+        let (a, b) = (self.m_eq, self.m_eq + self.m);
+        self.lo_all[a..b].copy_from_slice(lo);
+        self.hi_all[a..b].copy_from_slice(hi);
         self.classify_ineq()
+    }
+
+    /// [`Self::check_ineq_bounds`] and [`Self::set_ineq_bounds`] in one pass over the input:
+    /// the validity test and the unchanged-kinds test together, then the copy. Same results
+    /// and errors; on error nothing changes.
+    #[inline(always)]
+    pub(crate) fn check_set_ineq_bounds(
+        &mut self,
+        lo: &[f64],
+        hi: &[f64],
+    ) -> Result<bool, UpdateError> {
+        let m = self.m;
+        check_len("lo", lo, m)?;
+        check_len("hi", hi, m)?;
+        let (kinds, nonzero) = (&self.ineq_kind[..m], &self.c_nonzero[..m]);
+        let (mut bad, mut diff) = (0u64, 0u64);
+        if self.n_c_zero_rows == 0 {
+            // no all-zero row of C: the kind is the bound code
+            for i in 0..m {
+                let (l, h) = (lo[i], hi[i]);
+                bad |= (!(l <= h) | (l == f64::INFINITY) | (h == f64::NEG_INFINITY)) as u64;
+                diff |= kinds[i] as u64 ^ Kind::code_of_bounds_u64(l, h);
+            }
+        } else {
+            for i in 0..m {
+                let (l, h) = (lo[i], hi[i]);
+                // as check_bounds (NaN makes `l <= h` false)
+                bad |= (!(l <= h) | (l == f64::INFINITY) | (h == f64::NEG_INFINITY)) as u64;
+                // as classify_ineq
+                let b = Kind::code_of_bounds_u64(l, h);
+                let zero = ((b != 0) & !nonzero[i]) as u64;
+                let new = (zero * Kind::Zero as u64) | ((1 - zero) * b);
+                diff |= kinds[i] as u64 ^ new;
+            }
+        }
+        if bad != 0 {
+            // names the offending index
+            check_bounds("lo/hi", lo, hi)?;
+        }
+        let (a, b) = (self.m_eq, self.m_eq + m);
+        self.lo_all[a..b].copy_from_slice(lo);
+        self.hi_all[a..b].copy_from_slice(hi);
+        Ok(diff != 0 && self.reclassify_ineq())
     }
 
     /// Recomputes the kinds and the check list of the rows of $C$. Returns whether any row
@@ -644,7 +767,8 @@ impl ProblemData {
     #[inline(always)]
     fn classify_ineq(&mut self) -> bool {
         let m = self.m;
-        let (lo, hi, nonzero) = (&self.lo[..m], &self.hi[..m], &self.c_nonzero[..m]);
+        let (a, b) = (self.m_eq, self.m_eq + m);
+        let (lo, hi, nonzero) = (&self.lo_all[a..b], &self.hi_all[a..b], &self.c_nonzero[..m]);
         // Common case (only the bounds' values moved): every kind is as before, and so are the
         // check list and the counts. One branch-free pass to find out.
         // (In 64-bit lanes, the width of the comparisons, so that the loop vectorises.)
@@ -667,7 +791,8 @@ impl ProblemData {
     #[inline(never)]
     fn reclassify_ineq(&mut self) -> bool {
         let m = self.m;
-        let (lo, hi, nonzero) = (&self.lo[..m], &self.hi[..m], &self.c_nonzero[..m]);
+        let (a, b) = (self.m_eq, self.m_eq + m);
+        let (lo, hi, nonzero) = (&self.lo_all[a..b], &self.hi_all[a..b], &self.c_nonzero[..m]);
         let (kinds, check) = (&mut self.ineq_kind[..m], &mut self.ineq_check[..m]);
         let (mut changed, mut count, mut zeros, mut equalities) = (0u8, 0usize, 0usize, 0usize);
         for i in 0..m {
@@ -709,15 +834,16 @@ impl ProblemData {
     /// fixed (`lb == ub`) and not.
     #[inline(always)]
     pub(crate) fn set_simple_bounds(&mut self, lb: &[f64], ub: &[f64]) -> bool {
+        let base = self.m_eq + self.m;
         if lb.is_empty() && ub.is_empty() {
-            self.lb.fill(f64::NEG_INFINITY);
-            self.ub.fill(f64::INFINITY);
+            self.lo_all[base..].fill(f64::NEG_INFINITY);
+            self.hi_all[base..].fill(f64::INFINITY);
         } else {
-            self.lb.copy_from_slice(lb);
-            self.ub.copy_from_slice(ub);
+            self.lo_all[base..].copy_from_slice(lb);
+            self.hi_all[base..].copy_from_slice(ub);
         }
         let n = self.n;
-        let (lb, ub) = (&self.lb[..n], &self.ub[..n]);
+        let (lb, ub) = (&self.lo_all[base..base + n], &self.hi_all[base..base + n]);
         // Every kind as before: the check list and the counts are too.
         let kinds = &self.bound_kind[..n];
         let mut diff = 0u64;
@@ -730,11 +856,43 @@ impl ProblemData {
         self.reclassify_bounds()
     }
 
+    /// [`Self::check_simple_bounds`] and [`Self::set_simple_bounds`] in one pass over the
+    /// input (as [`Self::check_set_ineq_bounds`]). Same results and errors; on error nothing
+    /// changes.
+    #[inline(always)]
+    pub(crate) fn check_set_simple_bounds(
+        &mut self,
+        lb: &[f64],
+        ub: &[f64],
+    ) -> Result<bool, UpdateError> {
+        if lb.is_empty() && ub.is_empty() {
+            return Ok(self.set_simple_bounds(lb, ub));
+        }
+        let n = self.n;
+        check_len("lb", lb, n)?;
+        check_len("ub", ub, n)?;
+        let kinds = &self.bound_kind[..n];
+        let (mut bad, mut diff) = (0u64, 0u64);
+        for j in 0..n {
+            let (l, u) = (lb[j], ub[j]);
+            bad |= (!(l <= u) | (l == f64::INFINITY) | (u == f64::NEG_INFINITY)) as u64;
+            diff |= kinds[j] as u64 ^ Kind::code_of_bounds_u64(l, u);
+        }
+        if bad != 0 {
+            check_bounds("lb/ub", lb, ub)?;
+        }
+        let base = self.m_eq + self.m;
+        self.lo_all[base..].copy_from_slice(lb);
+        self.hi_all[base..].copy_from_slice(ub);
+        Ok(diff != 0 && self.reclassify_bounds())
+    }
+
     /// The slow part of [`Self::set_simple_bounds`]: some kind changed.
     #[inline(never)]
     fn reclassify_bounds(&mut self) -> bool {
         let n = self.n;
-        let (lb, ub) = (&self.lb[..n], &self.ub[..n]);
+        let base = self.m_eq + self.m;
+        let (lb, ub) = (&self.lo_all[base..base + n], &self.hi_all[base..base + n]);
         let (kinds, check) = (&mut self.bound_kind[..n], &mut self.bound_check[..n]);
         let (mut changed, mut count, mut equalities) = (0u8, 0usize, 0usize);
         for j in 0..n {
