@@ -8,7 +8,7 @@ use com_mpc_common::*;
 use hylo_dynamics::jerk_model::propagate;
 use hylo_dynamics::{ContactPlan, SupportKind};
 use hylo_locomotion::com_mpc::{
-    ComMpcError, ComMpcSettings, ComState, DropReason, FeedbackUsed, HardConstraints,
+    CapturePoint, ComMpcError, ComMpcSettings, ComState, DropReason, FeedbackUsed, HardConstraints,
     StateFeedback, TrajectorySource,
 };
 use nalgebra::{Vector2, Vector3};
@@ -201,6 +201,13 @@ fn segment_support_keeps_the_zmp_in_the_band() {
         }
     }
     assert!(segment_knots > 100);
+    // the line is met from rest 0.22 m beside it: its capture point cannot be brought onto it
+    // with the ZMP on the line, so those rows are dropped (and the ZMP rows kept, above)
+    let dropped = log
+        .iter()
+        .filter(|l| l.report.capture_point == CapturePoint::Dropped)
+        .count();
+    assert!(dropped > 0, "the capture point was never out of reach");
 }
 
 #[test]

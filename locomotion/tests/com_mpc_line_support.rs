@@ -5,7 +5,7 @@
 mod com_mpc_common;
 
 use com_mpc_common::*;
-use hylo_locomotion::com_mpc::{ComMpcSettings, ComState};
+use hylo_locomotion::com_mpc::{CapturePoint, ComMpcSettings, ComState, HardConstraints};
 use nalgebra::Vector3;
 
 const V: f64 = 0.1;
@@ -57,10 +57,78 @@ fn the_com_is_over_the_axle_when_the_front_pair_lifts() {
         with.abs() < 0.03,
         "preview: CoM {with} m from the axle at the lift"
     );
+    // (the capture point at the line's end pulls the CoM back toward the axle after the lift)
     assert!(
-        without > 0.08,
+        without > 0.06,
         "without preview the CoM is {without} m ahead of the axle at the lift"
     );
     // the ZMP stays in the (banded) supports throughout
     assert!(margin > -0.0101, "margin {margin}");
+}
+
+/// Over the line phase (the front pair in the air): the largest distance of the CoM from the hind
+/// axle, the CoM's and the capture point's (ξ = C + Ċ/ω) distances when the front pair lands,
+/// and how many ticks held the hard constraints.
+fn through_the_line(capture: bool) -> (f64, f64, f64, usize, usize) {
+    let (mut mpc, mut plan) = mpc(ComMpcSettings {
+        line_capture_point: capture,
+        ..Default::default()
+    });
+    let start = ComState {
+        position: Vector3::new(0.0, 0.0, 0.9),
+        velocity: Vector3::new(V, 0.0, 0.0),
+        acceleration: Vector3::zeros(),
+    };
+    let log = run(&mut mpc, &mut plan, &FrontPairLift, start, LAND + 0.5);
+    let (mut com, mut xi, mut at_land, mut enforced, mut ticks) = (0.0f64, 0.0, 0.0, 0, 0);
+    for l in log.iter().filter(|l| (LIFT + 0.2..=LAND).contains(&l.t)) {
+        let axle = FEET[2].0 + V * l.t;
+        let omega = 1.0 / l.report.k()[0].sqrt();
+        let c = l.state.position.x - axle;
+        let x = c + l.state.velocity.x / omega;
+        com = com.max(c.abs());
+        xi = x;
+        at_land = c;
+        ticks += 1;
+        // the line's last knot is in the horizon until the last knot interval before the landing
+        let line_ahead = l.t < LAND - 0.1 - 1e-9;
+        enforced += usize::from(
+            l.report.hard_constraints == HardConstraints::Enforced
+                && (!capture || !line_ahead || l.report.capture_point == CapturePoint::Held),
+        );
+    }
+    (com, xi, at_land, enforced, ticks)
+}
+
+/// With `line_capture_point` the plan keeps the capture point, hence the CoM, over the hind axle
+/// until the front pair is down; without it the hard rows hold only the ZMP on the axle, and the
+/// plan lets the CoM fall forward toward the four-wheel support it sees coming.
+#[test]
+fn the_capture_point_stays_over_the_axle_until_the_front_pair_lands() {
+    let (com, xi, land, enforced, ticks) = through_the_line(true);
+    println!(
+        "with: |CoM - axle| <= {com:.4} m; at the landing CoM - axle {land:.4} m, xi - axle {xi:.4} m; hard {enforced}/{ticks}"
+    );
+    let (com_off, xi_off, land_off, _, _) = through_the_line(false);
+    println!(
+        "without: |CoM - axle| <= {com_off:.4} m; at the landing CoM - axle {land_off:.4} m, xi - axle {xi_off:.4} m"
+    );
+    assert_eq!(
+        enforced, ticks,
+        "the hard constraints or the capture point were dropped"
+    );
+    // the band is 0.01 m; the landing tick's knot lies up to a tick past the row's knot
+    assert!(
+        xi.abs() < 0.012,
+        "capture point {xi} m off the axle at the landing"
+    );
+    assert!(com < 0.02, "CoM {com} m off the axle");
+    assert!(
+        xi_off > 0.1,
+        "without, the capture point is {xi_off} m ahead at the landing"
+    );
+    assert!(
+        land_off > 0.03,
+        "without the capture point the CoM is only {land_off} m ahead at the landing"
+    );
 }

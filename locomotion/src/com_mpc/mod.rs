@@ -72,7 +72,9 @@ mod workspace;
 pub use error::{ComMpcError, ComMpcSetupError};
 pub use hylo_solver::{QpSettings, SolveStatus};
 pub use model::ComMpcModel;
-pub use report::{DropReason, FeedbackUsed, HardConstraints, MpcReport, TrajectorySource};
+pub use report::{
+    CapturePoint, DropReason, FeedbackUsed, HardConstraints, MpcReport, TrajectorySource,
+};
 pub use settings::{ComMpcSettings, SettingsError, StateFeedback, ZmpReference};
 pub use trajectory::{ComReference, ComState, ComTrajectory};
 pub use workspace::{ComMpcWorkspace, MpcOutput, MpcQp};

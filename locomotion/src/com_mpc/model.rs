@@ -10,7 +10,7 @@ use super::settings::{ComMpcSettings, SettingsError};
 ///
 /// The horizon has $N$ knot intervals of $dt$ and $N + 1$ knots `0..=N`; knot 0 is the tick's time.
 /// The QP has $2N$ variables, the jerks $\dddot C_x^{0..N-1}$ then $\dddot C_y^{0..N-1}$, and, with
-/// hard constraints, $N \cdot \max(n, 2)$ constraint rows ($n$ = number of legs), for the knots
+/// hard constraints, $N \cdot \max(n, 3)$ constraint rows ($n$ = number of legs), for the knots
 /// `1..=N`.
 #[derive(Clone, Debug)]
 pub struct ComMpcModel {
@@ -61,7 +61,8 @@ impl ComMpcModel {
             }
         };
         Ok(Self {
-            rows_per_knot: settings.n_legs.max(2),
+            // a segment's two rows plus its capture-point row fit in max(n, 3)
+            rows_per_knot: settings.n_legs.max(3),
             settings,
             n,
             prediction,
@@ -99,7 +100,7 @@ impl ComMpcModel {
         2 * self.n
     }
 
-    /// Number of hard-constraint rows $N \max(n, 2)$ (0 with hard constraints off).
+    /// Number of hard-constraint rows $N \max(n, 3)$ (0 with hard constraints off).
     pub fn n_constraints(&self) -> usize {
         if self.settings.hard_constraints {
             self.n * self.rows_per_knot
@@ -108,7 +109,7 @@ impl ComMpcModel {
         }
     }
 
-    /// Constraint rows reserved per knot, $\max(n, 2)$.
+    /// Constraint rows reserved per knot, $\max(n, 3)$.
     pub fn rows_per_knot(&self) -> usize {
         self.rows_per_knot
     }

@@ -55,6 +55,21 @@ pub enum TrajectorySource {
     ZeroJerk,
 }
 
+/// The capture point held on a line support at the end of its phase
+/// ([`ComMpcSettings::line_capture_point`](super::ComMpcSettings::line_capture_point)).
+#[derive(Copy, Clone, Debug, Default, PartialEq, Eq)]
+pub enum CapturePoint {
+    /// No line phase in the horizon (or the setting is off, or the hard problem was not posed).
+    #[default]
+    None,
+    /// Held at the end of each line phase in the horizon.
+    Held,
+    /// Not reachable from the start state (a line support met with the capture point off it: with
+    /// the ZMP on the line the capture point only moves away from it): the hard problem was solved
+    /// without the capture-point rows.
+    Dropped,
+}
+
 /// The report of one MPC tick. Sized once with the workspace; the per-knot slices have one entry
 /// per knot `0..=N` (knot 0 is the tick's time).
 #[derive(Clone, Debug, PartialEq)]
@@ -81,6 +96,9 @@ pub struct MpcReport {
     /// direction changed: a foot lifted or landed, the support turned). A support that only
     /// translates (rolling feet) changes the bounds, not the matrix.
     pub constraint_matrix_updated: bool,
+    /// What became of the capture-point rows of
+    /// [`ComMpcSettings::line_capture_point`](super::ComMpcSettings::line_capture_point).
+    pub capture_point: CapturePoint,
     pub(crate) support: Vec<SupportKind>,
     pub(crate) margins: Vec<f64>,
     pub(crate) zmp: Vec<Vector2<f64>>,
@@ -101,6 +119,7 @@ impl MpcReport {
             k_clamped: false,
             hessian_updated: false,
             constraint_matrix_updated: false,
+            capture_point: CapturePoint::None,
             support: vec![SupportKind::None; n_knots],
             margins: vec![0.0; n_knots],
             zmp: vec![Vector2::zeros(); n_knots],

@@ -82,6 +82,18 @@ pub struct ComMpcSettings {
     /// while it still has an area to move on, instead of meeting it with the line, from where it
     /// can only approach the line asymptotically. Default true.
     pub preview_line_support: bool,
+    /// Whether the hard problem also holds the capture point $\boldsymbol\xi = \mathbf C +
+    /// \dot{\mathbf C}/\omega$, $\omega = 1/\sqrt{K}$ (paper Eq. 11), on a line support (two
+    /// contacts) at the last knot of each line phase in the horizon: with the ZMP on the line
+    /// throughout the phase (the hard rows), $\boldsymbol\xi - \mathbf Z$ grows as $e^{\omega t}$,
+    /// so a capture point on the line at its end keeps the CoM over the line for the whole phase.
+    /// Without it the plan may let the CoM fall off the line toward the support that comes next
+    /// (the bound's forward fall onto the landing front wheels, or a runaway of a long line phase).
+    /// Default true.
+    pub line_capture_point: bool,
+    /// Half-width of the band around the line that holds the capture point of
+    /// [`Self::line_capture_point`] (m). Default 0.01 m.
+    pub capture_point_band: f64,
     /// Half-width of the band the hard constraint allows around a two-contact segment or a
     /// one-contact point (m). Default 0.01 m.
     pub band_tolerance: f64,
@@ -127,6 +139,8 @@ impl Default for ComMpcSettings {
             shrink_margin: 0.02,
             zmp_reference: ZmpReference::Centroid,
             preview_line_support: true,
+            line_capture_point: true,
+            capture_point_band: 0.01,
             band_tolerance: 0.01,
             nominal_height: 0.9,
             height_jerk_weight: 1e-4,
@@ -205,6 +219,7 @@ impl ComMpcSettings {
             non_negative("zmp_reference.margin", margin)?;
         }
         non_negative("band_tolerance", self.band_tolerance)?;
+        non_negative("capture_point_band", self.capture_point_band)?;
         positive("nominal_height", self.nominal_height)?;
         positive("height_jerk_weight", self.height_jerk_weight)?;
         positive("height_weight", self.height_weight)?;

@@ -8,7 +8,9 @@ use nalgebra::{DMatrix, DVector, Vector2, Vector3};
 
 use super::error::{ComMpcError, ComMpcSetupError};
 use super::model::ComMpcModel;
-use super::report::{DropReason, FeedbackUsed, HardConstraints, MpcReport, TrajectorySource};
+use super::report::{
+    CapturePoint, DropReason, FeedbackUsed, HardConstraints, MpcReport, TrajectorySource,
+};
 use super::settings::{StateFeedback, ZmpReference};
 use super::trajectory::{ComState, ComTrajectory};
 use hylo_solver::{QpProblem, QpSolver, SolveStatus};
@@ -111,6 +113,11 @@ pub struct ComMpcWorkspace {
     collapsed: Vec<bool>,
     /// Row normals as written into the constraint matrix (in the QP's frame).
     normal_in_c: Vec<Vector2<f64>>,
+    /// Whether the row's coefficients in the matrix are those of a capture-point row.
+    capture_in_c: Vec<bool>,
+    /// Knots 1..=N that end a line phase: their capture-point row (written after the ZMP rows).
+    capture_at: Vec<bool>,
+    capture_rows: Vec<ZmpRow>,
     /// $(\cos\psi, \sin\psi)$ of the QP's frame. The cost of Eq. 13 is the same for x and y, so
     /// the QP may be posed in horizontal axes turned by any $\psi$; $\psi$ follows the rotation of
     /// the support polygons from tick to tick, so that while the robot turns at a steady rate the
@@ -134,6 +141,11 @@ pub struct ComMpcWorkspace {
     zmp_reference: Option<ZmpReference>,
     zmp_from_state: DMatrix<f64>,
     zmp_from_jerk: DMatrix<f64>,
+    /// Capture point $\mathbf C + \sqrt{K}\,\dot{\mathbf C}$ of knots 1..=N from the start state and
+    /// the jerks (hard problem only).
+    capture_from_state: DMatrix<f64>,
+    capture_from_jerk: DMatrix<f64>,
+    free_capture: [DVector<f64>; 2],
     weighted_zmp_from_jerk: DMatrix<f64>,
     hessian_block: DMatrix<f64>,
     free_zmp: [DVector<f64>; 2],
@@ -209,6 +221,9 @@ impl ComMpcWorkspace {
             row_count: vec![0; n + 1],
             collapsed: vec![false; n + 1],
             normal_in_c: vec![Vector2::zeros(); n * rpk],
+            capture_in_c: vec![false; n * rpk],
+            capture_at: vec![false; n + 1],
+            capture_rows: vec![ZmpRow::FREE; n + 1],
             frame: Vector2::new(1.0, 0.0),
             support_height: vec![0.0; n + 1],
             height_residual: DVector::zeros(n),
@@ -224,6 +239,9 @@ impl ComMpcWorkspace {
             zmp_reference: None,
             zmp_from_state: DMatrix::zeros(n, 3),
             zmp_from_jerk: DMatrix::zeros(n, n),
+            capture_from_state: DMatrix::zeros(n, 3),
+            capture_from_jerk: DMatrix::zeros(n, n),
+            free_capture: [DVector::zeros(n), DVector::zeros(n)],
             weighted_zmp_from_jerk: DMatrix::zeros(n, n),
             hessian_block: DMatrix::zeros(n, n),
             free_zmp: [DVector::zeros(n), DVector::zeros(n)],
@@ -477,6 +495,7 @@ impl ComMpcWorkspace {
                 }
             }
         }
+        self.update_capture_rows(model);
         // ZMP reference: the centroid (or the inset point), held over knots without support
         // (they carry no weight).
         let mut last = None;
@@ -521,6 +540,39 @@ impl ComMpcWorkspace {
                     break;
                 }
                 self.zmp_ref[k] = c;
+            }
+        }
+    }
+
+    /// The capture-point rows of [`ComMpcSettings::line_capture_point`]: at each knot that ends a
+    /// line phase (its contacts make a segment, the next knot's do not, or it is the horizon's
+    /// last; a segment the switch guard leaves of a polygon is no line phase), $\mathbf a\cdot\boldsymbol\xi$ within `capture_point_band` of the line, with
+    /// $\mathbf a$ the normal across the segment (the ZMP band's first row).
+    fn update_capture_rows(&mut self, model: &ComMpcModel) {
+        let s = &model.settings;
+        let n = self.n;
+        let rpk = self.rpk;
+        for k in 1..=n {
+            // a line of the plan's own contacts, not one the switch guard made of a polygon
+            let segment = |k: usize| self.polygons[k].kind() == SupportKind::Segment;
+            let ends_line = segment(k)
+                && self.constraint_polygon(k).kind() == SupportKind::Segment
+                && (k == n || !segment(k + 1));
+            let on = self.hard
+                && s.line_capture_point
+                && ends_line
+                && !self.collapsed[k]
+                && self.row_count[k] >= 1
+                && self.row_count[k] < rpk;
+            self.capture_at[k] = on;
+            if on {
+                let across = self.rows[(k - 1) * rpk];
+                let line = 0.5 * (across.lower + across.upper);
+                self.capture_rows[k] = ZmpRow {
+                    normal: across.normal,
+                    lower: line - s.capture_point_band,
+                    upper: line + s.capture_point_band,
+                };
             }
         }
     }
@@ -588,6 +640,22 @@ impl ComMpcWorkspace {
             &mut self.zmp_from_state,
             &mut self.zmp_from_jerk,
         );
+        if !self.hard {
+            return;
+        }
+        // ξ = C + Ċ/ω with 1/ω = √K (K > 0: the cart-table guards keep it in its band)
+        let p = &model.prediction;
+        for i in 0..self.n {
+            let tau = self.k_used[i].max(0.0).sqrt();
+            for c in 0..3 {
+                self.capture_from_state[(i, c)] =
+                    p.pos_from_state()[(i, c)] + tau * p.vel_from_state()[(i, c)];
+            }
+            for j in 0..=i {
+                self.capture_from_jerk[(i, j)] =
+                    p.pos_from_jerk()[(i, j)] + tau * p.vel_from_jerk()[(i, j)];
+            }
+        }
     }
 
     /// $\mathbf H = \operatorname{blkdiag}(\mathbf H_b, \mathbf H_b)$,
@@ -638,6 +706,9 @@ impl ComMpcWorkspace {
         if !self.hard {
             return;
         }
+        for axis in 0..2 {
+            self.free_capture[axis].gemv(1.0, &self.capture_from_state, &x0.axis(axis), 0.0);
+        }
         self.follow_frame();
         // g in the QP's frame: U_world = R(ψ) U, so g = R(ψ)ᵀ g_world per interval
         for j in 0..n {
@@ -653,28 +724,44 @@ impl ComMpcWorkspace {
         for k in 1..=n {
             let i = k - 1;
             let zs = Vector2::new(self.free_zmp[0][i], self.free_zmp[1][i]);
+            let xs = Vector2::new(self.free_capture[0][i], self.free_capture[1][i]);
             for j in 0..rpk {
                 let r = i * rpk + j;
-                if j >= self.row_count[k] {
+                let capture = self.capture_at[k] && j == self.row_count[k];
+                if j >= self.row_count[k] && !capture {
                     self.lower[r] = f64::NEG_INFINITY;
                     self.upper[r] = f64::INFINITY;
                     continue;
                 }
-                let row = self.rows[r];
+                let row = if capture {
+                    self.capture_rows[k]
+                } else {
+                    self.rows[r]
+                };
                 let normal = unrotate(self.frame, row.normal);
                 let kept = self.normal_in_c[r];
-                if (normal - kept).amax() > FRAME_NORMAL_TOLERANCE || !kept.x.is_finite() {
+                if (normal - kept).amax() > FRAME_NORMAL_TOLERANCE
+                    || !kept.x.is_finite()
+                    || self.capture_in_c[r] != capture
+                {
                     self.normal_in_c[r] = normal;
+                    self.capture_in_c[r] = capture;
                     self.hard_matrix_stale = true;
+                    let from_jerk = if capture {
+                        &self.capture_from_jerk
+                    } else {
+                        &self.zmp_from_jerk
+                    };
                     for u in 0..n {
-                        let pz = self.zmp_from_jerk[(i, u)];
+                        let pz = from_jerk[(i, u)];
                         self.ineq[r + u * m] = normal.x * pz;
                         self.ineq[r + (n + u) * m] = normal.y * pz;
                     }
                 }
                 // a·(P_zs X⁰ + P_zu R U) ∈ [l, u] with a the row's normal as held in C, in world
-                // axes:  ⇒  (Rᵀa)·P_zu U ∈ [l − a·P_zs X⁰, u − a·P_zs X⁰]
-                let free = rotate(self.frame, self.normal_in_c[r]).dot(&zs);
+                // axes:  ⇒  (Rᵀa)·P_zu U ∈ [l − a·P_zs X⁰, u − a·P_zs X⁰]; likewise for ξ
+                let start = if capture { xs } else { zs };
+                let free = rotate(self.frame, self.normal_in_c[r]).dot(&start);
                 self.lower[r] = row.lower - free;
                 self.upper[r] = row.upper - free;
             }
@@ -746,6 +833,7 @@ impl ComMpcWorkspace {
         let mut hard_outcome = HardConstraints::Disabled;
         let mut solved = false;
         let mut status = SolveStatus::Unsolved;
+        let mut capture = CapturePoint::None;
         if let Some(solver) = self.hard_solver.as_mut() {
             if let Some(knot) = (1..=n).find(|&k| self.collapsed[k]) {
                 hard_outcome = HardConstraints::Dropped(DropReason::CollapsedSupport { knot });
@@ -767,8 +855,31 @@ impl ComMpcWorkspace {
                 } else {
                     SolveStatus::NumericalError
                 };
+                iterations += solver.solution().iterations;
+                let any_capture = self.capture_at.iter().any(|&c| c);
+                capture = if any_capture {
+                    CapturePoint::Held
+                } else {
+                    CapturePoint::None
+                };
+                if ok && any_capture && !status.is_usable() {
+                    // the line's capture point out of reach: the ZMP rows alone
+                    for k in 1..=n {
+                        if std::mem::take(&mut self.capture_at[k]) {
+                            let r = (k - 1) * self.rpk + self.row_count[k];
+                            self.lower[r] = f64::NEG_INFINITY;
+                            self.upper[r] = f64::INFINITY;
+                        }
+                    }
+                    capture = CapturePoint::Dropped;
+                    status = if solver.update_ineq_bounds(&self.lower, &self.upper).is_ok() {
+                        solver.solve()
+                    } else {
+                        SolveStatus::NumericalError
+                    };
+                    iterations += solver.solution().iterations;
+                }
                 let sol = solver.solution();
-                iterations += sol.iterations;
                 if status.is_usable() && sol.x.iter().all(|v| v.is_finite()) {
                     self.jerks.copy_from_slice(sol.x);
                     self.jerks_to_world();
@@ -824,6 +935,11 @@ impl ComMpcWorkspace {
         r.iterations = iterations;
         r.hessian_updated = matrices_changed;
         r.constraint_matrix_updated = matrix_updated;
+        r.capture_point = if hard_outcome == HardConstraints::Enforced {
+            capture
+        } else {
+            CapturePoint::None
+        };
         Ok(MpcOutput {
             trajectory: &self.trajectory,
             report: &self.report,
