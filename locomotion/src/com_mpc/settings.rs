@@ -89,7 +89,9 @@ pub struct ComMpcSettings {
     /// so a capture point on the line at its end keeps the CoM over the line for the whole phase.
     /// Without it the plan may let the CoM fall off the line toward the support that comes next
     /// (the bound's forward fall onto the landing front wheels, or a runaway of a long line phase).
-    /// Default true.
+    /// A line met with the capture point off it cannot hold it (the report says
+    /// [`CapturePoint::Dropped`](super::CapturePoint::Dropped) and the ZMP rows are kept). Turn it
+    /// off for gaits meant to fall from one line onto the next, such as a trot. Default true.
     pub line_capture_point: bool,
     /// Half-width of the band around the line that holds the capture point of
     /// [`Self::line_capture_point`] (m). Default 0.01 m.
