@@ -24,18 +24,27 @@ impl Gait for FrontPairLift {
     }
 }
 
-/// CoM minus hind-axle x at the lift, and the smallest ZMP margin over the run.
-fn at_lift(preview: bool) -> (f64, f64) {
-    let (mut mpc, mut plan) = mpc(ComMpcSettings {
-        preview_line_support: preview,
-        ..Default::default()
-    });
+/// The MPC of `settings` in closed loop over [`FrontPairLift`] for `duration`, from the CoM at
+/// rest over the centre, moving at `V`.
+fn drive_through(settings: ComMpcSettings, duration: f64) -> Vec<Logged> {
+    let (mut mpc, mut plan) = mpc(settings);
     let start = ComState {
         position: Vector3::new(0.0, 0.0, 0.9),
         velocity: Vector3::new(V, 0.0, 0.0),
         acceleration: Vector3::zeros(),
     };
-    let log = run(&mut mpc, &mut plan, &FrontPairLift, start, LIFT + 0.5);
+    run(&mut mpc, &mut plan, &FrontPairLift, start, duration)
+}
+
+/// CoM minus hind-axle x at the lift, and the smallest ZMP margin over the run.
+fn at_lift(preview: bool) -> (f64, f64) {
+    let log = drive_through(
+        ComMpcSettings {
+            preview_line_support: preview,
+            ..Default::default()
+        },
+        LIFT + 0.5,
+    );
     let lift = log
         .iter()
         .find(|l| l.t >= LIFT - 1e-9)
@@ -70,16 +79,13 @@ fn the_com_is_over_the_axle_when_the_front_pair_lifts() {
 /// axle, the CoM's and the capture point's (ξ = C + Ċ/ω) distances when the front pair lands,
 /// and how many ticks held the hard constraints.
 fn through_the_line(capture: bool) -> (f64, f64, f64, usize, usize) {
-    let (mut mpc, mut plan) = mpc(ComMpcSettings {
-        line_capture_point: capture,
-        ..Default::default()
-    });
-    let start = ComState {
-        position: Vector3::new(0.0, 0.0, 0.9),
-        velocity: Vector3::new(V, 0.0, 0.0),
-        acceleration: Vector3::zeros(),
-    };
-    let log = run(&mut mpc, &mut plan, &FrontPairLift, start, LAND + 0.5);
+    let log = drive_through(
+        ComMpcSettings {
+            line_capture_point: capture,
+            ..Default::default()
+        },
+        LAND + 0.5,
+    );
     let (mut com, mut xi, mut at_land, mut enforced, mut ticks) = (0.0f64, 0.0, 0.0, 0, 0);
     for l in log.iter().filter(|l| (LIFT + 0.2..=LAND).contains(&l.t)) {
         let axle = FEET[2].0 + V * l.t;

@@ -706,8 +706,11 @@ impl ComMpcWorkspace {
         if !self.hard {
             return;
         }
-        for axis in 0..2 {
-            self.free_capture[axis].gemv(1.0, &self.capture_from_state, &x0.axis(axis), 0.0);
+        // the capture point's free response, for the ticks that have a capture-point row
+        if self.capture_at.iter().any(|&c| c) {
+            for axis in 0..2 {
+                self.free_capture[axis].gemv(1.0, &self.capture_from_state, &x0.axis(axis), 0.0);
+            }
         }
         self.follow_frame();
         // g in the QP's frame: U_world = R(ψ) U, so g = R(ψ)ᵀ g_world per interval

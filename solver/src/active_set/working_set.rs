@@ -541,6 +541,36 @@ mod tests {
     use rand::{Rng, SeedableRng};
     use rand_chacha::ChaCha8Rng;
 
+    /// One random change of the working set: removes a random member (always when it is full),
+    /// else draws a constraint (rows of `d`, then the bounds) and, unless it is in the set
+    /// already (`None`), appends it with the sign `sign` draws; `Some(appended)`.
+    fn random_change(
+        ws: &mut WorkingSet,
+        rng: &mut ChaCha8Rng,
+        d: &ProblemData,
+        f: &HessianFactor,
+        sign: impl FnOnce(&mut ChaCha8Rng) -> f64,
+    ) -> Option<bool> {
+        let n = d.n;
+        if ws.k > 0 && (ws.k == n || rng.gen_bool(0.4)) {
+            let pos = rng.gen_range(0..ws.k);
+            ws.remove(pos);
+            return Some(false);
+        }
+        let idx = rng.gen_range(0..d.m + n);
+        if ws.pos_of[idx] != NONE {
+            return None;
+        }
+        let sign = sign(rng);
+        let slot = ws.take_slot();
+        let norm2 = ws.compute_row(Portable, d, f, idx, sign, slot);
+        let appended = ws.try_append(Portable, idx, sign, false, slot, norm2, 1e-11);
+        if !appended {
+            ws.give_slot(slot);
+        }
+        Some(appended)
+    }
+
     /// The forward substitution kept by `trial_multipliers` across appends and removals gives
     /// bit for bit the multipliers of a full solve.
     #[test]
@@ -559,21 +589,10 @@ mod tests {
             f.factorize(Portable, &h, &QpSettings::default()).unwrap();
             let mut ws = WorkingSet::new(n, m + n);
             for _ in 0..6 * n {
-                if ws.k > 0 && (ws.k == n || rng.gen_bool(0.4)) {
-                    let pos = rng.gen_range(0..ws.k);
-                    ws.remove(pos);
-                } else {
-                    let idx = rng.gen_range(0..m + n);
-                    if ws.pos_of[idx] != NONE {
-                        continue;
-                    }
-                    let slot = ws.take_slot();
-                    let norm2 = ws.compute_row(Portable, &d, &f, idx, 1.0, slot);
-                    if ws.try_append(Portable, idx, 1.0, false, slot, norm2, 1e-11) {
-                        ws.dt[ws.k - 1] = rng.gen_range(-1.0..1.0);
-                    } else {
-                        ws.give_slot(slot);
-                    }
+                match random_change(&mut ws, &mut rng, &d, &f, |_| 1.0) {
+                    None => continue,
+                    Some(true) => ws.dt[ws.k - 1] = rng.gen_range(-1.0..1.0),
+                    Some(false) => {}
                 }
                 if rng.gen_bool(0.1) {
                     // as all_offsets: every offset new
@@ -617,20 +636,9 @@ mod tests {
             let mut ws = WorkingSet::new(n, m + n);
             let mut worst = 0.0f64;
             for step in 0..4 * n {
-                if ws.k > 0 && (ws.k == n || rng.gen_bool(0.4)) {
-                    let pos = rng.gen_range(0..ws.k);
-                    ws.remove(pos);
-                } else {
-                    let idx = rng.gen_range(0..m + n);
-                    if ws.pos_of[idx] != NONE {
-                        continue;
-                    }
-                    let sign = if rng.gen_bool(0.5) { 1.0 } else { -1.0 };
-                    let slot = ws.take_slot();
-                    let norm2 = ws.compute_row(Portable, &d, &f, idx, sign, slot);
-                    if !ws.try_append(Portable, idx, sign, false, slot, norm2, 1e-11) {
-                        ws.give_slot(slot);
-                    }
+                let sign = |r: &mut ChaCha8Rng| if r.gen_bool(0.5) { 1.0 } else { -1.0 };
+                if random_change(&mut ws, &mut rng, &d, &f, sign).is_none() {
+                    continue;
                 }
                 worst = worst.max(ws.gram_error());
                 assert!(worst < 1e-11, "n={n} step {step}: {worst}");
