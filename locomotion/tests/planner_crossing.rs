@@ -147,10 +147,78 @@ fn thin_plane_at_overlap_speed_with_pace_allowed_gives_pattern_b() {
     assert!(!overlaps(&swings(&r, LF), &swings(&r, LH)));
 }
 
+/// The hind pair's lift-off follows the front pair's touchdown by at least the line support gap:
+/// the robot stops at the hind pair's gate for the rest of it (at 0.1 m/s it comes there about a
+/// second after the front pair lands), lifts as soon as the gap is over, and drives on.
+#[test]
+fn plane_across_both_sides_waits_the_line_support_gap_at_the_hind_gate() {
+    let terrain = terrain_with(block(1.5, 0.0, 0.05, 1.2, 0.05));
+    let s = PlannerSettings::default();
+    let r = run(&terrain, 40.0, cross(0.1));
+    let (lf, lh) = (swings(&r, LF), swings(&r, LH));
+    assert_eq!((lf.len(), lh.len()), (1, 1));
+    let gap = lh[0].0 - lf[0].1;
+    println!(
+        "front pair down at {:.3} s, hind pair up at {:.3} s: {gap:.3} s",
+        lf[0].1, lh[0].0
+    );
+    assert!(gap >= s.line_support_gap - 0.02, "gap {gap} s");
+    assert!(gap <= s.line_support_gap + 0.2, "waited {gap} s");
+    // stopped at the gate, and only there: moving again once the hind pair is up
+    let stopped = r
+        .outputs
+        .iter()
+        .filter(|o| o.time > lf[0].1 && o.time < lh[0].0)
+        .any(|o| o.centre.velocity.x.abs() < 1e-3);
+    assert!(stopped, "never stopped for the gap");
+    assert!(min_speed_after(&r, lh[0].0 + 2.0) > 0.1 - 1e-9);
+    assert!(r.outputs.last().unwrap().centre.position.x > 2.0);
+    assert_eq!(r.graph.patterns(), vec![CrossingPattern::Bound]);
+    assert!(
+        r.max_penetration < 1e-9,
+        "penetration {}",
+        r.max_penetration
+    );
+    assert!(r.kinematics_ok);
+}
+
+/// A lift-off that may not start yet is not planned as starting: the contact plan the MPC gets
+/// keeps the hind pair down until the gap is over, then lifts it at once.
+#[test]
+fn the_contact_plan_shows_the_held_lift_off_when_the_gap_ends() {
+    use hylo_dynamics::ContactPlan;
+    let terrain = terrain_with(block(1.5, 0.0, 0.05, 1.2, 0.05));
+    let r = run(&terrain, 40.0, cross(0.1));
+    let lift = swings(&r, LH)[0].0;
+    let model = PlannerModel::pholus();
+    let mut planner =
+        hylo_locomotion::footstep::HybridPlanner::new(&model, &PlannerSettings::default()).unwrap();
+    planner.reset_nominal(0.0, 0.0, 0.0, 0.0, &terrain);
+    let mut plan = ContactPlan::new(4, 17, 0.1);
+    let mut k = 1;
+    // tick to one second before the hind pair's lift-off
+    while (k as f64) * DT < lift - 1.0 - 1e-9 {
+        planner
+            .tick(k as f64 * DT, &cross(0.1)(0.0), &terrain)
+            .unwrap();
+        k += 1;
+    }
+    planner.fill_contact_plan(&mut plan).unwrap();
+    let first_up = (0..plan.n_knots()).find(|&j| !plan.in_contact(j, LH));
+    println!("hind lift predicted at knot {first_up:?} (0.1 s each), 1.0 s ahead");
+    let j = first_up.expect("the held lift-off is in the horizon");
+    assert!((9..=12).contains(&j), "predicted at knot {j}");
+}
+
 #[test]
 fn plane_across_both_sides_gives_bounding_pattern_c() {
     let terrain = terrain_with(block(1.5, 0.0, 0.05, 1.2, 0.05));
-    let r = run(&terrain, 30.0, cross(0.1));
+    // no longer gap for the line: the robot need not slow down at this speed
+    let s = PlannerSettings {
+        line_support_gap: PlannerSettings::default().support_gap,
+        ..Default::default()
+    };
+    let r = run_with(&s, &terrain, 30.0, cross(0.1));
     let (lf, rf, lh, rh) = (
         swings(&r, LF),
         swings(&r, RF),

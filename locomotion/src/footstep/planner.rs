@@ -177,6 +177,8 @@ pub struct HybridPlanner {
     look: Lookahead,
     /// Governor result of the last step: allowed generalised speed and its acceleration.
     lambda_goal: f64,
+    /// The commanded speed λ of the last tick (before the caps).
+    lambda_target: f64,
     gait_t0: f64,
     /// Periodic gaits: an obstacle blocks the way ahead.
     barrier: bool,
@@ -186,6 +188,9 @@ pub struct HybridPlanner {
     offsets: Vec<Vector2<f64>>,
     groups: Vec<u64>,
     gate: Vec<Option<Gate>>,
+    /// Time (s) each supporting leg must still wait before it may lift for its gate: another
+    /// leg's swing it may not overlap, then the support gap. Zero when free to lift.
+    lift_wait: Vec<f64>,
 }
 
 /// A leg's next conflict as seen by the governor.
@@ -255,6 +260,7 @@ impl HybridPlanner {
             legs: vec![Leg::default(); n],
             look: Lookahead::new(model, settings, max_obstacles),
             lambda_goal: 0.0,
+            lambda_target: 0.0,
             gait_t0: 0.0,
             barrier: false,
             out: PlannerOutput::new(n),
@@ -262,6 +268,7 @@ impl HybridPlanner {
             offsets: vec![Vector2::zeros(); n],
             groups: vec![0; n],
             gate: vec![None; n],
+            lift_wait: vec![0.0; n],
             model: model.clone(),
             settings: *settings,
         })
@@ -653,6 +660,7 @@ impl HybridPlanner {
         let stop = self.active == MotionMode::Stop || winding_down;
         let target = if stop { Twist::ZERO } else { *xi_cmd };
         let lam_target = target.speed(self.rho);
+        self.lambda_target = lam_target;
         let lam_a = self.xi.speed(self.rho);
         if lam_target > 1e-9 {
             self.dir = target.scaled(1.0 / lam_target);
@@ -718,6 +726,7 @@ impl HybridPlanner {
         for i in 0..n {
             self.gate[i] = None;
             self.groups[i] = 1 << i;
+            self.lift_wait[i] = 0.0;
         }
         if need_look && self.look.valid {
             for i in 0..n {
@@ -780,14 +789,28 @@ impl HybridPlanner {
                     }
                 };
                 // Wait for another leg's swing if this one may not lift with it (pattern cap).
+                // `wait` paces the approach with the support gap; `hold` is the time before the
+                // lift may start, with the longer gap of a lift that leaves a line support (two
+                // legs): the CoM must cross the quadrilateral from the line just landed on to the
+                // next one, so the leg stops at its gate for the rest.
+                let lifting = (self.groups[i] | 1 << i).count_ones() as usize;
+                let line_gap = if n.saturating_sub(lifting) <= 2 {
+                    self.settings
+                        .line_support_gap
+                        .max(self.settings.support_gap)
+                } else {
+                    self.settings.support_gap
+                };
+                let extra = line_gap - self.settings.support_gap;
+                let gap = self.settings.support_gap;
                 let mut wait = 0.0;
+                let mut hold = 0.0;
                 let mut wait_dist = 0.0;
                 for j in 0..n {
                     if j == i || self.groups[i] & (1 << j) != 0 {
                         continue;
                     }
                     let other = &self.legs[j];
-                    let gap = self.settings.support_gap;
                     let Some(go) = self.gate[j] else {
                         if other.swing {
                             // Already past its conflict: its landing time, then the support gap.
@@ -801,10 +824,12 @@ impl HybridPlanner {
                             };
                             if !self.may_overlap(i, j) {
                                 wait = f64::max(wait, rem.max(0.0) + gap);
+                                hold = f64::max(hold, rem.max(0.0) + line_gap);
                             }
                         } else if !self.may_overlap(i, j) && other.t_td > 0.0 {
                             // Landed a moment ago: the rest of the support gap.
                             wait = f64::max(wait, gap - (t - other.t_td));
+                            hold = f64::max(hold, line_gap - (t - other.t_td));
                         }
                         continue;
                     };
@@ -821,6 +846,18 @@ impl HybridPlanner {
                     if rem + 0.0 > wait || d_other > wait_dist {
                         wait = wait.max(rem);
                         wait_dist = wait_dist.max(d_other);
+                    }
+                    hold = f64::max(hold, rem + extra);
+                }
+                if !leg.swing && hold > 1e-9 {
+                    // May not lift before the hold is over: able to stop short of the gate.
+                    self.lift_wait[i] = hold;
+                    let stop_tau =
+                        (self.settings.stop_margin / self.look.legs[i].foot_rate.max(1e-9)).min(d);
+                    let c = (2.0 * a_norm * (d - stop_tau).max(0.0)).sqrt();
+                    if c < cap {
+                        cap = c;
+                        cap_is_gate = true;
                     }
                 }
                 let c_time = if ready + wait > 1e-9 {
@@ -1036,7 +1073,7 @@ impl HybridPlanner {
         let margin_tau = self.settings.stop_margin / foot_rate;
         let path_idx = self.look.legs[i].index_at(tau);
         let st = self.look.legs[i].stretches[path_idx];
-        let may_lift = self.may_lift(i);
+        let may_lift = self.may_lift(i) && self.lift_wait[i] <= 1e-9;
         let leg = &mut self.legs[i];
         if leg.swing {
             if leg.descending {
@@ -1624,6 +1661,11 @@ impl HybridPlanner {
         let tau = self.sigma - self.look.sigma0;
         let path = &self.look.legs[i];
         let mut z = leg.support_z;
+        // A lift held at its gate (the support gap) starts when the hold is over, from rest at
+        // the gate, and the robot then goes on at the commanded speed.
+        let wait = self.lift_wait[i];
+        let mut held = false;
+        let mut first = true;
         for st in path.as_slice() {
             if !st.is_conflict() || st.end <= tau {
                 continue;
@@ -1634,11 +1676,21 @@ impl HybridPlanner {
             let apex = top.max(z) + self.settings.clearance;
             let t_up = lift_time(apex - z, vz);
             let t_in = ramp_time(lam0, lam1, a, (st.start - tau).max(0.0));
-            let t_lo = (t_in - t_up).max(0.0);
+            // (stopped at the gate by the hold itself, it would never get there otherwise)
+            if first && wait > 1e-9 && (!t_in.is_finite() || t_in - t_up < wait) {
+                held = true;
+            }
+            first = false;
+            let from_hold = |dist: f64| wait + ramp_time(0.0, self.lambda_target, a, dist.max(0.0));
+            let t_lo = if held { wait } else { (t_in - t_up).max(0.0) };
             if tk < t_lo {
                 return (z, true);
             }
-            let t_out = ramp_time(lam0, lam1, a, (st.end - tau).max(0.0));
+            let t_out = if held {
+                from_hold(st.end - tau)
+            } else {
+                ramp_time(lam0, lam1, a, (st.end - tau).max(0.0))
+            };
             // Landing level: the stretch after.
             let z_after = path
                 .as_slice()

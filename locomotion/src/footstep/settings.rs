@@ -73,6 +73,16 @@ pub struct PlannerSettings {
     /// lift-off right after a touch-down leaves the MPC a two-foot segment at that knot. The planner
     /// slows down to keep it, as for pattern (b).
     pub support_gap: f64,
+    /// The support gap when the lift-off leaves two supporting legs, a line (the hind pair after
+    /// the front pair in a bound, paper Fig. 3 c) (s). Default 3.0: the CoM goes from over the line
+    /// just landed on to over the next one, a wheelbase away, with the ZMP inside the
+    /// quadrilateral between them. From rest over one line to rest over the other, with the ZMP
+    /// at its limits and the CoM starting $\delta$ ahead of the first, that takes at least
+    /// $2\,\mathrm{acosh}(d/2\delta)/\omega$: 1.9-2.3 s for Pholus ($\omega \approx$ 3.3 rad/s,
+    /// $d$ = 0.5 m, $\delta$ = 1-2 cm); with 2 s its MPC met the lift-off with the CoM still 4 cm
+    /// short of the front axle. A lift-off that cannot wait that long at its gate stops there
+    /// until the gap is over.
+    pub line_support_gap: f64,
     /// Allow speed-induced overlapping swings that keep `min_support_legs_forced` supports (Fig. 3 b,
     /// pace-like), for an MPC that holds the ZMP on a segment support. Default false: slow down to
     /// Fig. 3 a instead.
@@ -122,6 +132,7 @@ impl Default for PlannerSettings {
             min_support_legs_forced: 2,
             allow_pace: false,
             support_gap: 0.3,
+            line_support_gap: 3.0,
             preview_distance: 2.5,
             preview_step: 0.02,
             stop_margin: 0.03,
@@ -171,6 +182,7 @@ impl PlannerSettings {
             ("horizontal_margin", self.horizontal_margin),
             ("stop_margin", self.stop_margin),
             ("support_gap", self.support_gap),
+            ("line_support_gap", self.line_support_gap),
         ];
         for (name, value) in nonneg {
             if !(value.is_finite() && value >= 0.0) {
