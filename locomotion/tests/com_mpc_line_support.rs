@@ -91,17 +91,17 @@ fn through_the_line(capture: bool) -> (f64, f64, f64, usize, usize) {
         let axle = FEET[2].0 + V * l.t;
         let omega = 1.0 / l.report.k()[0].sqrt();
         let c = l.state.position.x - axle;
-        let x = c + l.state.velocity.x / omega;
+        // relative to the axle, which drives at V
+        let x = c + (l.state.velocity.x - V) / omega;
         com = com.max(c.abs());
         xi = x;
         at_land = c;
         ticks += 1;
         // the line's last knot is in the horizon until the last knot interval before the landing
         let line_ahead = l.t < LAND - 0.1 - 1e-9;
-        enforced += usize::from(
-            l.report.hard_constraints == HardConstraints::Enforced
-                && (!capture || !line_ahead || l.report.capture_point == CapturePoint::Held),
-        );
+        let ok = l.report.hard_constraints == HardConstraints::Enforced
+            && (!capture || !line_ahead || l.report.capture_point == CapturePoint::Held);
+        enforced += usize::from(ok);
     }
     (com, xi, at_land, enforced, ticks)
 }
@@ -123,9 +123,10 @@ fn the_capture_point_stays_over_the_axle_until_the_front_pair_lands() {
         enforced, ticks,
         "the hard constraints or the capture point were dropped"
     );
-    // the band is 0.01 m; the landing tick's knot lies up to a tick past the row's knot
+    // the band is 0.01 m; the landing tick lies up to a knot interval past the row's knot, over
+    // which ξ − Z grows as e^{ωt}
     assert!(
-        xi.abs() < 0.012,
+        xi.abs() < 0.015,
         "capture point {xi} m off the axle at the landing"
     );
     assert!(com < 0.02, "CoM {com} m off the axle");
@@ -137,4 +138,74 @@ fn the_capture_point_stays_over_the_axle_until_the_front_pair_lands() {
         land_off > 0.03,
         "without the capture point the CoM is only {land_off} m ahead at the landing"
     );
+}
+
+/// After the line phase: the capture point at the landing (ξ − axle), the CoM's lowest and last
+/// positions relative to the axle over the 1.5 s after the landing, and how many of those ticks
+/// held the hard constraints.
+fn after_the_line(lead: f64) -> (f64, f64, f64, usize, usize) {
+    let log = drive_through(
+        ComMpcSettings {
+            capture_point_lead: lead,
+            ..Default::default()
+        },
+        LAND + 1.5,
+    );
+    let rel = |l: &Logged| {
+        let axle = FEET[2].0 + V * l.t;
+        let omega = 1.0 / l.report.k()[0].sqrt();
+        let c = l.state.position.x - axle;
+        // relative to the axle, which drives at V
+        (c, c + (l.state.velocity.x - V) / omega)
+    };
+    let land = log
+        .iter()
+        .find(|l| l.t >= LAND - 1e-9)
+        .expect("the run reaches the landing");
+    let xi = rel(land).1;
+    let (mut lowest, mut last, mut enforced, mut ticks) = (f64::INFINITY, 0.0, 0, 0);
+    for l in log.iter().filter(|l| l.t >= LAND) {
+        let (c, _) = rel(l);
+        lowest = lowest.min(c);
+        last = c;
+        ticks += 1;
+        enforced += usize::from(l.report.hard_constraints == HardConstraints::Enforced);
+    }
+    (xi, lowest, last, enforced, ticks)
+}
+
+/// With `capture_point_lead` the line phase ends with the capture point that far toward the
+/// four-wheel support that follows, and the plan carries the CoM on into it with the ZMP held in
+/// the shrunk polygon; without it the CoM meets the polygon on the axle, behind the polygon's
+/// shrunk rear edge, where the ZMP (kept ahead of the CoM) can only push it back.
+#[test]
+fn a_leading_capture_point_carries_the_com_on_into_the_next_support() {
+    let (xi, lowest, last, enforced, ticks) = after_the_line(0.03);
+    println!("lead 3 cm: xi - axle {xi:.4} m at the landing; CoM - axle >= {lowest:.4}, last {last:.4}; hard {enforced}/{ticks}");
+    let (xi0, lowest0, last0, enforced0, ticks0) = after_the_line(0.0);
+    println!("no lead: xi - axle {xi0:.4} m at the landing; CoM - axle >= {lowest0:.4}, last {last0:.4}; hard {enforced0}/{ticks0}");
+    // (as above: the band's 0.01 m and up to a knot interval of growth past the row's knot)
+    assert!(
+        (xi - 0.035).abs() < 0.015,
+        "capture point {xi} m ahead of the axle at the landing"
+    );
+    assert_eq!(
+        enforced, ticks,
+        "hard constraints dropped after the landing"
+    );
+    assert!(
+        lowest > 0.01,
+        "the CoM fell back to {lowest} m from the axle"
+    );
+    assert!(
+        last > 0.15,
+        "the CoM is only {last} m into the polygon 1.5 s after the landing"
+    );
+    // without the lead the CoM meets the polygon behind its shrunk rear edge and falls back
+    assert!(xi0.abs() < 0.015);
+    assert!(
+        last0 < 0.0,
+        "without the lead the CoM went on {last0} m into the polygon"
+    );
+    assert!(enforced0 == ticks0);
 }

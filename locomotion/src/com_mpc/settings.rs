@@ -87,6 +87,9 @@ pub struct ComMpcSettings {
     /// contacts) at the last knot of each line phase in the horizon: with the ZMP on the line
     /// throughout the phase (the hard rows), $\boldsymbol\xi - \mathbf Z$ grows as $e^{\omega t}$,
     /// so a capture point on the line at its end keeps the CoM over the line for the whole phase.
+    /// A line that moves (the robot drives on it at $\dot{\mathbf p}$) holds the capture point
+    /// relative to it, $(\mathbf C - \mathbf p) + (\dot{\mathbf C} - \dot{\mathbf p})/\omega$,
+    /// the line's speed taken from the contact plan's last two knots of the phase.
     /// Without it the plan may let the CoM fall off the line toward the support that comes next
     /// (the bound's forward fall onto the landing front wheels, or a runaway of a long line phase).
     /// A line met with the capture point off it cannot hold it (the report says
@@ -96,6 +99,12 @@ pub struct ComMpcSettings {
     /// Half-width of the band around the line that holds the capture point of
     /// [`Self::line_capture_point`] (m). Default 0.01 m.
     pub capture_point_band: f64,
+    /// Distance (m, default 0) by which that band's centre leads the line toward the centroid of
+    /// the support that follows the line phase (no lead at the horizon's end, and never past that
+    /// centroid). The CoM then leaves the line already moving on to the next support: met with the
+    /// CoM on the line, a polygon shrunk by [`Self::shrink_margin`] holds the ZMP ahead of the CoM
+    /// and can only push it back off the line.
+    pub capture_point_lead: f64,
     /// Half-width of the band the hard constraint allows around a two-contact segment or a
     /// one-contact point (m). Default 0.01 m.
     pub band_tolerance: f64,
@@ -143,6 +152,7 @@ impl Default for ComMpcSettings {
             preview_line_support: true,
             line_capture_point: true,
             capture_point_band: 0.01,
+            capture_point_lead: 0.0,
             band_tolerance: 0.01,
             nominal_height: 0.9,
             height_jerk_weight: 1e-4,
@@ -222,6 +232,7 @@ impl ComMpcSettings {
         }
         non_negative("band_tolerance", self.band_tolerance)?;
         non_negative("capture_point_band", self.capture_point_band)?;
+        non_negative("capture_point_lead", self.capture_point_lead)?;
         positive("nominal_height", self.nominal_height)?;
         positive("height_jerk_weight", self.height_jerk_weight)?;
         positive("height_weight", self.height_weight)?;

@@ -547,7 +547,8 @@ impl ComMpcWorkspace {
     /// The capture-point rows of [`ComMpcSettings::line_capture_point`]: at each knot that ends a
     /// line phase (its contacts make a segment, the next knot's do not, or it is the horizon's
     /// last; a segment the switch guard leaves of a polygon is no line phase), $\mathbf a\cdot\boldsymbol\xi$ within `capture_point_band` of the line, with
-    /// $\mathbf a$ the normal across the segment (the ZMP band's first row).
+    /// $\mathbf a$ the normal across the segment (the ZMP band's first row), the band's centre moved
+    /// `capture_point_lead` toward the next knot's support.
     fn update_capture_rows(&mut self, model: &ComMpcModel) {
         let s = &model.settings;
         let n = self.n;
@@ -567,7 +568,29 @@ impl ComMpcWorkspace {
             self.capture_at[k] = on;
             if on {
                 let across = self.rows[(k - 1) * rpk];
-                let line = 0.5 * (across.lower + across.upper);
+                let mut line = 0.5 * (across.lower + across.upper);
+                // a line that moves (driving on it) holds the capture point relative to it:
+                // (C − p) + (Ċ − ṗ)/ω on the line is ξ = C + Ċ/ω at p + ṗ/ω
+                if self.polygons[k - 1].kind() == SupportKind::Segment {
+                    if let (Some(c0), Some(c1)) =
+                        (self.polygons[k - 1].centroid(), self.polygons[k].centroid())
+                    {
+                        let speed = across.normal.dot(&(c1 - c0)) / s.dt;
+                        let tau = self.k_used[k - 1].max(0.0).sqrt();
+                        if (speed * tau).is_finite() {
+                            line += speed * tau;
+                        }
+                    }
+                }
+                // toward the support that follows the line: the CoM then goes on to it
+                if k < n {
+                    if let Some(c) = self.polygons[k + 1].centroid() {
+                        let side = across.normal.dot(&c) - line;
+                        if side.abs() > 1e-9 {
+                            line += s.capture_point_lead.min(side.abs()) * side.signum();
+                        }
+                    }
+                }
                 self.capture_rows[k] = ZmpRow {
                     normal: across.normal,
                     lower: line - s.capture_point_band,
