@@ -28,12 +28,15 @@ mod balance;
 mod command;
 mod report;
 mod settings;
+mod touchdown;
 
 use balance::LineBalance;
 pub use balance::{BalanceReport, BalanceSettings};
 pub use command::{ControlCommand, ControlMode, JointCommand, MeasuredState};
 pub use report::{ControllerFault, MpcSummary, TickReport};
 pub use settings::{BaseFeedback, ControllerSettings, ControllerSettingsError};
+use touchdown::EarlyTouchdown;
+pub use touchdown::TouchdownSettings;
 
 use hylo_dynamics::{ContactPlan, Terrain};
 use hylo_robot::{Kinematics, Placements};
@@ -131,6 +134,9 @@ pub struct Controller<K: Kinematics> {
     kin_ws: K::Workspace,
     /// The line-support balance's state and buffers.
     balance: LineBalance<K::Workspace>,
+    /// The early-touchdown hold, and its kinematics at the measured configuration.
+    touchdown: EarlyTouchdown,
+    touchdown_ws: K::Workspace,
     description: ResolvedDescription,
     settings: ControllerSettings,
     dt: f64,
@@ -231,6 +237,8 @@ impl<K: Kinematics> Controller<K> {
         Ok(Self {
             kin_ws,
             balance: LineBalance::new(kin.new_workspace(), n_legs, nv),
+            touchdown: EarlyTouchdown::new(n_legs),
+            touchdown_ws: kin.new_workspace(),
             dt,
             planner,
             mpc,
@@ -555,6 +563,34 @@ impl<K: Kinematics> Controller<K> {
             t.ground_normal = n;
         }
 
+        // --- Early touchdown: a wheel down before its plan stops pressing the body up
+        let td = &self.settings.touchdown;
+        let measure = (0..self.targets.feet.len()).any(|i| {
+            self.touchdown
+                .needs_measurement(td, i, &self.targets.feet[i])
+        });
+        if measure {
+            let fk_m = self
+                .kin
+                .forward_kinematics(&mut self.touchdown_ws, measured.q)
+                .map_err(ControllerFault::Kinematics)?;
+            for (i, (t, leg)) in self
+                .targets
+                .feet
+                .iter_mut()
+                .zip(&self.description.legs)
+                .enumerate()
+            {
+                let hub = fk_m.frame_pose(leg.hub).translation.vector;
+                let clearance = hub.z - r - terrain.height_at(hub.x, hub.y);
+                self.touchdown.apply(td, i, t, Some(clearance), self.dt);
+            }
+        } else {
+            for (i, t) in self.targets.feet.iter_mut().enumerate() {
+                self.touchdown.apply(td, i, t, None, self.dt);
+            }
+        }
+
         // --- Balance on a line support: the robot rolls off the plan under its capture point
         self.report.balance = self
             .balance
@@ -727,6 +763,7 @@ impl<K: Kinematics> Controller<K> {
         self.mpc.reset();
         self.ik.reset();
         self.balance.reset();
+        self.touchdown.reset();
         self.clock = Some(time);
         self.faulted = false;
         self.report.initialised = true;

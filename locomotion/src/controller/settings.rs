@@ -2,7 +2,7 @@
 
 use hylo_solver::QpSettings;
 
-use super::BalanceSettings;
+use super::{BalanceSettings, TouchdownSettings};
 use crate::com_mpc::{ComMpcSettings, ZmpReference};
 use crate::footstep::PlannerSettings;
 use crate::wbik::WholeBodyIkSettings;
@@ -65,7 +65,8 @@ pub struct ControllerSettings {
     /// The foot placement planner's settings (paper Sec. II-A).
     pub planner: PlannerSettings,
     /// The CoM MPC's settings (paper Sec. II-B). `n_legs` and `nominal_height` are set by the
-    /// controller from the description and the model. *Setup-only.* Its `zmp_reference` (default
+    /// controller from the description and the model; `capture_point_lead` defaults to 0.03 m here
+    /// (0 in [`ComMpcSettings::default`]). *Setup-only.* Its `zmp_reference` (default
     /// the support's centroid, paper Eq. 13) holds in the rolling modes.
     pub mpc: ComMpcSettings,
     /// The MPC's ZMP reference in walking and the moonwalk. Default [`ZmpReference::Inset`] 5 cm
@@ -78,6 +79,9 @@ pub struct ControllerSettings {
     pub ik: WholeBodyIkSettings,
     /// Capture-point feedback through the wheels while two wheels carry the robot (the bound).
     pub balance: BalanceSettings,
+    /// The early-touchdown hold: a swing wheel measured on the ground before its planned
+    /// touchdown descends the rest of the way slowly.
+    pub touchdown: TouchdownSettings,
     /// The IK's QP solver settings. *Setup-only.*
     #[cfg_attr(feature = "serde", serde(skip))]
     pub ik_solver: QpSettings,
@@ -96,10 +100,18 @@ impl Default for ControllerSettings {
             max_obstacles: 16,
             base_feedback: BaseFeedback::default(),
             planner: PlannerSettings::default(),
-            mpc: ComMpcSettings::default(),
+            // the capture point at the end of a line phase 3 cm toward the next support: met with
+            // the CoM on the line, a four-wheel polygon shrunk by its 2 cm margin would hold the
+            // ZMP ahead of the CoM and push it back off the line (the bound fell back so once its
+            // front pair had landed)
+            mpc: ComMpcSettings {
+                capture_point_lead: 0.03,
+                ..ComMpcSettings::default()
+            },
             gait_zmp_reference: ZmpReference::Inset { margin: 0.05 },
             ik: WholeBodyIkSettings::default(),
             balance: BalanceSettings::default(),
+            touchdown: TouchdownSettings::default(),
             ik_solver: QpSettings::default(),
         }
     }
@@ -207,6 +219,19 @@ impl ControllerSettings {
             return Err(ControllerSettingsError::OutOfRange {
                 name: "balance.max_speed",
                 reason: "must be a finite positive number",
+            });
+        }
+        let t = &self.touchdown;
+        if !(t.speed.is_finite() && t.speed >= 0.0) {
+            return Err(ControllerSettingsError::OutOfRange {
+                name: "touchdown.speed",
+                reason: "must be a finite non-negative number",
+            });
+        }
+        if !(t.clearance.is_finite() && t.clearance >= 0.0) {
+            return Err(ControllerSettingsError::OutOfRange {
+                name: "touchdown.clearance",
+                reason: "must be a finite non-negative number",
             });
         }
         self.ik.validate()?;
