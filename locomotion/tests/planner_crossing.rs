@@ -66,6 +66,16 @@ fn overlaps(a: &[(f64, f64)], b: &[(f64, f64)]) -> bool {
     a.iter().any(|x| b.iter().any(|y| x.0 < y.1 && y.0 < x.1))
 }
 
+/// No wheel ever penetrates the terrain and the kinematic limits always held.
+fn assert_clean(r: &Run) {
+    assert!(
+        r.max_penetration < 1e-9,
+        "penetration {}",
+        r.max_penetration
+    );
+    assert!(r.kinematics_ok);
+}
+
 #[test]
 fn thin_plane_at_slow_speed_gives_pattern_a_without_stopping() {
     let v = 0.8 * gap_free_speed(0.03, 0.10);
@@ -80,12 +90,7 @@ fn thin_plane_at_slow_speed_gives_pattern_a_without_stopping() {
     );
     assert_eq!(r.graph.patterns(), vec![CrossingPattern::Single]);
     assert!((min_speed_after(&r, 1.0) - v).abs() < 1e-9, "kept driving");
-    assert!(
-        r.max_penetration < 1e-9,
-        "penetration {}",
-        r.max_penetration
-    );
-    assert!(r.kinematics_ok);
+    assert_clean(&r);
     // Swing clearance: 5 cm above the plane while over it.
     let apex = r
         .outputs
@@ -112,12 +117,7 @@ fn thin_plane_at_overlap_speed_slows_down_to_pattern_a() {
         .any(|o| o.status.reactions.slowed_for_pattern));
     assert!(min_speed_after(&r, 2.0) < v - 0.01);
     assert!(r.outputs.last().unwrap().centre.position.x > 2.5, "crossed");
-    assert!(
-        r.max_penetration < 1e-9,
-        "penetration {}",
-        r.max_penetration
-    );
-    assert!(r.kinematics_ok);
+    assert_clean(&r);
 }
 
 #[test]
@@ -131,12 +131,7 @@ fn thin_plane_at_overlap_speed_with_pace_allowed_gives_pattern_b() {
     assert!(overlaps(&swings(&r, LF), &swings(&r, LH)), "swings overlap");
     assert!(r.graph.patterns().contains(&CrossingPattern::Pace));
     assert!((min_speed_after(&r, 1.0) - v).abs() < 1e-9, "no slow-down");
-    assert!(
-        r.max_penetration < 1e-9,
-        "penetration {}",
-        r.max_penetration
-    );
-    assert!(r.kinematics_ok);
+    assert_clean(&r);
     // Below the overlap speed the same settings still give (a).
     let r = run_with(
         &s,
@@ -174,12 +169,7 @@ fn plane_across_both_sides_waits_the_line_support_gap_at_the_hind_gate() {
     assert!(min_speed_after(&r, lh[0].0 + 2.0) > 0.1 - 1e-9);
     assert!(r.outputs.last().unwrap().centre.position.x > 2.0);
     assert_eq!(r.graph.patterns(), vec![CrossingPattern::Bound]);
-    assert!(
-        r.max_penetration < 1e-9,
-        "penetration {}",
-        r.max_penetration
-    );
-    assert!(r.kinematics_ok);
+    assert_clean(&r);
 }
 
 /// A lift-off that may not start yet is not planned as starting: the contact plan the MPC gets
@@ -234,12 +224,7 @@ fn plane_across_both_sides_gives_bounding_pattern_c() {
     );
     assert_eq!(r.graph.patterns(), vec![CrossingPattern::Bound]);
     assert!((min_speed_after(&r, 1.0) - 0.1).abs() < 1e-9);
-    assert!(
-        r.max_penetration < 1e-9,
-        "penetration {}",
-        r.max_penetration
-    );
-    assert!(r.kinematics_ok);
+    assert_clean(&r);
 }
 
 #[test]
@@ -257,12 +242,7 @@ fn deep_plane_at_high_speed_slows_down_instead_of_jumping() {
         .any(|o| o.status.reactions.slowed_for_pattern));
     assert!(min_speed_after(&r, 1.0) < v - 0.05);
     assert!(r.outputs.last().unwrap().centre.position.x > 2.8);
-    assert!(
-        r.max_penetration < 1e-9,
-        "penetration {}",
-        r.max_penetration
-    );
-    assert!(r.kinematics_ok);
+    assert_clean(&r);
 }
 
 #[test]
@@ -293,12 +273,7 @@ fn long_bricks_are_stepped_on_rolled_on_and_stepped_off() {
         "kept driving"
     );
     assert!(r.outputs.last().unwrap().centre.position.x > 3.5);
-    assert!(
-        r.max_penetration < 1e-9,
-        "penetration {}",
-        r.max_penetration
-    );
-    assert!(r.kinematics_ok);
+    assert_clean(&r);
     // The virtual centre's height follows the supports.
     let zmax = r
         .outputs

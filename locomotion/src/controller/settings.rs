@@ -196,42 +196,26 @@ impl ControllerSettings {
                 });
             }
         }
-        let b = self.balance;
-        if !(b.gain.is_finite() && b.gain >= 0.0) {
-            return Err(ControllerSettingsError::OutOfRange {
-                name: "balance.gain",
-                reason: "must be a finite non-negative number",
-            });
-        }
-        if !(b.position_gain.is_finite() && b.position_gain >= 0.0) {
-            return Err(ControllerSettingsError::OutOfRange {
-                name: "balance.position_gain",
-                reason: "must be a finite non-negative number",
-            });
-        }
-        if !(b.lift_clearance.is_finite() && b.lift_clearance >= 0.0) {
-            return Err(ControllerSettingsError::OutOfRange {
-                name: "balance.lift_clearance",
-                reason: "must be a finite non-negative number",
-            });
+        let (b, t) = (self.balance, self.touchdown);
+        let non_negative = [
+            ("balance.gain", b.gain),
+            ("balance.position_gain", b.position_gain),
+            ("balance.lift_clearance", b.lift_clearance),
+            ("touchdown.speed", t.speed),
+            ("touchdown.clearance", t.clearance),
+        ];
+        for (name, v) in non_negative {
+            if !(v.is_finite() && v >= 0.0) {
+                return Err(ControllerSettingsError::OutOfRange {
+                    name,
+                    reason: "must be a finite non-negative number",
+                });
+            }
         }
         if !(b.max_speed.is_finite() && b.max_speed > 0.0) {
             return Err(ControllerSettingsError::OutOfRange {
                 name: "balance.max_speed",
                 reason: "must be a finite positive number",
-            });
-        }
-        let t = &self.touchdown;
-        if !(t.speed.is_finite() && t.speed >= 0.0) {
-            return Err(ControllerSettingsError::OutOfRange {
-                name: "touchdown.speed",
-                reason: "must be a finite non-negative number",
-            });
-        }
-        if !(t.clearance.is_finite() && t.clearance >= 0.0) {
-            return Err(ControllerSettingsError::OutOfRange {
-                name: "touchdown.clearance",
-                reason: "must be a finite non-negative number",
             });
         }
         self.ik.validate()?;

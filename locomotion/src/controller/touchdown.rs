@@ -251,4 +251,49 @@ mod tests {
             "no hold right after a reset"
         );
     }
+
+    #[test]
+    fn settings_out_of_range_are_refused_by_name() {
+        use crate::controller::{ControllerSettings, ControllerSettingsError};
+        for (field, t) in [
+            (
+                "touchdown.speed",
+                TouchdownSettings {
+                    speed: -0.1,
+                    ..Default::default()
+                },
+            ),
+            (
+                "touchdown.speed",
+                TouchdownSettings {
+                    speed: f64::INFINITY,
+                    ..Default::default()
+                },
+            ),
+            (
+                "touchdown.clearance",
+                TouchdownSettings {
+                    clearance: f64::NAN,
+                    ..Default::default()
+                },
+            ),
+        ] {
+            let settings = ControllerSettings {
+                touchdown: t,
+                ..Default::default()
+            };
+            match settings.validate() {
+                Err(ControllerSettingsError::OutOfRange { name, .. }) => assert_eq!(name, field),
+                other => panic!("{field}: {other:?}"),
+            }
+        }
+        let off = ControllerSettings {
+            touchdown: TouchdownSettings {
+                speed: 0.0,
+                ..Default::default()
+            },
+            ..Default::default()
+        };
+        assert!(off.validate().is_ok(), "0 turns the hold off");
+    }
 }
