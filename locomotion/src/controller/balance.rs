@@ -29,7 +29,7 @@
 //! wheels are up indeed, a planned touchdown once they are down).
 
 use hylo_dynamics::Terrain;
-use hylo_robot::{Kinematics, Placements};
+use hylo_robot::Placements;
 use nalgebra::{DMatrix, Vector2, Vector3};
 
 use super::MeasuredState;
@@ -180,18 +180,15 @@ pub(crate) fn line_support(
 }
 
 /// The balance's state between ticks and its buffers (allocated once).
-pub(crate) struct LineBalance<W> {
-    /// Kinematics at the measured configuration.
-    kin_ws: W,
+pub(crate) struct LineBalance {
     com_jacobian: DMatrix<f64>,
     /// This tick's extra wheel rates (rad/s, leg order).
     wheel_rates: Vec<f64>,
 }
 
-impl<W> LineBalance<W> {
-    pub(crate) fn new(kin_ws: W, n_legs: usize, nv: usize) -> Self {
+impl LineBalance {
+    pub(crate) fn new(n_legs: usize, nv: usize) -> Self {
         Self {
-            kin_ws,
             com_jacobian: DMatrix::zeros(3, nv),
             wheel_rates: vec![0.0; n_legs],
         }
@@ -207,39 +204,44 @@ impl<W> LineBalance<W> {
         &self.wheel_rates
     }
 
-    /// One tick: when exactly two wheels carry the robot — every other wheel measured at least
-    /// [`BalanceSettings::lift_clearance`] above the terrain, whatever the plan says (a planned
-    /// lift-off counts once the wheel is up indeed, a planned touchdown once it is down, and a
-    /// robot tipping off two of its wheels is caught) — their extra rates from [`line_support`].
-    /// Returns what it did, `None` when not balancing (the rates are then zero).
-    ///
-    /// # Errors
-    /// The kinematics refuse the measured configuration.
-    #[allow(clippy::too_many_arguments)]
-    pub(crate) fn tick<K: Kinematics<Workspace = W>>(
-        &mut self,
-        kin: &K,
+    /// Whether this tick must look at the measured wheels: the plan has a wheel up, the robot
+    /// balanced on the last tick, or it tips (measured minus the IK's tilt rate above
+    /// [`TIPPING_RATE`]). Otherwise all wheels are down, as planned, and nothing needs measuring.
+    pub(crate) fn looks(
+        &self,
         description: &ResolvedDescription,
         settings: &BalanceSettings,
         feet_in_contact: usize,
+        m: &MeasuredState<'_>,
+        v_ik: &[f64],
+    ) -> bool {
+        let was_balancing = self.wheel_rates.iter().any(|&w| w != 0.0);
+        let all_planned = feet_in_contact == description.legs.len();
+        settings.gain > 0.0
+            && (!all_planned || was_balancing || tilt_rate(m, v_ik).norm() >= TIPPING_RATE)
+    }
+
+    /// One tick, with `fk` the kinematics at the measured configuration when
+    /// [`Self::looks`] (`None` otherwise): when exactly two wheels carry the robot — every other
+    /// wheel measured at least [`BalanceSettings::lift_clearance`] above the terrain, whatever the
+    /// plan says (a planned lift-off counts once the wheel is up indeed, a planned touchdown once
+    /// it is down, and a robot tipping off two of its wheels is caught) — their extra rates from
+    /// [`line_support`]. Returns what it did, `None` when not balancing (the rates are then zero).
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn tick<P: Placements>(
+        &mut self,
+        fk: Option<&P>,
+        description: &ResolvedDescription,
+        settings: &BalanceSettings,
         m: &MeasuredState<'_>,
         com_ref: &ComState,
         v_ik: &[f64],
         terrain: &Terrain,
         targets: &IkTargets,
-    ) -> Result<Option<BalanceReport>, hylo_robot::StateError> {
-        let was_balancing = self.wheel_rates.iter().any(|&w| w != 0.0);
+    ) -> Option<BalanceReport> {
         self.wheel_rates.fill(0.0);
-        let tilt_rate =
-            Vector3::new(m.v[3], m.v[4], m.v[5]) - Vector3::new(v_ik[3], v_ik[4], v_ik[5]);
-        // all wheels planned down, none lifted before, the robot not tipping: nothing to look at
-        let all_planned = feet_in_contact == description.legs.len();
-        if settings.gain <= 0.0
-            || (all_planned && !was_balancing && tilt_rate.norm() < TIPPING_RATE)
-        {
-            return Ok(None);
-        }
-        let fk = kin.forward_kinematics(&mut self.kin_ws, m.q)?;
+        let fk = fk?;
+        let tilt_rate = tilt_rate(m, v_ik);
         let r = description.wheel_radius;
         let mut pair = [usize::MAX; 2];
         let mut count = 0;
@@ -254,7 +256,7 @@ impl<W> LineBalance<W> {
             }
         }
         if count != 2 {
-            return Ok(None);
+            return None;
         }
         fk.com_jacobian(self.com_jacobian.as_view_mut());
         let mut com_velocity = Vector3::zeros();
@@ -279,13 +281,18 @@ impl<W> LineBalance<W> {
             measured_com_velocity: com_velocity,
             tilt_rate,
         };
-        Ok(line_support(settings, r, &wheels, &state).map(|a| {
+        line_support(settings, r, &wheels, &state).map(|a| {
             for (&i, rate) in pair.iter().zip(a.wheel_rates) {
                 self.wheel_rates[i] = rate;
             }
             a.report
-        }))
+        })
     }
+}
+
+/// Measured minus the IK's base angular velocity (world, rad/s).
+fn tilt_rate(m: &MeasuredState<'_>, v_ik: &[f64]) -> Vector3<f64> {
+    Vector3::new(m.v[3], m.v[4], m.v[5]) - Vector3::new(v_ik[3], v_ik[4], v_ik[5])
 }
 
 #[cfg(test)]

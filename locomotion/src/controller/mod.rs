@@ -133,10 +133,12 @@ pub struct Controller<K: Kinematics> {
     kin: K,
     kin_ws: K::Workspace,
     /// The line-support balance's state and buffers.
-    balance: LineBalance<K::Workspace>,
-    /// The early-touchdown hold, and its kinematics at the measured configuration.
+    balance: LineBalance,
+    /// The early-touchdown hold.
     touchdown: EarlyTouchdown,
-    touchdown_ws: K::Workspace,
+    /// Kinematics at the measured configuration (the balance's and the touchdown hold's, once a
+    /// tick).
+    measured_ws: K::Workspace,
     description: ResolvedDescription,
     settings: ControllerSettings,
     dt: f64,
@@ -236,9 +238,9 @@ impl<K: Kinematics> Controller<K> {
         let home = description.home.clone();
         Ok(Self {
             kin_ws,
-            balance: LineBalance::new(kin.new_workspace(), n_legs, nv),
+            balance: LineBalance::new(n_legs, nv),
             touchdown: EarlyTouchdown::new(n_legs),
-            touchdown_ws: kin.new_workspace(),
+            measured_ws: kin.new_workspace(),
             dt,
             planner,
             mpc,
@@ -563,54 +565,62 @@ impl<K: Kinematics> Controller<K> {
             t.ground_normal = n;
         }
 
-        // --- Early touchdown: a wheel down before its plan stops pressing the body up
+        // --- Kinematics at the measured configuration, on the ticks that look at the wheels
+        let feet_in_contact = self
+            .planner
+            .output()
+            .feet
+            .iter()
+            .filter(|f| f.in_contact)
+            .count();
+        let balance_looks = self.balance.looks(
+            &self.description,
+            &self.settings.balance,
+            feet_in_contact,
+            measured,
+            &self.v_ref,
+        );
         let td = &self.settings.touchdown;
-        let measure = (0..self.targets.feet.len()).any(|i| {
+        let touchdown_looks = (0..self.targets.feet.len()).any(|i| {
             self.touchdown
                 .needs_measurement(td, i, &self.targets.feet[i])
         });
-        if measure {
-            let fk_m = self
-                .kin
-                .forward_kinematics(&mut self.touchdown_ws, measured.q)
-                .map_err(ControllerFault::Kinematics)?;
-            for (i, (t, leg)) in self
-                .targets
-                .feet
-                .iter_mut()
-                .zip(&self.description.legs)
-                .enumerate()
-            {
-                let hub = fk_m.frame_pose(leg.hub).translation.vector;
-                let clearance = hub.z - r - terrain.height_at(hub.x, hub.y);
-                self.touchdown.apply(td, i, t, Some(clearance), self.dt);
-            }
+        let fk_m = if balance_looks || touchdown_looks {
+            Some(
+                self.kin
+                    .forward_kinematics(&mut self.measured_ws, measured.q)
+                    .map_err(ControllerFault::Kinematics)?,
+            )
         } else {
-            for (i, t) in self.targets.feet.iter_mut().enumerate() {
-                self.touchdown.apply(td, i, t, None, self.dt);
-            }
+            None
+        };
+
+        // --- Early touchdown: a wheel down before its plan stops pressing the body up
+        for (i, (t, leg)) in self
+            .targets
+            .feet
+            .iter_mut()
+            .zip(&self.description.legs)
+            .enumerate()
+        {
+            let clearance = fk_m.as_ref().map(|fk| {
+                let hub = fk.frame_pose(leg.hub).translation.vector;
+                hub.z - r - terrain.height_at(hub.x, hub.y)
+            });
+            self.touchdown.apply(td, i, t, clearance, self.dt);
         }
 
         // --- Balance on a line support: the robot rolls off the plan under its capture point
-        self.report.balance = self
-            .balance
-            .tick(
-                &self.kin,
-                &self.description,
-                &self.settings.balance,
-                self.planner
-                    .output()
-                    .feet
-                    .iter()
-                    .filter(|f| f.in_contact)
-                    .count(),
-                measured,
-                &com_ref.state,
-                &self.v_ref,
-                terrain,
-                &self.targets,
-            )
-            .map_err(ControllerFault::Kinematics)?;
+        self.report.balance = self.balance.tick(
+            fk_m.as_ref().filter(|_| balance_looks),
+            &self.description,
+            &self.settings.balance,
+            measured,
+            &com_ref.state,
+            &self.v_ref,
+            terrain,
+            &self.targets,
+        );
         // --- Whole-body IK (paper Sec. III, Eq. 14)
         self.ik
             .assemble(&self.ik_model, &fk, &self.targets, self.dt)
