@@ -159,14 +159,17 @@ fn plane_across_both_sides_waits_the_line_support_gap_at_the_hind_gate() {
     );
     assert!(gap >= s.line_support_gap - 0.02, "gap {gap} s");
     assert!(gap <= s.line_support_gap + 0.2, "waited {gap} s");
-    // stopped at the gate, and only there: moving again once the hind pair is up
+    // stopped for the gap, run up again, and lifted at the commanded speed, which the line
+    // support then keeps (the run-up: the ZMP stays on the line, which must not accelerate)
     let stopped = r
         .outputs
         .iter()
         .filter(|o| o.time > lf[0].1 && o.time < lh[0].0)
         .any(|o| o.centre.velocity.x.abs() < 1e-3);
     assert!(stopped, "never stopped for the gap");
-    assert!(min_speed_after(&r, lh[0].0 + 2.0) > 0.1 - 1e-9);
+    let at_lift = speed_at(&r, lh[0].0);
+    assert!(at_lift > 0.095, "lifted at {at_lift} m/s");
+    assert!((min_speed_after(&r, lh[0].0) - 0.1).abs() < 1e-9);
     assert!(r.outputs.last().unwrap().centre.position.x > 2.0);
     assert_eq!(r.graph.patterns(), vec![CrossingPattern::Bound]);
     assert_clean(&r);
@@ -198,12 +201,42 @@ fn the_contact_plan_shows_the_held_lift_off_when_the_gap_ends() {
     println!("hind lift predicted at knot {first_up:?} (0.1 s each), 1.0 s ahead");
     let j = first_up.expect("the held lift-off is in the horizon");
     assert!((9..=12).contains(&j), "predicted at knot {j}");
+    // standing for the gap now, the robot is predicted to run up and lift at the commanded
+    // speed, which the line support then keeps
+    let x = |k: usize| plan.point(k, LH).x;
+    println!(
+        "hind wheel: {:.3} m now, {:.3} m at the lift-off, then {:.4} m per knot",
+        x(0),
+        x(j),
+        x(j + 1) - x(j)
+    );
+    assert!(x(1) - x(0) < 1e-3, "standing for the gap");
+    assert!(x(j) - x(0) > 0.01, "the run-up is predicted");
+    for k in j..plan.n_knots() - 1 {
+        let step = x(k + 1) - x(k);
+        assert!(
+            (step - 0.1 * 0.1).abs() < 1e-3,
+            "knot {k}: {step} m per 0.1 s"
+        );
+    }
 }
 
+/// Speed (path rate) of the virtual centre at time `t`.
+fn speed_at(r: &Run, t: f64) -> f64 {
+    r.outputs
+        .iter()
+        .find(|o| o.time >= t - 1e-9)
+        .map_or(f64::NAN, |o| o.centre.twist.vx)
+}
+
+/// Pattern c with the short support gap: the hind pair may lift 0.3 s after the front pair
+/// landed, so the robot slows for a moment during the front pair's descent, runs up again, and
+/// lifts the hind pair at the commanded speed, which it keeps through the hind swing (on a line
+/// support the ZMP stays on the line: a line accelerating away leaves the CoM behind).
 #[test]
 fn plane_across_both_sides_gives_bounding_pattern_c() {
     let terrain = terrain_with(block(1.5, 0.0, 0.05, 1.2, 0.05));
-    // no longer gap for the line: the robot need not slow down at this speed
+    // no longer gap for the line
     let s = PlannerSettings {
         line_support_gap: PlannerSettings::default().support_gap,
         ..Default::default()
@@ -223,7 +256,20 @@ fn plane_across_both_sides_gives_bounding_pattern_c() {
         "front pair lands before the hind pair lifts"
     );
     assert_eq!(r.graph.patterns(), vec![CrossingPattern::Bound]);
-    assert!((min_speed_after(&r, 1.0) - 0.1).abs() < 1e-9);
+    let at_lift = speed_at(&r, lh[0].0);
+    println!("hind pair up at {:.3} s at {at_lift:.4} m/s", lh[0].0);
+    assert!(at_lift > 0.095, "lifted at {at_lift} m/s");
+    assert!((min_speed_after(&r, lh[0].0) - 0.1).abs() < 1e-9);
+    let before = r
+        .outputs
+        .iter()
+        .filter(|o| o.time > 1.0 && o.time < lf[0].1 - 0.5)
+        .map(|o| o.centre.twist.vx)
+        .fold(f64::INFINITY, f64::min);
+    assert!(
+        (before - 0.1).abs() < 1e-9,
+        "slowed to {before} before the front landing"
+    );
     assert_clean(&r);
 }
 

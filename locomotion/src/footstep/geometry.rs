@@ -190,6 +190,17 @@ pub fn ramp_distance(v0: f64, v1: f64, a: f64, t: f64) -> f64 {
     }
 }
 
+/// Speed after `t` seconds of the ramp of [`ramp_distance`].
+#[inline]
+pub fn ramp_speed(v0: f64, v1: f64, a: f64, t: f64) -> f64 {
+    let dv = (a * t.max(0.0)).min((v1 - v0).abs());
+    if v1 >= v0 {
+        v0 + dv
+    } else {
+        v0 - dv
+    }
+}
+
 /// Time at which the ramp of [`ramp_distance`] has covered `d` (≥ 0); infinite if never.
 #[inline]
 pub fn ramp_time(v0: f64, v1: f64, a: f64, d: f64) -> f64 {

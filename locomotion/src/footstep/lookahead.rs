@@ -98,6 +98,8 @@ pub(crate) struct Lookahead {
     pub offsets: Vec<Vector2<f64>>,
     /// Length of the preview in τ.
     pub horizon: f64,
+    /// Sample step in τ: stretch ends are known to within it.
+    pub dtau: f64,
     pub valid: bool,
     /// Whether any leg meets any conflict.
     pub any_conflict: bool,
@@ -133,6 +135,7 @@ impl Lookahead {
             revision: u64::MAX,
             offsets: vec![Vector2::zeros(); n],
             horizon: 0.0,
+            dtau: 0.0,
             valid: false,
             any_conflict: false,
             poses: vec![(Vector2::zeros(), 1.0, 0.0); n_samples + 1],
@@ -200,6 +203,7 @@ impl Lookahead {
         let n_samples = self.poses.len() - 1;
         let dtau = settings.preview_step / max_rate;
         self.horizon = dtau * (n_samples - 1) as f64;
+        self.dtau = dtau;
 
         // Poses along the path by rotation recurrences (no trigonometry per sample).
         let dth = dir.omega * dtau;

@@ -3,7 +3,8 @@
 use super::command::{LocomotionCommand, MotionMode, Stance, Twist};
 use super::error::PlannerError;
 use super::geometry::{
-    lift_time, point_velocity, ramp_distance, ramp_time, smooth_step, steering_goal, Move, Pose2,
+    lift_time, point_velocity, ramp_distance, ramp_speed, ramp_time, smooth_step, steering_goal,
+    Move, Pose2,
 };
 use super::lookahead::{Lookahead, StretchKind, FLAT_TOLERANCE};
 use super::model::PlannerModel;
@@ -24,6 +25,16 @@ const MAX_MOVES: usize = 4;
 const APEX_RAISE_MIN: f64 = 2e-3;
 /// Speed below which the virtual centre counts as at rest (generalised, m/s).
 const REST_SPEED: f64 = 1e-4;
+
+/// Fraction of the governor's allowed speed a robot must have reached before lifting the legs
+/// that leave it on a line support (two legs): with the ZMP on the line it cannot accelerate the
+/// CoM along with the line.
+const LINE_LIFT_SPEED_FRACTION: f64 = 0.95;
+
+/// Look-ahead steps by which a lift that leaves a line support comes before the distance of
+/// paper Eq. 7: the obstacle's distance is known to one step, and a lift met one step late would
+/// slow the robot on the line (the foot must reach its apex before the obstacle).
+const LINE_LIFT_SLACK_STEPS: f64 = 2.0;
 
 /// How the robot was standing when the planner starts: measured feet and base pose.
 #[derive(Copy, Clone, Debug)]
@@ -191,6 +202,16 @@ pub struct HybridPlanner {
     /// Time (s) each supporting leg must still wait before it may lift for its gate: another
     /// leg's swing it may not overlap, then the support gap. Zero when free to lift.
     lift_wait: Vec<f64>,
+    /// Whether each leg's next lift leaves a line support (two legs down): it lifts only at the
+    /// speed the governor allows, not while the robot still accelerates (see
+    /// [`LINE_LIFT_SPEED_FRACTION`]).
+    lift_at_speed: Vec<bool>,
+    /// Whether each leg's next lift was held at its gate with a run-up (see `rolling_step`): it
+    /// comes with the slack of [`LINE_LIFT_SLACK_STEPS`]. Kept until the leg lifts or has no gate.
+    run_up: Vec<bool>,
+    /// Time (s, from this tick) at which the robot, held short of a gate by a lift's hold, drives
+    /// on; infinite when no hold holds it. The contact plan predicts the run-up from it.
+    hold_release: f64,
 }
 
 /// A leg's next conflict as seen by the governor.
@@ -269,6 +290,9 @@ impl HybridPlanner {
             groups: vec![0; n],
             gate: vec![None; n],
             lift_wait: vec![0.0; n],
+            lift_at_speed: vec![false; n],
+            run_up: vec![false; n],
+            hold_release: f64::INFINITY,
             model: model.clone(),
             settings: *settings,
         })
@@ -722,15 +746,21 @@ impl HybridPlanner {
         // Gates and crossing groups.
         let mut cap = f64::INFINITY;
         let mut cap_is_gate = false;
+        // the cap of the hold that binds, and when that hold ends
+        let mut hold_cap: Option<(f64, f64)> = None;
         let n = self.legs.len();
         for i in 0..n {
             self.gate[i] = None;
             self.groups[i] = 1 << i;
             self.lift_wait[i] = 0.0;
+            self.lift_at_speed[i] = false;
         }
         if need_look && self.look.valid {
             for i in 0..n {
                 self.gate[i] = self.gate_of(i, tau, crossing);
+                if self.gate[i].is_none() {
+                    self.run_up[i] = false;
+                }
             }
             // Legs whose conflicts overlap in τ must swing together.
             for i in 0..n {
@@ -794,7 +824,9 @@ impl HybridPlanner {
                 // legs): the CoM must cross the quadrilateral from the line just landed on to the
                 // next one, so the leg stops at its gate for the rest.
                 let lifting = (self.groups[i] | 1 << i).count_ones() as usize;
-                let line_gap = if n.saturating_sub(lifting) <= 2 {
+                let leaves_line = n.saturating_sub(lifting) <= 2;
+                self.lift_at_speed[i] = leaves_line;
+                let line_gap = if leaves_line {
                     self.settings
                         .line_support_gap
                         .max(self.settings.support_gap)
@@ -805,6 +837,9 @@ impl HybridPlanner {
                 let gap = self.settings.support_gap;
                 let mut wait = 0.0;
                 let mut hold = 0.0;
+                // the part of the hold that counts from landings, done or under way (its end is
+                // known, and no swing waits for the robot to drive on to land)
+                let mut landed_hold: f64 = 0.0;
                 let mut wait_dist = 0.0;
                 for j in 0..n {
                     if j == i || self.groups[i] & (1 << j) != 0 {
@@ -825,11 +860,16 @@ impl HybridPlanner {
                             if !self.may_overlap(i, j) {
                                 wait = f64::max(wait, rem.max(0.0) + gap);
                                 hold = f64::max(hold, rem.max(0.0) + line_gap);
+                                if other.descending {
+                                    // (landing where it is: the robot need not drive on)
+                                    landed_hold = f64::max(landed_hold, rem.max(0.0) + line_gap);
+                                }
                             }
                         } else if !self.may_overlap(i, j) && other.t_td > 0.0 {
                             // Landed a moment ago: the rest of the support gap.
                             wait = f64::max(wait, gap - (t - other.t_td));
                             hold = f64::max(hold, line_gap - (t - other.t_td));
+                            landed_hold = f64::max(landed_hold, line_gap - (t - other.t_td));
                         }
                         continue;
                     };
@@ -850,14 +890,56 @@ impl HybridPlanner {
                     hold = f64::max(hold, rem + extra);
                 }
                 if !leg.swing && hold > 1e-9 {
-                    // May not lift before the hold is over: able to stop short of the gate.
+                    // May not lift before the hold is over: able to stop short of the gate. A
+                    // lift that leaves a line support stops further back, by the run-up in
+                    // which the robot gets to the commanded speed and then lifts (paper Eq. 7)
+                    // at it: on the line the ZMP stays on the line, and a line that
+                    // accelerates away from the CoM balanced over it leaves the CoM behind.
                     self.lift_wait[i] = hold;
-                    let stop_tau =
-                        (self.settings.stop_margin / self.look.legs[i].foot_rate.max(1e-9)).min(d);
-                    let c = (2.0 * a_norm * (d - stop_tau).max(0.0)).sqrt();
+                    let margin = self.settings.stop_margin / self.look.legs[i].foot_rate.max(1e-9);
+                    // The run-up: the robot stops where, starting `run_up_time` before the
+                    // hold ends, it meets the lift point of Eq. 7 at the commanded speed just
+                    // as the hold ends. Only once the hold counts from landings alone: a hold
+                    // that waits for a swing to land must not stop the robot that far back (the
+                    // swing may need it to drive on to land at all).
+                    self.run_up[i] = leaves_line && lam_target > 1e-9 && landed_hold >= hold - 1e-9;
+                    // Safety: stop short of the gate while the hold lasts.
+                    let stop_cap = (2.0 * a_norm * (d - margin.min(d))).sqrt();
+                    let (c, release) = if self.run_up[i] {
+                        let t_up = lift_time(g.apex - leg.support_z, self.model.max_vertical_speed);
+                        let v = lam_target;
+                        // distance to the lift point, and the ramp from rest to the speed
+                        let e = d - (v * (t_up + 2.0 * h) + LINE_LIFT_SLACK_STEPS * self.look.dtau);
+                        let ramp = v * v / (2.0 * a_norm);
+                        // The run-up starts one look-ahead step further back than the ramp
+                        // needs: `d` is known to a step, and jumps by one as the look-ahead
+                        // moves on. Still able to stop there (within that step), or stopped
+                        // near it:
+                        let dtau = self.look.dtau;
+                        let can_stop = lam_a * lam_a <= 2.0 * a_norm * (e - ramp).max(0.0) + 1e-12
+                            || lam_a < 0.2 * v;
+                        if v * hold > e && can_stop {
+                            // it would get there before the hold ends: stop at the run-up's
+                            // start, and start as late as the ramp allows
+                            let run_up_time = v / a_norm + (e - ramp).max(0.0) / v;
+                            let c = if hold > run_up_time {
+                                (2.0 * a_norm * (e - ramp - dtau).max(0.0)).sqrt()
+                            } else {
+                                f64::INFINITY
+                            };
+                            (c.min(stop_cap), (hold - run_up_time).max(0.0))
+                        } else {
+                            // it gets there after the hold anyway, or comes too fast to stop
+                            // for a run-up: on at the commanded speed, lifting as the hold ends
+                            (stop_cap, hold)
+                        }
+                    } else {
+                        (stop_cap, hold)
+                    };
                     if c < cap {
                         cap = c;
                         cap_is_gate = true;
+                        hold_cap = Some((c, release));
                     }
                 }
                 let c_time = if ready + wait > 1e-9 {
@@ -899,6 +981,10 @@ impl HybridPlanner {
         }
         let lam_goal = (lam_target * align).min(cap).max(0.0);
         self.lambda_goal = lam_goal;
+        self.hold_release = match hold_cap {
+            Some((c, release)) if c <= cap + 1e-12 => release,
+            _ => f64::INFINITY,
+        };
         if lam_target > 0.0 {
             self.out.status.speed_scale = lam_goal / lam_target;
         } else {
@@ -1073,7 +1159,14 @@ impl HybridPlanner {
         let margin_tau = self.settings.stop_margin / foot_rate;
         let path_idx = self.look.legs[i].index_at(tau);
         let st = self.look.legs[i].stretches[path_idx];
-        let may_lift = self.may_lift(i) && self.lift_wait[i] <= 1e-9;
+        let slack = if self.run_up[i] {
+            LINE_LIFT_SLACK_STEPS * self.look.dtau
+        } else {
+            0.0
+        };
+        let may_lift = self.may_lift(i)
+            && self.lift_wait[i] <= 1e-9
+            && (!self.lift_at_speed[i] || lam_now >= LINE_LIFT_SPEED_FRACTION * lam_goal);
         let leg = &mut self.legs[i];
         if leg.swing {
             if leg.descending {
@@ -1157,8 +1250,10 @@ impl HybridPlanner {
         }
         let t_up = lift_time(g.apex - leg.support_z, vz);
         let d = g.start - tau;
-        // Eq. 7: lift when the distance to the obstacle is what the foot covers while lifting.
-        if ramp_distance(lam_now, lam_goal, a_norm, t_up + 2.0 * h) >= d {
+        // Eq. 7: lift when the distance to the obstacle is what the foot covers while lifting
+        // (a lift that leaves a line support with the slack of `LINE_LIFT_SLACK_STEPS`).
+        if ramp_distance(lam_now, lam_goal, a_norm, t_up + 2.0 * h) + slack >= d {
+            self.run_up[i] = false;
             leg.swing = true;
             leg.descending = false;
             leg.cleared = false;
@@ -1594,7 +1689,7 @@ impl HybridPlanner {
         for k in 0..plan.n_knots() {
             let tk = k as f64 * dt;
             let t_abs = self.time + tk;
-            let d = ramp_distance(lam0, lam1, a_norm, tk);
+            let d = self.predicted_distance(lam0, lam1, a_norm, tk);
             let pose = self.pose.moved(&dir, d);
             for i in 0..n {
                 let leg = &self.legs[i];
@@ -1613,6 +1708,19 @@ impl HybridPlanner {
             }
         }
         Ok(())
+    }
+
+    /// Path distance the robot is predicted to cover in `tk`: the speed ramps from `lam0` to the
+    /// governor's `lam1`, and, when a lift's hold holds it short of a gate, on to the commanded
+    /// speed once the hold is over.
+    fn predicted_distance(&self, lam0: f64, lam1: f64, a: f64, tk: f64) -> f64 {
+        let release = self.hold_release;
+        if tk <= release {
+            return ramp_distance(lam0, lam1, a, tk);
+        }
+        let v = ramp_speed(lam0, lam1, a, release);
+        ramp_distance(lam0, lam1, a, release)
+            + ramp_distance(v, self.lambda_target.max(lam1), a, tk - release)
     }
 
     #[allow(clippy::too_many_arguments)]
@@ -1675,9 +1783,16 @@ impl HybridPlanner {
             };
             let apex = top.max(z) + self.settings.clearance;
             let t_up = lift_time(apex - z, vz);
-            let t_in = ramp_time(lam0, lam1, a, (st.start - tau).max(0.0));
-            // (stopped at the gate by the hold itself, it would never get there otherwise)
-            if first && wait > 1e-9 && (!t_in.is_finite() || t_in - t_up < wait) {
+            // (a lift after a run-up comes that much before Eq. 7's distance)
+            let slack = if first && self.run_up[i] {
+                LINE_LIFT_SLACK_STEPS * self.look.dtau
+            } else {
+                0.0
+            };
+            let t_in = ramp_time(lam0, lam1, a, (st.start - tau - slack).max(0.0));
+            // (stopped at the gate by the hold itself, it would never get there otherwise; a
+            // run-up is timed to meet the lift point as the hold ends)
+            if first && wait > 1e-9 && (self.run_up[i] || !t_in.is_finite() || t_in - t_up < wait) {
                 held = true;
             }
             first = false;
