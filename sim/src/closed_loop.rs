@@ -271,9 +271,11 @@ impl<K: Kinematics> ClosedLoop<K> {
             command,
             &self.perceived,
         );
-        self.command_status = self
-            .sim
-            .set_command(&out.command.position, &out.command.velocity)?;
+        self.command_status = self.sim.set_command_with_effort(
+            &out.command.position,
+            &out.command.velocity,
+            &out.command.effort,
+        )?;
         for (s, c) in self.support.iter_mut().zip(self.controller.contacts()) {
             *s = c;
         }

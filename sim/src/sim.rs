@@ -85,6 +85,14 @@ pub struct Sim {
     sensors_fresh: bool,
     truth_fresh: bool,
     contacts_fresh: bool,
+    /// Sum of the accelerometer's specific force over the steps since the sensors were last
+    /// read, and their count (the reading is their mean: see [`Sim::sensors`]), and the value of
+    /// the last step (its state is the observed one: it counts toward the next reading).
+    imu_acc_sum: Vector3<f64>,
+    imu_steps: usize,
+    imu_acc_last: Option<Vector3<f64>>,
+    /// Whether the sensors were read since the sums last grew.
+    imu_read: bool,
 }
 
 impl Sim {
@@ -175,6 +183,10 @@ impl Sim {
             sensors_fresh: false,
             truth_fresh: false,
             contacts_fresh: false,
+            imu_acc_sum: Vector3::zeros(),
+            imu_steps: 0,
+            imu_acc_last: None,
+            imu_read: false,
             layout,
         };
         let mut q = vec![0.0; 7 + dof];
@@ -383,6 +395,11 @@ impl Sim {
     fn snapshot(&mut self) {
         self.obs_qpos.copy_from_slice(self.data.qpos());
         self.obs_qvel.copy_from_slice(self.data.qvel());
+        // a state set from outside: no steps to average yet
+        self.imu_acc_sum = Vector3::zeros();
+        self.imu_steps = 0;
+        self.imu_acc_last = None;
+        self.imu_read = false;
         self.sensors_fresh = false;
         self.truth_fresh = false;
         self.contacts_fresh = false;
@@ -416,9 +433,41 @@ impl Sim {
         position: &[f64],
         velocity: &[f64],
     ) -> Result<CommandStatus, InputError> {
+        self.command_servos(position, velocity, None)
+    }
+
+    /// [`set_command`](Self::set_command) with a torque feed-forward `effort[i]` (N m, joint order)
+    /// on every non-wheel joint's servo: $\tau = \mathrm{clamp}(k_p(q_{ref} - q) + k_d(\dot q_{ref} -
+    /// \dot q) + \tau_{ff}, \pm\tau_{max})$, the joint-impedance command of a legged robot's
+    /// drives (written to MuJoCo's position actuator as the control $q_{ref} + (k_d \dot q_{ref} +
+    /// \tau_{ff})/k_p$). Wheels ignore it.
+    ///
+    /// # Errors
+    /// [`InputError`] for a wrong length or a non-finite entry; the previous command stays.
+    ///
+    /// # Allocation
+    /// None.
+    pub fn set_command_with_effort(
+        &mut self,
+        position: &[f64],
+        velocity: &[f64],
+        effort: &[f64],
+    ) -> Result<CommandStatus, InputError> {
+        self.command_servos(position, velocity, Some(effort))
+    }
+
+    fn command_servos(
+        &mut self,
+        position: &[f64],
+        velocity: &[f64],
+        effort: Option<&[f64]>,
+    ) -> Result<CommandStatus, InputError> {
         let dof = self.dof();
         check_finite("position", position, dof)?;
         check_finite("velocity", velocity, dof)?;
+        if let Some(e) = effort {
+            check_finite("effort", e, dof)?;
+        }
         let mut status = CommandStatus::default();
         let ctrl = self.data.ctrl_mut();
         for (i, j) in self.layout.joints.iter().enumerate() {
@@ -438,7 +487,8 @@ impl Sim {
                 }
                 self.cmd_position[i] = p;
                 self.cmd_velocity[i] = velocity[i];
-                ctrl[j.actuator] = p + j.kv / j.kp * velocity[i];
+                let tau = effort.map_or(0.0, |e| e[i]);
+                ctrl[j.actuator] = p + (j.kv * velocity[i] + tau) / j.kp;
             }
         }
         self.cmd_time = self.data.time();
@@ -485,6 +535,21 @@ impl Sim {
         self.obs_qvel.copy_from_slice(self.data.qvel());
         self.update_wheel_servos();
         self.data.step();
+        // The sensors of the state the step started from, the observed one. The reading at
+        // observation k averages the steps that integrated the velocity from the previous
+        // reading's state to k: those that started at k_prev..k-1.
+        if self.imu_read {
+            self.imu_acc_sum = Vector3::zeros();
+            self.imu_steps = 0;
+            self.imu_read = false;
+        }
+        if let Some(a) = self.imu_acc_last {
+            self.imu_acc_sum += a;
+            self.imu_steps += 1;
+        }
+        let adr = self.layout.imu_acc_adr;
+        let a = &self.data.sensordata()[adr..adr + 3];
+        self.imu_acc_last = Some(Vector3::new(a[0], a[1], a[2]));
         self.sensors_fresh = false;
         self.truth_fresh = false;
         self.contacts_fresh = false;
@@ -503,6 +568,13 @@ impl Sim {
 
     /// The robot's sensor reading at [`observation_time`](Self::observation_time): IMU and joint
     /// encoders, with the configured noise (drawn once per step, so repeated calls agree).
+    ///
+    /// The accelerometer reports the mean specific force over the physics steps from the previous
+    /// reading's state to this one (the velocity increment over the interval, as an IMU's
+    /// anti-aliasing filter and a delta-velocity output give): sampled once per control tick, the stiff contacts of four
+    /// wheels on the ground make its instantaneous value ring, and the samples aliased into biases
+    /// of 1-4 m/s² for seconds (the estimator's velocity then lagged by 0.2 m/s, enough to topple
+    /// the bound on its front axle). Orientation and gyro are the instantaneous values.
     ///
     /// # Allocation
     /// None.
@@ -524,7 +596,13 @@ impl Sim {
         let g = &sd[l.imu_gyro_adr..l.imu_gyro_adr + 3];
         let a = &sd[l.imu_acc_adr..l.imu_acc_adr + 3];
         let mut gyro = Vector3::new(g[0], g[1], g[2]);
-        let mut acc = Vector3::new(a[0], a[1], a[2]);
+        // the accelerometer's mean over the steps since the last reading (see `Sim::sensors`)
+        let mut acc = if self.imu_steps > 0 {
+            self.imu_acc_sum / self.imu_steps as f64
+        } else {
+            Vector3::new(a[0], a[1], a[2])
+        };
+        self.imu_read = true;
         if n.orientation > 0.0 {
             let e = Vector3::new(
                 self.noise.sample(),

@@ -20,6 +20,10 @@ fn description(model: &RobotModel) -> hylo_locomotion::description::ResolvedDesc
 }
 
 fn closed_loop(source: StateSource) -> ClosedLoop<RobotModel> {
+    closed_loop_with(source, ControllerSettings::default())
+}
+
+fn closed_loop_with(source: StateSource, controller: ControllerSettings) -> ClosedLoop<RobotModel> {
     let model = common::pholus_model();
     let desc = description(&model);
     let settings = ClosedLoopSettings {
@@ -30,7 +34,7 @@ fn closed_loop(source: StateSource) -> ClosedLoop<RobotModel> {
         &common::pholus_urdf(),
         model,
         desc,
-        ControllerSettings::default(),
+        controller,
         &Terrain::new(0.0, 16),
         (0.0, 0.0, 0.0),
         settings,
@@ -88,6 +92,59 @@ fn drives_forward_on_the_estimator_and_on_ground_truth() {
             );
         }
     }
+}
+
+/// Standing and driving, the controller's torque feed-forward of the planned load
+/// (`JointCommand::effort`) is what the joints need: the position servos then hold their
+/// targets, where without it they sag under the robot's weight (1.5 mrad at the legs here, about
+/// a centimetre at the wheels).
+#[test]
+fn the_load_feed_forward_holds_the_joints_on_their_targets() {
+    let sag = |feed_forward: bool| {
+        let settings = ControllerSettings {
+            load_feed_forward: feed_forward,
+            ..Default::default()
+        };
+        let mut cl = closed_loop_with(StateSource::Estimator, settings);
+        let wheels: Vec<usize> = (0..cl.sim().wheel_count())
+            .map(|w| cl.sim().wheel_joint(w))
+            .collect();
+        let mut worst = 0.0f64;
+        for k in 0..600 {
+            let cmd = if k < 300 {
+                ControlCommand::stop()
+            } else {
+                ControlCommand::new(ControlMode::Drive, 0.2, 0.0, 0.0)
+            };
+            let _ = cl.step(&cmd).unwrap();
+            // standing, and driving at a steady speed (after the first second: the controller
+            // first brings the robot from the neutral pose the simulation starts in to its home
+            // posture; while it speeds up, the joints lag their moving targets)
+            if !(200..300).contains(&k) && k < 500 || k % 50 != 49 {
+                continue;
+            }
+            let (target, _) = cl.sim().command();
+            let target = target.to_vec();
+            let q = cl.sim().sensors().joint_position.clone();
+            for j in (0..q.len()).filter(|j| !wheels.contains(j)) {
+                worst = worst.max((target[j] - q[j]).abs());
+            }
+        }
+        let effort = cl.controller().command().effort.clone();
+        (worst, effort, wheels)
+    };
+    let (with, effort, wheels) = sag(true);
+    let (without, zero, _) = sag(false);
+    println!("largest joint error: {with:.2e} rad with the feed-forward, {without:.2e} without");
+    assert!(without > 5e-4, "no sag without it: {without}");
+    assert!(with < 0.3 * without, "{with} vs {without} rad");
+    assert!(effort.iter().all(|e| e.is_finite()));
+    assert!(
+        wheels.iter().all(|&w| effort[w] == 0.0),
+        "wheels get no torque"
+    );
+    assert!(effort.iter().map(|e| e.abs()).fold(0.0, f64::max) > 10.0);
+    assert!(zero.iter().all(|&e| e == 0.0), "off: no efforts");
 }
 
 /// Settings out of range and a control period the physics step does not divide are refused.

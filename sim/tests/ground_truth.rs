@@ -174,6 +174,9 @@ fn noiseless_sensors_match_the_ground_truth() {
     let hold: Vec<f64> = sim.ground_truth().q[7..].to_vec();
     let _ = sim.set_command(&hold, &zero).unwrap();
     sim.step_n(3000);
+    // (a reading is the mean since the previous one: leave the braking out of it)
+    let _ = sim.sensors();
+    sim.step_n(100);
     let rot = sim.ground_truth().base.rotation;
     let acc = sim.sensors().imu.linear_acceleration;
     let expected = rot.inverse() * Vector3::new(0.0, 0.0, 9.81);
@@ -208,4 +211,47 @@ fn sensor_noise_is_seeded_and_has_the_set_size() {
         (rms - set).abs() < 0.05 * set,
         "encoder noise RMS {rms:.3e}, set {set:.3e}"
     );
+}
+
+/// The accelerometer reports the mean specific force over the steps between two readings: its
+/// world-frame reading minus gravity is the base's velocity change over the interval divided by
+/// it (an IMU's delta-velocity output), however much the contacts ring in between. Sampled once
+/// per interval instead, the ringing of four stiff wheel contacts aliased into biases of metres
+/// per second squared.
+#[test]
+fn the_accelerometer_reports_the_mean_over_the_interval_since_the_last_reading() {
+    let mut sim = common::pholus(&Scene::flat(), &SimSettings::default());
+    let dof = sim.dof();
+    let hold: Vec<f64> = sim.ground_truth().q[7..].to_vec();
+    let mut vel = vec![0.0; dof];
+    let h = sim.timestep();
+    let _ = sim.set_command(&hold, &vel).unwrap();
+    sim.step_n(500);
+    // drive off from rest: the base accelerates, the contacts ring
+    for w in 0..sim.wheel_count() {
+        vel[sim.wheel_joint(w)] = 4.0;
+    }
+    let _ = sim.set_command(&hold, &vel).unwrap();
+    let _ = sim.sensors();
+    let mut v0 = Vector3::from_column_slice(&sim.ground_truth().v[..3]);
+    let mut worst = 0.0_f64;
+    let mut largest = 0.0_f64;
+    for k in 0..200 {
+        sim.step_n(5);
+        let v1 = Vector3::from_column_slice(&sim.ground_truth().v[..3]);
+        let imu = sim.sensors().imu.clone();
+        let a = imu.orientation * imu.linear_acceleration - Vector3::new(0.0, 0.0, 9.81);
+        let dv = (v1 - v0) / (5.0 * h);
+        v0 = v1;
+        // (the first 0.15 s after the step of the wheel command: the implicit integration of the
+        // servos' damping makes the velocity change differ from the accelerations sensed)
+        if k >= 30 {
+            worst = worst.max((a - dv).norm());
+            largest = largest.max(dv.norm());
+        }
+    }
+    println!("largest mean acceleration {largest:.3} m/s², worst mismatch {worst:.2e} m/s²");
+    assert!(largest > 1.0, "the base barely accelerated: {largest}");
+    // (0.014 m/s² measured; a single sample per interval: 0.095)
+    assert!(worst < 0.03, "mismatch {worst} m/s²");
 }

@@ -100,3 +100,51 @@ fn print_mjcf() {
     let sim = common::pholus(&Scene::flat(), &SimSettings::default());
     println!("{}", sim.mjcf());
 }
+
+/// The joint torque feed-forward of `set_command_with_effort` acts on top of the servo: a stand
+/// whose servos sag under the robot's weight holds its targets once each joint is given the
+/// torque its servo was applying.
+#[test]
+fn a_torque_feed_forward_takes_the_sag_out_of_the_position_servos() {
+    let mut sim = common::pholus(&Scene::flat(), &SimSettings::default());
+    let dof = sim.dof();
+    let wheel: Vec<bool> = (0..dof)
+        .map(|j| (0..sim.wheel_count()).any(|w| sim.wheel_joint(w) == j))
+        .collect();
+    let hold: Vec<f64> = sim.ground_truth().q[7..].to_vec();
+    let zero = vec![0.0; dof];
+    let _ = sim.set_command(&hold, &zero).unwrap();
+    sim.step_n(2000);
+    let sag = |sim: &mut hylo_sim::Sim| {
+        let q = &sim.sensors().joint_position;
+        (0..dof)
+            .filter(|&j| !wheel[j])
+            .map(|j| (hold[j] - q[j]).abs())
+            .fold(0.0, f64::max)
+    };
+    let before = sag(&mut sim);
+    // the servos' own torque at the sagged stand: k_p (q_ref - q)
+    let q: Vec<f64> = sim.sensors().joint_position.clone();
+    let effort: Vec<f64> = (0..dof)
+        .map(|j| {
+            if wheel[j] {
+                0.0
+            } else {
+                sim.servo_gains(j).0 * (hold[j] - q[j])
+            }
+        })
+        .collect();
+    let _ = sim.set_command_with_effort(&hold, &zero, &effort).unwrap();
+    sim.step_n(2000);
+    let after = sag(&mut sim);
+    println!("largest joint sag: {before:.2e} rad, {after:.2e} rad with the feed-forward");
+    assert!(before > 5e-4, "no sag to take out: {before}");
+    assert!(after < 0.2 * before, "{before} -> {after} rad");
+    // a non-finite or short effort is refused, the command in force stays
+    let mut bad = effort.clone();
+    bad[0] = f64::NAN;
+    assert!(sim.set_command_with_effort(&hold, &zero, &bad).is_err());
+    assert!(sim
+        .set_command_with_effort(&hold, &zero, &effort[1..])
+        .is_err());
+}

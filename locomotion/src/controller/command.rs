@@ -73,7 +73,9 @@ pub struct MeasuredState<'a> {
     pub v: &'a [f64],
 }
 
-/// The controller's output to the robot: one position per joint and one velocity per wheel.
+/// The controller's output to the robot: one position per joint and one velocity per wheel, with
+/// the joints' velocity and torque feed-forwards (a joint-impedance drive's
+/// $\tau = k_p (q_{ref} - q) + k_d (\dot q_{ref} - \dot q) + \tau_{ff}$).
 #[derive(Clone, Debug, PartialEq)]
 pub struct JointCommand {
     /// Joint position commands (rad or m), one per actuated joint in the model's joint order. For a
@@ -81,6 +83,10 @@ pub struct JointCommand {
     pub position: Vec<f64>,
     /// Joint velocity feed-forward (rad/s), one per actuated joint, joint order.
     pub velocity: Vec<f64>,
+    /// Joint torque feed-forward (N m), one per actuated joint, joint order: the planned static
+    /// load ([`ControllerSettings::load_feed_forward`](super::ControllerSettings)); zero for the
+    /// wheels.
+    pub effort: Vec<f64>,
     /// Wheel spin velocity commands (rad/s), one per leg in the description's leg order.
     pub wheel_velocity: Vec<f64>,
     /// Whether this is the safe command (hold the last safe posture, wheels braking) because a
@@ -94,6 +100,7 @@ impl JointCommand {
         Self {
             position: vec![0.0; dof],
             velocity: vec![0.0; dof],
+            effort: vec![0.0; dof],
             wheel_velocity: vec![0.0; n_legs],
             safe: true,
         }
@@ -103,6 +110,7 @@ impl JointCommand {
     pub fn is_finite(&self) -> bool {
         self.position.iter().all(|v| v.is_finite())
             && self.velocity.iter().all(|v| v.is_finite())
+            && self.effort.iter().all(|v| v.is_finite())
             && self.wheel_velocity.iter().all(|v| v.is_finite())
     }
 }

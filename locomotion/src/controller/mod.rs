@@ -26,6 +26,7 @@
 
 mod balance;
 mod command;
+mod load;
 mod report;
 mod settings;
 mod touchdown;
@@ -33,6 +34,7 @@ mod touchdown;
 use balance::LineBalance;
 pub use balance::{BalanceReport, BalanceSettings};
 pub use command::{ControlCommand, ControlMode, JointCommand, MeasuredState};
+use load::StaticLoad;
 pub use report::{ControllerFault, MpcSummary, TickReport};
 pub use settings::{BaseFeedback, ControllerSettings, ControllerSettingsError};
 use touchdown::EarlyTouchdown;
@@ -155,6 +157,7 @@ pub struct Controller<K: Kinematics> {
     /// The last configuration that produced a good command.
     q_safe: Vec<f64>,
     com_jacobian: DMatrix<f64>,
+    load: StaticLoad,
     feet_buf: Vec<Vector3<f64>>,
     heading_buf: Vec<f64>,
     command: JointCommand,
@@ -253,6 +256,7 @@ impl<K: Kinematics> Controller<K> {
             v_ref: vec![0.0; nv],
             q_safe: home,
             com_jacobian: DMatrix::zeros(3, nv),
+            load: StaticLoad::new(n_legs, nv),
             feet_buf: vec![Vector3::zeros(); n_legs],
             heading_buf: vec![0.0; n_legs],
             command: JointCommand::new(dof, n_legs),
@@ -633,6 +637,22 @@ impl<K: Kinematics> Controller<K> {
         self.report.ik = Some(ik_report);
         self.v_ref.copy_from_slice(self.ik.velocity());
         observer(TickStage::IkSolve);
+
+        // --- Torque feed-forward of the planned load, at the configuration the IK linearised at
+        let (bv, mass) = (self.kin.base().nv(), self.kin.total_mass());
+        if self.settings.load_feed_forward {
+            self.load.torques(
+                &fk,
+                &self.description,
+                &self.targets,
+                &com_ref.state,
+                mass,
+                bv,
+                &mut self.command.effort,
+            );
+        } else {
+            self.command.effort.fill(0.0);
+        }
 
         // --- Integrate and command
         hylo_robot::integrate(

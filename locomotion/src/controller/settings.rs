@@ -82,6 +82,12 @@ pub struct ControllerSettings {
     /// The early-touchdown hold: a swing wheel measured on the ground before its planned
     /// touchdown descends the rest of the way slowly.
     pub touchdown: TouchdownSettings,
+    /// Whether the joint command carries the torque feed-forward of the planned static load
+    /// ([`JointCommand::effort`](super::JointCommand::effort)): the gravity of the robot against
+    /// its weight shared by the supporting wheels at the plan's ZMP, so that the position servos
+    /// hold their targets without sagging. Default true; off, the efforts are zero (for drives
+    /// that take no torque input).
+    pub load_feed_forward: bool,
     /// The IK's QP solver settings. *Setup-only.*
     #[cfg_attr(feature = "serde", serde(skip))]
     pub ik_solver: QpSettings,
@@ -112,6 +118,7 @@ impl Default for ControllerSettings {
             ik: WholeBodyIkSettings::default(),
             balance: BalanceSettings::default(),
             touchdown: TouchdownSettings::default(),
+            load_feed_forward: true,
             ik_solver: QpSettings::default(),
         }
     }
