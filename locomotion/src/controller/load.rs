@@ -30,7 +30,6 @@ const GRAVITY: f64 = 9.81;
 
 /// The feed-forward's buffers (allocated once).
 pub(crate) struct StaticLoad {
-    com_jacobian: DMatrix<f64>,
     hub_jacobian: DMatrix<f64>,
     /// Per leg: its share of the weight this tick (0 when not supporting).
     shares: Vec<f64>,
@@ -39,14 +38,14 @@ pub(crate) struct StaticLoad {
 impl StaticLoad {
     pub(crate) fn new(n_legs: usize, nv: usize) -> Self {
         Self {
-            com_jacobian: DMatrix::zeros(3, nv),
             hub_jacobian: DMatrix::zeros(6, nv),
             shares: vec![0.0; n_legs],
         }
     }
 
     /// Writes the feed-forward torques (N m, joint order, `effort.len()` = dof) of the planned load
-    /// at the configuration of `fk`, for a robot of mass `mass` supported by the feet of `targets`
+    /// at the configuration of `fk` (whose CoM Jacobian is `com_jacobian`, 3×nv), for a robot of
+    /// mass `mass` supported by the feet of `targets`
     /// that support, with the CoM reference `com` of this tick. `base_nv` is the number of base
     /// velocity coordinates (the joints' columns follow them). With no supporting foot, or with
     /// anything non-finite, every torque is zero (the servos alone hold the posture).
@@ -54,6 +53,7 @@ impl StaticLoad {
     pub(crate) fn torques<P: Placements>(
         &mut self,
         fk: &P,
+        com_jacobian: &DMatrix<f64>,
         description: &ResolvedDescription,
         targets: &IkTargets,
         com: &ComState,
@@ -91,9 +91,8 @@ impl StaticLoad {
             }
         }
         let weight = mass * GRAVITY;
-        fk.com_jacobian(self.com_jacobian.as_view_mut());
         for (j, e) in effort.iter_mut().enumerate() {
-            *e = weight * self.com_jacobian[(2, base_nv + j)];
+            *e = weight * com_jacobian[(2, base_nv + j)];
         }
         for (leg, &share) in description.legs.iter().zip(&self.shares) {
             if share <= 0.0 {

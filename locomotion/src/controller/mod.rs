@@ -641,8 +641,10 @@ impl<K: Kinematics> Controller<K> {
         // --- Torque feed-forward of the planned load, at the configuration the IK linearised at
         let (bv, mass) = (self.kin.base().nv(), self.kin.total_mass());
         if self.settings.load_feed_forward {
+            // (the CoM Jacobian at this configuration is the MPC's, above)
             self.load.torques(
                 &fk,
+                &self.com_jacobian,
                 &self.description,
                 &self.targets,
                 &com_ref.state,
