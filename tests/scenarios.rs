@@ -1,10 +1,9 @@
 //! The paper's scenarios closed loop in MuJoCo (issue 7), as `hylo run` runs them: physics at
 //! 1 kHz, the controller at 200 Hz on the state estimator, obstacles from the perception model.
 //!
-//! `thin-plane`, `long-bricks`, `drive`, `moonwalk` and `walk` pass every check of their `[checks]`
-//! table. `bound` balances on its hind axle through the front pair's swing, lands it and moves
-//! over to the front axle (tested), but falls on the front axle after the hind pair lifts; its
-//! full check is `#[ignore]`d and documented.
+//! Every shipped scenario passes every check of its `[checks]` table; the bound's phases (the
+//! balance on each axle, the landing, the run-up to the hind pair's lift-off) and what each of
+//! its mechanisms is for are tested on their own.
 
 use hylo::run::{run_scenario, RunOptions, ScenarioResult};
 use hylo::scenario::Scenario;
@@ -75,7 +74,7 @@ fn moonwalk_passes_its_checks() {
 }
 
 /// Largest |pitch| (rad) of the bound while the front pair swings, up to 0.3 s before its planned
-/// touchdown (the touchdown itself is where the bound still falls), and how long that swing is.
+/// touchdown (the touchdown has its own test), and how long that swing is.
 fn bound_front_swing_pitch(balance_gain: f64) -> (f64, f64) {
     let s = Scenario::shipped("bound")
         .expect("shipped scenario")
@@ -104,8 +103,8 @@ fn bound_front_swing_pitch(balance_gain: f64) -> (f64, f64) {
 }
 
 /// The line-support balance carries the robot on its hind axle through the whole front-pair swing
-/// of the bound (4.4 s): within 8° of pitch (5.6° at the lift-off transient, 2-3° after it),
-/// where without it the robot tips over.
+/// of the bound (4.3 s): within 3° of pitch (1.7° measured), where without it the robot tips
+/// over.
 #[test]
 fn bound_balances_on_the_hind_axle_through_the_front_swing() {
     let (pitch, swing) = bound_front_swing_pitch(4.0);
@@ -115,7 +114,7 @@ fn bound_balances_on_the_hind_axle_through_the_front_swing() {
     );
     assert!(swing > 3.0, "the front pair swung only {swing} s");
     assert!(
-        pitch < 8f64.to_radians(),
+        pitch < 3f64.to_radians(),
         "pitch reached {:.1}°",
         pitch.to_degrees()
     );
@@ -129,9 +128,10 @@ fn bound_balances_on_the_hind_axle_through_the_front_swing() {
 }
 
 /// The bound's four-wheel phase, from the front pair's touchdown to the hind pair's lift-off
-/// (or 2 s, if it does not come): the largest |pitch| (rad), the gap (s), and the measured CoM's
-/// distance ahead of the front axle at the lift-off (m).
-fn bound_four_wheel_phase(touchdown_speed: f64) -> (f64, f64, Option<f64>) {
+/// (or 2 s, if it does not come): the largest |pitch| (rad), the gap (s), and, at the lift-off,
+/// the measured capture point relative to the front axle, $(c - p) + (\dot c - \dot p)/\omega$
+/// (m, along x), and the planned speed of the hind wheels (m/s).
+fn bound_four_wheel_phase(touchdown_speed: f64) -> (f64, f64, Option<(f64, f64)>) {
     let s = Scenario::shipped("bound")
         .expect("shipped scenario")
         .expect("parses");
@@ -156,36 +156,48 @@ fn bound_four_wheel_phase(touchdown_speed: f64) -> (f64, f64, Option<f64>) {
         .iter()
         .map(|s| s.roll_pitch[1].abs())
         .fold(0.0, f64::max);
-    let ahead = hind.map(|i| x[i].com[2].x - 0.5 * (x[i].hubs[0][2].x + x[i].hubs[1][2].x));
-    (pitch, x[end].time - x[down].time, ahead)
+    let at_lift = hind.map(|i| {
+        // measured CoM and front axle, their rates over ±2 ticks
+        let axle = |k: usize| 0.5 * (x[k].hubs[0][2].x + x[k].hubs[1][2].x);
+        let dt = x[i + 2].time - x[i - 2].time;
+        let (c, p) = (x[i].com[2].x, axle(i));
+        let (dc, dp) = (
+            (x[i + 2].com[2].x - x[i - 2].com[2].x) / dt,
+            (axle(i + 2) - axle(i - 2)) / dt,
+        );
+        // ω of the cart-table model over the flat floor (paper Eq. 11)
+        let omega = (9.81 / x[i].com[2].z).sqrt();
+        let speed = (x[i + 2].hubs[2][0].x - x[i - 2].hubs[2][0].x) / dt;
+        ((c - p) + (dc - dp) / omega, speed)
+    });
+    (pitch, x[end].time - x[down].time, at_lift)
 }
 
 /// The front pair lands on the far side of the plane and the robot, on four wheels again, carries
-/// its CoM over to the front axle within a few degrees of pitch, lifting the hind pair once the
-/// line support gap is over; without the early-touchdown hold (the landing legs pressing the body
-/// up at the planned descent speed after the wheels met the ground 4-5 cm early) it falls back over
-/// the hind axle right after the touchdown.
+/// its CoM over to the front axle within a few degrees of pitch, then runs up and lifts the hind
+/// pair at the commanded speed once the line support gap is over, with its capture point on the
+/// front axle; without the early-touchdown hold (the landing legs pressing the body up at the
+/// planned descent speed after the wheels met the ground early) it falls back over the hind axle
+/// right after the touchdown.
 #[test]
 fn bound_lands_its_front_pair_and_moves_over_to_the_front_axle() {
-    let (pitch, gap, ahead) = bound_four_wheel_phase(0.05);
+    let (pitch, gap, at_lift) = bound_four_wheel_phase(0.05);
     println!(
-        "with the hold: max |pitch| {:.2}°, hind lift-off {gap:.2} s after the touchdown, CoM {ahead:?} m ahead of the front axle then",
+        "with the hold: max |pitch| {:.2}°, hind lift-off {gap:.2} s after the touchdown, (capture point ahead of the front axle, hind wheel speed) {at_lift:?} then",
         pitch.to_degrees()
     );
     assert!(
-        pitch < 5f64.to_radians(),
+        pitch < 3f64.to_radians(),
         "pitch {:.1}°",
         pitch.to_degrees()
     );
-    let ahead = ahead.expect("the hind pair lifts");
+    let (xi, speed) = at_lift.expect("the hind pair lifts");
     assert!(
         gap > 2.9,
         "the hind pair lifted {gap} s after the touchdown"
     );
-    assert!(
-        ahead.abs() < 0.05,
-        "CoM {ahead} m off the front axle at the lift-off"
-    );
+    assert!(xi.abs() < 0.03, "capture point {xi} m off the front axle");
+    assert!(speed > 0.09, "lifted at {speed} m/s");
     let (pitch, _, _) = bound_four_wheel_phase(0.0);
     println!("without: max |pitch| {:.2}°", pitch.to_degrees());
     assert!(
@@ -195,11 +207,33 @@ fn bound_lands_its_front_pair_and_moves_over_to_the_front_axle() {
     );
 }
 
-/// The bound still falls after the hind pair's lift-off: on the front axle the robot tips forward
-/// as the hind wheels unload, the balance's correction saturates and it falls back (see the
-/// README's "Known limits").
 #[test]
-#[ignore = "bound falls on its front axle after the hind pair lifts; run with --ignored"]
 fn bound_passes_its_checks() {
     assert_all_pass("bound");
+}
+
+/// Without the torque feed-forward of the planned load the position servos sag under the robot's
+/// weight: the wheels about to lift unload early, the body tips over the other axle, and the
+/// balance's catch leaves the robot centimetres off its plan (22 mm RMS at the hubs, over the
+/// check's 20 mm; 13 mm with it).
+#[test]
+fn the_load_feed_forward_keeps_the_bound_on_its_plan() {
+    let s = Scenario::shipped("bound")
+        .expect("shipped scenario")
+        .expect("parses");
+    let mut options = RunOptions::default();
+    options.controller.load_feed_forward = false;
+    let without = run_scenario(&s, &options).expect("runs");
+    let with = run_scenario(&s, &RunOptions::default()).expect("runs");
+    let hubs = |r: &ScenarioResult| {
+        r.checks
+            .iter()
+            .find(|c| c.name.starts_with("hubs measured vs planned"))
+            .expect("the hub check")
+            .value
+    };
+    let (a, b) = (hubs(&with), hubs(&without));
+    println!("hub tracking: {a:.4} m RMS with the feed-forward, {b:.4} m without");
+    assert!(with.passed(), "with:\n{}", report(&with));
+    assert!(a < 0.75 * b, "{a} m with, {b} m without");
 }
