@@ -24,8 +24,8 @@ pub enum Integrator {
 #[derive(Clone, Debug, PartialEq)]
 pub struct JointServo {
     /// Stiffness per unit of effort limit, 1/rad: $k_p = $ `kp_per_effort` $\cdot \tau_{max}$, so
-    /// the drive saturates at an error of `1 / kp_per_effort` rad. Default 10 (0.1 rad; 3040 N m/rad
-    /// for a 304 N m leg joint).
+    /// the drive saturates at an error of `1 / kp_per_effort` rad. Default 30 (0.033 rad; 9120 N
+    /// m/rad for a 304 N m leg joint).
     pub kp_per_effort: f64,
     /// Damping ratio of the servo against the joint's own inertia at the neutral pose (MuJoCo's
     /// `dampratio`, which turns it into $k_d$ at compile time). Default 1 (critical damping).
