@@ -237,3 +237,19 @@ fn the_load_feed_forward_keeps_the_bound_on_its_plan() {
     assert!(with.passed(), "with:\n{}", report(&with));
     assert!(a < 0.75 * b, "{a} m with, {b} m without");
 }
+
+/// With 1 cm of noise on each perceived obstacle position (per axis, 20 reports a second) and the
+/// perception's tracker (τ = 0.25 s), the bound still passes every check; with the raw noisy
+/// detections its front landing jumps back and forth and it falls (README, "Known limits").
+#[test]
+fn bound_passes_with_noisy_perception_through_the_tracker() {
+    let s = Scenario::shipped("bound")
+        .expect("shipped scenario")
+        .expect("parses");
+    let mut options = RunOptions::default();
+    options.closed_loop.perception.position_noise = 0.01;
+    options.closed_loop.perception.smoothing = 0.25;
+    let r = run_scenario(&s, &options).expect("runs");
+    println!("bound, noisy perception, tracked:\n{}", report(&r));
+    assert!(r.passed(), "failed:\n{}", report(&r));
+}

@@ -1,8 +1,8 @@
 //! The closed loop of the paper's experiments (Sec. IV): MuJoCo physics at 1 kHz, the hylo
 //! controller at 200 Hz (both settable), fed by what a real robot has: the IMU and the joint
 //! encoders through the state estimator, and the obstacles as a perception module reports them
-//! (within a sensing range, at a perception rate, with optional pose noise, in the estimated
-//! world frame).
+//! (within a sensing range, at a perception rate, with optional pose noise smoothed by the
+//! module's tracker, in the estimated world frame).
 //!
 //! Ground truth from the simulator is used only to score a run, or, as a setting, instead of the
 //! estimator.
@@ -48,6 +48,13 @@ pub struct PerceptionSettings {
     pub position_noise: f64,
     /// Standard deviation of the reported obstacle yaw (rad, default 0).
     pub yaw_noise: f64,
+    /// Time constant (s; default 0, the raw detections) of the perception module's tracker: each
+    /// obstacle's reported pose follows its noisy detections through a first-order filter,
+    /// $x \leftarrow x + \alpha (z - x)$, $\alpha = 1 - e^{-1/(\text{rate}\,\tau)}$, from its first
+    /// detection after it came into range. With `position_noise`, set it: raw detections with
+    /// 1 cm of noise made the bound's front landing jump back and forth and it fell; tracked at
+    /// 0.25 s it passes. Without noise it only adds lag (the estimated frame's drift).
+    pub smoothing: f64,
 }
 
 impl Default for PerceptionSettings {
@@ -57,6 +64,7 @@ impl Default for PerceptionSettings {
             rate: 20.0,
             position_noise: 0.0,
             yaw_noise: 0.0,
+            smoothing: 0.0,
         }
     }
 }
@@ -136,6 +144,8 @@ pub struct ClosedLoop<K: Kinematics> {
     /// The perceived ones, in the estimated world frame.
     perceived: Terrain,
     report_buf: Vec<Obstacle>,
+    /// The tracker's pose of each true obstacle (`None` while out of range), world order.
+    tracked: Vec<Option<Isometry3<f64>>>,
     q: Vec<f64>,
     v: Vec<f64>,
     support: Vec<bool>,
@@ -174,6 +184,7 @@ impl<K: Kinematics + Clone> ClosedLoop<K> {
         for (name, v) in [
             ("perception.position_noise", p.position_noise),
             ("perception.yaw_noise", p.yaw_noise),
+            ("perception.smoothing", p.smoothing),
         ] {
             if !(v.is_finite() && v >= 0.0) {
                 return Err(ClosedLoopError::Setting(name));
@@ -232,6 +243,7 @@ impl<K: Kinematics + Clone> ClosedLoop<K> {
             world: terrain.obstacles().to_vec(),
             perceived: Terrain::new(terrain.ground_height(), capacity),
             report_buf: Vec::with_capacity(capacity),
+            tracked: vec![None; terrain.obstacles().len()],
             q: vec![0.0; nq],
             v: vec![0.0; nv],
             support: vec![true; n_legs],
@@ -345,13 +357,27 @@ impl<K: Kinematics> ClosedLoop<K> {
                 }
             }
         };
+        // Before the estimator's first update its pose is undefined: no report (the previous one
+        // stays).
+        let t = est_base.translation.vector;
+        if !(t.iter().all(|x| x.is_finite())
+            && est_base.rotation.coords.iter().all(|x| x.is_finite()))
+        {
+            return;
+        }
         let base_xy = gt.base.translation.vector.xy();
         let p = self.settings.perception;
+        let alpha = if p.smoothing > 0.0 {
+            1.0 - (-1.0 / (p.rate * p.smoothing)).exp()
+        } else {
+            1.0
+        };
         self.report_buf.clear();
-        for o in &self.world {
+        for (o, tracked) in self.world.iter().zip(self.tracked.iter_mut()) {
             let centre = o.world_from_box.translation.vector.xy();
             let reach = 0.5 * o.size.xy().norm();
             if (centre - base_xy).norm() - reach > p.range {
+                *tracked = None;
                 continue;
             }
             // Seen relative to the robot, reported in the estimated world frame.
@@ -367,6 +393,23 @@ impl<K: Kinematics> ClosedLoop<K> {
                 ) * world_from_box
                     * Isometry3::rotation(Vector3::z() * dyaw);
             }
+            // The tracker: the first detection as it is, then a first-order filter of position
+            // and heading.
+            let world_from_box = match *tracked {
+                Some(prev) => {
+                    let dp = world_from_box.translation.vector - prev.translation.vector;
+                    let rotation = prev
+                        .rotation
+                        .try_slerp(&world_from_box.rotation, alpha, 1e-9)
+                        .unwrap_or(world_from_box.rotation);
+                    Isometry3::from_parts(
+                        Translation3::from(prev.translation.vector + dp * alpha),
+                        rotation,
+                    )
+                }
+                None => world_from_box,
+            };
+            *tracked = Some(world_from_box);
             if self.report_buf.len() < self.report_buf.capacity() {
                 self.report_buf.push(Obstacle {
                     world_from_box,

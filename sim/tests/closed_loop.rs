@@ -147,6 +147,64 @@ fn the_load_feed_forward_holds_the_joints_on_their_targets() {
     assert!(zero.iter().all(|&e| e == 0.0), "off: no efforts");
 }
 
+/// The perception's tracker smooths noisy detections: standing 1.5 m before a box seen with 2 cm
+/// of position noise, the reported position scatters by the noise raw and by a fraction of it
+/// tracked (τ = 0.25 s at 20 Hz: α = 0.18, a steady scatter of √(α/(2−α)) = 0.31 of the noise).
+#[test]
+fn the_perception_tracker_smooths_noisy_detections() {
+    let scatter = |smoothing: f64| {
+        let model = common::pholus_model();
+        let desc = description(&model);
+        let mut terrain = Terrain::new(0.0, 16);
+        let size = nalgebra::Vector3::new(0.2, 0.4, 0.1);
+        terrain
+            .push(hylo_dynamics::terrain::Obstacle::resting(
+                1.5, 0.0, 0.0, 0.0, size,
+            ))
+            .unwrap();
+        let mut settings = ClosedLoopSettings::default();
+        settings.perception.position_noise = 0.02;
+        settings.perception.smoothing = smoothing;
+        let mut cl = ClosedLoop::new(
+            &common::pholus_urdf(),
+            model,
+            desc,
+            ControllerSettings::default(),
+            &terrain,
+            (0.0, 0.0, 0.0),
+            settings,
+        )
+        .unwrap();
+        let mut xs = Vec::new();
+        for k in 0..800 {
+            let _ = cl.step(&ControlCommand::stop()).unwrap();
+            // every 4th tick is a new report at 20 Hz; skip the tracker's first second
+            if k >= 200 && k % 4 == 0 {
+                let o = cl.perceived().obstacles().first().expect("seen");
+                assert!(o
+                    .world_from_box
+                    .translation
+                    .vector
+                    .iter()
+                    .all(|x| x.is_finite()));
+                xs.push(o.world_from_box.translation.vector.x);
+            }
+        }
+        let mean = xs.iter().sum::<f64>() / xs.len() as f64;
+        let var = xs.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / xs.len() as f64;
+        (var.sqrt(), mean)
+    };
+    let (raw, raw_mean) = scatter(0.0);
+    let (tracked, tracked_mean) = scatter(0.25);
+    println!("scatter of the reported x: raw {raw:.4} m, tracked {tracked:.4} m (means {raw_mean:.3}, {tracked_mean:.3})");
+    assert!(raw > 0.7 * 0.02 && raw < 1.3 * 0.02, "raw {raw}");
+    assert!(tracked < 0.45 * 0.02, "tracked {tracked}");
+    assert!(
+        (tracked_mean - 1.5).abs() < 0.02,
+        "unbiased: {tracked_mean}"
+    );
+}
+
 /// Settings out of range and a control period the physics step does not divide are refused.
 #[test]
 fn bad_closed_loop_settings_are_refused() {
@@ -169,6 +227,12 @@ fn bad_closed_loop_settings_are_refused() {
     assert!(matches!(
         build(s, ControllerSettings::default()),
         Some(ClosedLoopError::Setting("perception.range"))
+    ));
+    let mut s = ClosedLoopSettings::default();
+    s.perception.smoothing = -0.1;
+    assert!(matches!(
+        build(s, ControllerSettings::default()),
+        Some(ClosedLoopError::Setting("perception.smoothing"))
     ));
     let ctrl = ControllerSettings {
         rate: 300.0, // 3.33 ms: not a multiple of 1 ms

@@ -22,6 +22,10 @@ pub struct RunArgs {
     /// Standard deviation of the perceived obstacle positions (m).
     #[arg(long, default_value_t = 0.0)]
     pub perception_noise: f64,
+    /// Time constant of the perception's obstacle tracker (s; 0: the raw detections). With
+    /// `--perception-noise`, 0.25 is a good value.
+    #[arg(long, default_value_t = 0.0)]
+    pub perception_smoothing: f64,
     /// Sensing range of the perception (m).
     #[arg(long, default_value_t = 2.5)]
     pub sensing_range: f64,
@@ -81,6 +85,7 @@ fn run_inner(args: &RunArgs) -> Result<bool, String> {
         options.closed_loop.state_source = hylo_sim::StateSource::GroundTruth;
     }
     options.closed_loop.perception.position_noise = args.perception_noise;
+    options.closed_loop.perception.smoothing = args.perception_smoothing;
     options.closed_loop.perception.range = args.sensing_range;
     options.progress = Some(progress);
     let mut rows = Vec::new();
