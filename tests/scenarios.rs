@@ -9,10 +9,17 @@ use hylo::run::{run_scenario, RunOptions, ScenarioResult};
 use hylo::scenario::Scenario;
 
 fn run(name: &str) -> ScenarioResult {
+    run_with(name, |_| {})
+}
+
+/// A shipped scenario with the default options changed by `tweak`.
+fn run_with(name: &str, tweak: impl FnOnce(&mut RunOptions)) -> ScenarioResult {
     let s = Scenario::shipped(name)
         .expect("shipped scenario")
         .expect("parses");
-    run_scenario(&s, &RunOptions::default()).expect("runs")
+    let mut options = RunOptions::default();
+    tweak(&mut options);
+    run_scenario(&s, &options).expect("runs")
 }
 
 fn report(r: &ScenarioResult) -> String {
@@ -76,12 +83,7 @@ fn moonwalk_passes_its_checks() {
 /// Largest |pitch| (rad) of the bound while the front pair swings, up to 0.3 s before its planned
 /// touchdown (the touchdown has its own test), and how long that swing is.
 fn bound_front_swing_pitch(balance_gain: f64) -> (f64, f64) {
-    let s = Scenario::shipped("bound")
-        .expect("shipped scenario")
-        .expect("parses");
-    let mut options = RunOptions::default();
-    options.controller.balance.gain = balance_gain;
-    let r = run_scenario(&s, &options).expect("runs");
+    let r = run_with("bound", |o| o.controller.balance.gain = balance_gain);
     // legs in the description's order: lf, rf, lh, rh
     let front_up = |x: &hylo::run::Sample| !x.support[0] && !x.support[1];
     let start = r
@@ -132,12 +134,7 @@ fn bound_balances_on_the_hind_axle_through_the_front_swing() {
 /// the measured capture point relative to the front axle, $(c - p) + (\dot c - \dot p)/\omega$
 /// (m, along x), and the planned speed of the hind wheels (m/s).
 fn bound_four_wheel_phase(touchdown_speed: f64) -> (f64, f64, Option<(f64, f64)>) {
-    let s = Scenario::shipped("bound")
-        .expect("shipped scenario")
-        .expect("parses");
-    let mut options = RunOptions::default();
-    options.controller.touchdown.speed = touchdown_speed;
-    let r = run_scenario(&s, &options).expect("runs");
+    let r = run_with("bound", |o| o.controller.touchdown.speed = touchdown_speed);
     let x = &r.samples;
     let lifted = |i: usize, a: usize, b: usize| !x[i].support[a] && !x[i].support[b];
     let up = (0..x.len())
@@ -218,13 +215,8 @@ fn bound_passes_its_checks() {
 /// check's 20 mm; 13 mm with it).
 #[test]
 fn the_load_feed_forward_keeps_the_bound_on_its_plan() {
-    let s = Scenario::shipped("bound")
-        .expect("shipped scenario")
-        .expect("parses");
-    let mut options = RunOptions::default();
-    options.controller.load_feed_forward = false;
-    let without = run_scenario(&s, &options).expect("runs");
-    let with = run_scenario(&s, &RunOptions::default()).expect("runs");
+    let without = run_with("bound", |o| o.controller.load_feed_forward = false);
+    let with = run("bound");
     let hubs = |r: &ScenarioResult| {
         r.checks
             .iter()
@@ -243,13 +235,10 @@ fn the_load_feed_forward_keeps_the_bound_on_its_plan() {
 /// detections its front landing jumps back and forth and it falls (README, "Known limits").
 #[test]
 fn bound_passes_with_noisy_perception_through_the_tracker() {
-    let s = Scenario::shipped("bound")
-        .expect("shipped scenario")
-        .expect("parses");
-    let mut options = RunOptions::default();
-    options.closed_loop.perception.position_noise = 0.01;
-    options.closed_loop.perception.smoothing = 0.25;
-    let r = run_scenario(&s, &options).expect("runs");
+    let r = run_with("bound", |o| {
+        o.closed_loop.perception.position_noise = 0.01;
+        o.closed_loop.perception.smoothing = 0.25;
+    });
     println!("bound, noisy perception, tracked:\n{}", report(&r));
     assert!(r.passed(), "failed:\n{}", report(&r));
 }

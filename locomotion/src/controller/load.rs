@@ -18,6 +18,8 @@
 //! equal on a square support with the ZMP at its centre; on two wheels the ZMP projected on
 //! their segment). Wheels get no torque: they are velocity servos.
 
+use hylo_dynamics::zmp::zmp;
+use hylo_dynamics::CartTable;
 use hylo_robot::Placements;
 use nalgebra::{DMatrix, Matrix3, Vector2, Vector3};
 
@@ -25,12 +27,12 @@ use crate::com_mpc::ComState;
 use crate::description::ResolvedDescription;
 use crate::wbik::IkTargets;
 
-/// Gravity (m/s²).
-const GRAVITY: f64 = 9.81;
-
 /// The feed-forward's buffers (allocated once).
 pub(crate) struct StaticLoad {
     hub_jacobian: DMatrix<f64>,
+    /// Per leg: its contact point (xy) and whether it supports, this tick.
+    points: Vec<Vector2<f64>>,
+    support: Vec<bool>,
     /// Per leg: its share of the weight this tick (0 when not supporting).
     shares: Vec<f64>,
 }
@@ -39,14 +41,17 @@ impl StaticLoad {
     pub(crate) fn new(n_legs: usize, nv: usize) -> Self {
         Self {
             hub_jacobian: DMatrix::zeros(6, nv),
+            points: vec![Vector2::zeros(); n_legs],
+            support: vec![false; n_legs],
             shares: vec![0.0; n_legs],
         }
     }
 
     /// Writes the feed-forward torques (N m, joint order, `effort.len()` = dof) of the planned load
     /// at the configuration of `fk` (whose CoM Jacobian is `com_jacobian`, 3×nv), for a robot of
-    /// mass `mass` supported by the feet of `targets`
-    /// that support, with the CoM reference `com` of this tick. `base_nv` is the number of base
+    /// mass `mass` supported by the feet of `targets` that support, with the CoM reference `com` of
+    /// this tick and the MPC's cart-table model `cart_table` (its gravity and the guards of its
+    /// $K$, so that the ZMP is the plan's). `base_nv` is the number of base
     /// velocity coordinates (the joints' columns follow them). With no supporting foot, or with
     /// anything non-finite, every torque is zero (the servos alone hold the posture).
     #[allow(clippy::too_many_arguments)]
@@ -57,19 +62,24 @@ impl StaticLoad {
         description: &ResolvedDescription,
         targets: &IkTargets,
         com: &ComState,
+        cart_table: &CartTable,
         mass: f64,
         base_nv: usize,
         effort: &mut [f64],
     ) {
         effort.fill(0.0);
         let r = description.wheel_radius;
-        let mut points = [Vector2::zeros(); MAX_LEGS];
         let mut ground = 0.0;
         let mut n = 0;
-        for (foot, slot) in targets.feet.iter().zip(self.shares.iter_mut()) {
-            *slot = 0.0;
-            if foot.support && n < MAX_LEGS {
-                points[n] = foot.position.xy();
+        for ((foot, p), c) in targets
+            .feet
+            .iter()
+            .zip(self.points.iter_mut())
+            .zip(self.support.iter_mut())
+        {
+            *p = foot.position.xy();
+            *c = foot.support;
+            if foot.support {
                 ground += foot.position.z - r;
                 n += 1;
             }
@@ -78,19 +88,13 @@ impl StaticLoad {
             return;
         }
         ground /= n as f64;
-        let zmp = zmp_of(com, ground);
-        let mut w = [0.0; MAX_LEGS];
-        if !support_shares(&points[..n], zmp, &mut w[..n]) {
+        // the plan's ZMP at the tick (paper Eq. 11)
+        let k = cart_table.k(com.position.z - ground, com.acceleration.z).k;
+        let zmp = zmp(com.position.xy(), com.acceleration.xy(), k);
+        if !support_shares(&self.points, &self.support, zmp, &mut self.shares) {
             return;
         }
-        let mut k = 0;
-        for (foot, slot) in targets.feet.iter().zip(self.shares.iter_mut()) {
-            if foot.support && k < n {
-                *slot = w[k];
-                k += 1;
-            }
-        }
-        let weight = mass * GRAVITY;
+        let weight = mass * cart_table.gravity;
         for (j, e) in effort.iter_mut().enumerate() {
             *e = weight * com_jacobian[(2, base_nv + j)];
         }
@@ -114,32 +118,32 @@ impl StaticLoad {
     }
 }
 
-/// Most legs the feed-forward distributes the load over (more are left out).
-const MAX_LEGS: usize = 8;
-
-/// The ZMP of the cart-table model (paper Eq. 10) for a CoM state over ground at height `ground`.
-fn zmp_of(com: &ComState, ground: f64) -> Vector2<f64> {
-    let h = com.position.z - ground;
-    let g = GRAVITY + com.acceleration.z;
-    if !(h.is_finite() && g.is_finite() && g > 1.0) {
-        return com.position.xy();
+/// The least-norm shares `w` (≥ 0, summing to 1) of the `points` that `support` (the others get
+/// 0) whose weighted centre is `zmp` (or, for a ZMP the points cannot hold, its nearest such
+/// centre: the pseudo-inverse's least squares, negative shares dropped). Returns false for no
+/// supporting point or non-finite input.
+fn support_shares(
+    points: &[Vector2<f64>],
+    support: &[bool],
+    zmp: Vector2<f64>,
+    w: &mut [f64],
+) -> bool {
+    w.fill(0.0);
+    let supporting = || {
+        points
+            .iter()
+            .zip(support)
+            .filter(|(_, &s)| s)
+            .map(|(p, _)| p)
+    };
+    let n = supporting().count();
+    if n == 0 {
+        return false;
     }
-    com.position.xy() - com.acceleration.xy() * (h / g)
-}
-
-/// The least-norm shares `w` (≥ 0, summing to 1) of the `points` whose weighted centre is `zmp`
-/// (or, for a ZMP the points cannot hold, its nearest such centre: the pseudo-inverse's least
-/// squares, negative shares dropped). Returns false for non-finite input.
-fn support_shares(points: &[Vector2<f64>], zmp: Vector2<f64>, w: &mut [f64]) -> bool {
-    let n = points.len();
-    if n == 1 {
-        w[0] = 1.0;
-        return true;
-    }
-    let centre = points.iter().sum::<Vector2<f64>>() / n as f64;
+    let centre = supporting().sum::<Vector2<f64>>() / n as f64;
     // A = [1; x_i; y_i] (3×n) in coordinates about the centre; w = Aᵀ (A Aᵀ)⁺ b
     let mut aat = Matrix3::zeros();
-    for p in points {
+    for p in supporting() {
         let a = Vector3::new(1.0, p.x - centre.x, p.y - centre.y);
         aat += a * a.transpose();
     }
@@ -149,7 +153,12 @@ fn support_shares(points: &[Vector2<f64>], zmp: Vector2<f64>, w: &mut [f64]) -> 
     };
     let lambda = pinv * b;
     let mut sum = 0.0;
-    for (p, wi) in points.iter().zip(w.iter_mut()) {
+    for ((p, wi), _) in points
+        .iter()
+        .zip(w.iter_mut())
+        .zip(support)
+        .filter(|(_, &s)| s)
+    {
         let a = Vector3::new(1.0, p.x - centre.x, p.y - centre.y);
         *wi = a.dot(&lambda).max(0.0);
         sum += *wi;
@@ -179,7 +188,12 @@ mod tests {
     #[test]
     fn a_centred_zmp_loads_four_wheels_alike() {
         let mut w = [0.0; 4];
-        assert!(support_shares(&square(), Vector2::zeros(), &mut w));
+        assert!(support_shares(
+            &square(),
+            &[true; 4],
+            Vector2::zeros(),
+            &mut w
+        ));
         for wi in w {
             assert!((wi - 0.25).abs() < 1e-12, "{w:?}");
         }
@@ -190,7 +204,7 @@ mod tests {
         let p = square();
         let zmp = Vector2::new(0.1, -0.05);
         let mut w = [0.0; 4];
-        assert!(support_shares(&p, zmp, &mut w));
+        assert!(support_shares(&p, &[true; 4], zmp, &mut w));
         let c: Vector2<f64> = p.iter().zip(&w).map(|(p, w)| p * *w).sum();
         assert!((c - zmp).norm() < 1e-12, "centre {c:?}");
         assert!((w.iter().sum::<f64>() - 1.0).abs() < 1e-12);
@@ -202,7 +216,12 @@ mod tests {
         // the hind axle; the ZMP 3 cm ahead of it (off the line) and 5 cm to the left
         let p = [Vector2::new(-0.25, 0.2), Vector2::new(-0.25, -0.2)];
         let mut w = [0.0; 2];
-        assert!(support_shares(&p, Vector2::new(-0.22, 0.05), &mut w));
+        assert!(support_shares(
+            &p,
+            &[true; 2],
+            Vector2::new(-0.22, 0.05),
+            &mut w
+        ));
         assert!(
             (w[0] - 0.625).abs() < 1e-9 && (w[1] - 0.375).abs() < 1e-9,
             "{w:?}"
@@ -213,7 +232,12 @@ mod tests {
     fn a_zmp_outside_the_support_loads_the_nearest_wheels_only() {
         let p = square();
         let mut w = [0.0; 4];
-        assert!(support_shares(&p, Vector2::new(0.6, 0.0), &mut w));
+        assert!(support_shares(
+            &p,
+            &[true; 4],
+            Vector2::new(0.6, 0.0),
+            &mut w
+        ));
         assert!(w.iter().all(|w| *w >= 0.0));
         assert!((w.iter().sum::<f64>() - 1.0).abs() < 1e-12);
         assert!(w[2] == 0.0 && w[3] == 0.0, "{w:?}");
@@ -224,19 +248,33 @@ mod tests {
         let mut w = [0.0; 4];
         assert!(!support_shares(
             &square(),
+            &[true; 4],
             Vector2::new(f64::NAN, 0.0),
+            &mut w
+        ));
+        assert!(!support_shares(
+            &square(),
+            &[false; 4],
+            Vector2::zeros(),
             &mut w
         ));
     }
 
     #[test]
-    fn the_zmp_leads_a_decelerating_com() {
-        let com = ComState {
-            position: Vector3::new(1.0, 0.0, 0.78),
-            velocity: Vector3::zeros(),
-            acceleration: Vector3::new(-0.5, 0.0, 0.0),
-        };
-        let z = zmp_of(&com, 0.0);
-        assert!((z.x - (1.0 + 0.5 * 0.78 / GRAVITY)).abs() < 1e-12);
+    fn wheels_in_the_air_carry_nothing() {
+        // the front pair lifted: the hind axle carries it all, by the ZMP's place along it
+        let mut w = [0.0; 4];
+        let support = [false, false, true, true];
+        assert!(support_shares(
+            &square(),
+            &support,
+            Vector2::new(-0.25, 0.1),
+            &mut w
+        ));
+        assert_eq!((w[0], w[1]), (0.0, 0.0));
+        assert!(
+            (w[2] - 0.75).abs() < 1e-9 && (w[3] - 0.25).abs() < 1e-9,
+            "{w:?}"
+        );
     }
 }

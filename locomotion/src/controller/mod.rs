@@ -648,6 +648,7 @@ impl<K: Kinematics> Controller<K> {
                 &self.description,
                 &self.targets,
                 &com_ref.state,
+                &self.mpc.model().settings().cart_table,
                 mass,
                 bv,
                 &mut self.command.effort,

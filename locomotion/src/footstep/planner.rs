@@ -909,7 +909,7 @@ impl HybridPlanner {
                         let t_up = lift_time(g.apex - leg.support_z, self.model.max_vertical_speed);
                         let v = lam_target;
                         // distance to the lift point, and the ramp from rest to the speed
-                        let e = d - (v * (t_up + 2.0 * h) + LINE_LIFT_SLACK_STEPS * self.look.dtau);
+                        let e = d - (v * (t_up + 2.0 * h) + self.lift_slack(i));
                         let ramp = v * v / (2.0 * a_norm);
                         // The run-up starts one look-ahead step further back than the ramp
                         // needs: `d` is known to a step, and jumps by one as the look-ahead
@@ -1159,11 +1159,7 @@ impl HybridPlanner {
         let margin_tau = self.settings.stop_margin / foot_rate;
         let path_idx = self.look.legs[i].index_at(tau);
         let st = self.look.legs[i].stretches[path_idx];
-        let slack = if self.run_up[i] {
-            LINE_LIFT_SLACK_STEPS * self.look.dtau
-        } else {
-            0.0
-        };
+        let slack = self.lift_slack(i);
         let may_lift = self.may_lift(i)
             && self.lift_wait[i] <= 1e-9
             && (!self.lift_at_speed[i] || lam_now >= LINE_LIFT_SPEED_FRACTION * lam_goal);
@@ -1710,6 +1706,16 @@ impl HybridPlanner {
         Ok(())
     }
 
+    /// How far (path parameter τ) before the distance of paper Eq. 7 leg `i` lifts: the slack of
+    /// [`LINE_LIFT_SLACK_STEPS`] after a run-up, none otherwise.
+    fn lift_slack(&self, i: usize) -> f64 {
+        if self.run_up[i] {
+            LINE_LIFT_SLACK_STEPS * self.look.dtau
+        } else {
+            0.0
+        }
+    }
+
     /// Path distance the robot is predicted to cover in `tk`: the speed ramps from `lam0` to the
     /// governor's `lam1`, and, when a lift's hold holds it short of a gate, on to the commanded
     /// speed once the hold is over.
@@ -1784,11 +1790,7 @@ impl HybridPlanner {
             let apex = top.max(z) + self.settings.clearance;
             let t_up = lift_time(apex - z, vz);
             // (a lift after a run-up comes that much before Eq. 7's distance)
-            let slack = if first && self.run_up[i] {
-                LINE_LIFT_SLACK_STEPS * self.look.dtau
-            } else {
-                0.0
-            };
+            let slack = if first { self.lift_slack(i) } else { 0.0 };
             let t_in = ramp_time(lam0, lam1, a, (st.start - tau - slack).max(0.0));
             // (stopped at the gate by the hold itself, it would never get there otherwise; a
             // run-up is timed to meet the lift point as the hold ends)
