@@ -10,6 +10,8 @@ pub use hylo_locomotion as locomotion;
 pub use hylo_robot as robot;
 pub use hylo_solver as solver;
 
+#[cfg(feature = "sim")]
+pub mod campaign;
 pub mod cli;
 pub mod open_loop;
 #[cfg(feature = "plots")]

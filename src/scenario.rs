@@ -9,6 +9,8 @@
 //! description = "..."            # optional
 //! duration = 32.0                # s, required, > 0
 //!
+//! sensing_range = 2.5            # m, optional: how far the perception sees obstacles
+//!
 //! [start]                        # optional, default the origin heading along +x
 //! x = 0.0                        # m
 //! y = 0.0                        # m
@@ -35,12 +37,16 @@
 //! [planner]                      # optional overrides of PlannerSettings (same field names)
 //! allow_pace = false
 //!
-//! [checks]                       # free-form, read by the simulation (issue 7); ignored here
+//! [checks]                       # what `hylo run` checks (see [`checks::Checks`])
+//! end_x_min = 2.0
 //! ```
 //!
 //! After the last segment the command is `stop`. Unknown keys are errors; every error names the
 //! file, the line and the field.
 
+pub mod checks;
+
+use checks::Checks;
 use hylo_dynamics::{Obstacle, Terrain};
 use hylo_locomotion::footstep::{
     GaitGraph, HybridPlanner, LocomotionCommand, MotionMode, PlannerModel, PlannerOutput,
@@ -237,6 +243,7 @@ pub struct PlannerOverrides {
     pub preview_distance: Option<f64>,
     pub preview_step: Option<f64>,
     pub stop_margin: Option<f64>,
+    pub finish_speed: Option<f64>,
 }
 
 /// A scenario (see the module docs for the format).
@@ -261,9 +268,13 @@ pub struct Scenario {
     /// Planner settings overrides.
     #[serde(default)]
     pub planner: PlannerOverrides,
-    /// Checks of the simulation (issue 7), kept as raw TOML.
+    /// Sensing range of the perception (m) for this scenario; `hylo run --sensing-range`
+    /// overrides it; default 2.5.
     #[serde(default)]
-    pub checks: Option<toml::Table>,
+    sensing_range: Option<Spanned<f64>>,
+    /// Checks of the simulation (`hylo run`), validated with the file.
+    #[serde(default)]
+    checks: Option<Spanned<Checks>>,
     /// Where it came from (file path or `shipped:NAME`), for messages.
     #[serde(skip)]
     pub origin: String,
@@ -462,6 +473,30 @@ impl Scenario {
                 return Err(self.invalid(o.span(), field(f), &e.to_string()));
             }
         }
+        if let Some(r) = &self.sensing_range {
+            if !(r.get_ref().is_finite() && *r.get_ref() >= 0.0) {
+                return Err(self.invalid(
+                    r.span(),
+                    "sensing_range".into(),
+                    "must be finite and not negative",
+                ));
+            }
+        }
+        if let Some(c) = &self.checks {
+            if let Err((field, message)) = c.get_ref().validate() {
+                let key = field
+                    .trim_start_matches("checks.")
+                    .split('[')
+                    .next()
+                    .unwrap_or("");
+                return Err(ScenarioError::Invalid {
+                    file: self.origin.clone(),
+                    line: self.line_of_key(c.span(), key),
+                    field,
+                    message: message.to_string(),
+                });
+            }
+        }
         if let Err(e) = self.planner_settings().validate() {
             let name = match e {
                 hylo_locomotion::footstep::SettingsError::OutOfRange { name, .. } => name,
@@ -479,6 +514,32 @@ impl Scenario {
             });
         }
         Ok(())
+    }
+
+    /// Line (1-based) of `key = ...` within the text span `span` (a table), or the span's first line.
+    fn line_of_key(&self, span: std::ops::Range<usize>, key: &str) -> usize {
+        let (first, _) = line_col(&self.source, span.start);
+        let end = span.end.min(self.source.len());
+        let text = &self.source[span.start.min(end)..end];
+        text.lines()
+            .position(|l| {
+                let l = l.trim_start();
+                l.strip_prefix(key)
+                    .is_some_and(|r| r.trim_start().starts_with('='))
+            })
+            .map_or(first, |k| first + k)
+    }
+
+    /// The checks of `hylo run`: the `[checks]` table over the defaults.
+    pub fn checks(&self) -> Checks {
+        self.checks
+            .as_ref()
+            .map_or_else(Checks::default, |c| c.get_ref().clone())
+    }
+
+    /// Replaces the checks (a generated scenario, say).
+    pub fn set_checks(&mut self, checks: Checks) {
+        self.checks = Some(Spanned::new(0..0, checks));
     }
 
     /// Obstacle `k` as the terrain type.
@@ -547,8 +608,14 @@ impl Scenario {
             preview_distance: o.preview_distance.unwrap_or(d.preview_distance),
             preview_step: o.preview_step.unwrap_or(d.preview_step),
             stop_margin: o.stop_margin.unwrap_or(d.stop_margin),
+            finish_speed: o.finish_speed.unwrap_or(d.finish_speed),
             ..d
         }
+    }
+
+    /// The scenario's sensing range (m), if it gives one.
+    pub fn sensing_range(&self) -> Option<f64> {
+        self.sensing_range.as_ref().map(|r| *r.get_ref())
     }
 
     /// Duration (s).

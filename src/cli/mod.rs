@@ -1,5 +1,7 @@
 //! The `hylo` command-line tool: one module per subcommand.
 
+#[cfg(feature = "sim")]
+pub mod campaign;
 pub mod gait;
 pub mod inspect;
 pub mod latency;
@@ -27,6 +29,9 @@ pub enum Command {
     /// Run the paper's scenarios closed loop in MuJoCo; write CSV, plots and summaries.
     #[cfg(feature = "sim")]
     Run(run::RunArgs),
+    /// Run a randomized campaign of scenarios nobody tuned for, closed loop in parallel.
+    #[cfg(feature = "sim")]
+    Campaign(campaign::CampaignArgs),
     /// Time the controller's tick on Pholus open loop: median, p99 and max per mode.
     Latency(latency::LatencyArgs),
 }
@@ -38,6 +43,8 @@ pub fn run(cli: Cli) -> i32 {
         Command::Gait(args) => gait::run(&args),
         #[cfg(feature = "sim")]
         Command::Run(args) => run::run(&args),
+        #[cfg(feature = "sim")]
+        Command::Campaign(args) => campaign::run(&args),
         Command::Latency(args) => latency::run(&args),
     }
 }

@@ -26,9 +26,9 @@ pub struct RunArgs {
     /// `--perception-noise`, 0.25 is a good value.
     #[arg(long, default_value_t = 0.0)]
     pub perception_smoothing: f64,
-    /// Sensing range of the perception (m).
-    #[arg(long, default_value_t = 2.5)]
-    pub sensing_range: f64,
+    /// Sensing range of the perception (m); default the scenario's `sensing_range`, else 2.5.
+    #[arg(long)]
+    pub sensing_range: Option<f64>,
     /// No plots (CSV and summary only).
     #[arg(long)]
     pub no_plots: bool,
@@ -86,7 +86,7 @@ fn run_inner(args: &RunArgs) -> Result<bool, String> {
     }
     options.closed_loop.perception.position_noise = args.perception_noise;
     options.closed_loop.perception.smoothing = args.perception_smoothing;
-    options.closed_loop.perception.range = args.sensing_range;
+    options.sensing_range = args.sensing_range;
     options.progress = Some(progress);
     let mut rows = Vec::new();
     let mut all_passed = true;

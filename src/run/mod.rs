@@ -8,12 +8,12 @@
 //! configuration) and *measured* (the simulator's ground truth). [`ScenarioResult`] then holds
 //! every figure and check; [`output`] writes CSV, plots and `summary.json`.
 
-pub mod checks;
 pub mod output;
+pub use crate::scenario::checks;
 
 use crate::scenario::{Scenario, ScenarioError};
 use checks::{CheckOutcome, Checks};
-use hylo_locomotion::controller::{ControlMode, ControllerSettings};
+use hylo_locomotion::controller::{ControlMode, ControllerFault, ControllerSettings};
 use hylo_locomotion::footstep::GaitGraph;
 use hylo_robot::{Kinematics, PholusModel, Placements};
 use hylo_sim::{ClosedLoop, ClosedLoopSettings, ContactPartner, ObstacleFace, StateSource};
@@ -32,14 +32,6 @@ pub enum RunError {
     /// The scenario file.
     #[error("{0}")]
     Scenario(#[from] ScenarioError),
-    /// The scenario's `[checks]` table.
-    #[error("{file}: [checks]: {message}")]
-    Checks {
-        /// The scenario file.
-        file: String,
-        /// What is wrong.
-        message: String,
-    },
     /// The robot description or a settings file.
     #[error("{file}: {message}")]
     File {
@@ -62,6 +54,9 @@ pub struct RunOptions {
     pub closed_loop: ClosedLoopSettings,
     /// Called with the fraction done, now and then.
     pub progress: Option<fn(&str, f64)>,
+    /// The perception's sensing range (m), over the scenario's `sensing_range`; `None`: the
+    /// scenario's, else `closed_loop.perception.range`.
+    pub sensing_range: Option<f64>,
 }
 
 /// Reads a controller settings TOML file (fields of [`ControllerSettings`], documented defaults
@@ -189,6 +184,40 @@ pub struct Figures {
     pub ms_per_sim_second: f64,
     /// Mean controller tick time (µs), measured in the loop.
     pub mean_tick_us: f64,
+    /// Why and when the run ended before the scenario's duration (the robot fell), if it did.
+    pub cut_short: Option<String>,
+    /// Each obstacle the planner refused to cross, with the reason, when first reported.
+    pub refusals: Vec<String>,
+    /// The refusal in force at the end of the run (stopped before an obstacle), if any.
+    pub final_refusal: Option<String>,
+    /// Measured horizontal speed of the base at the end (m/s).
+    pub final_speed: f64,
+    /// Per leg, whether the plan has the wheel supporting at the end.
+    pub final_support: Vec<bool>,
+    /// Per leg, the wheel's normal force at the end (N).
+    pub final_wheel_load: Vec<f64>,
+    /// When the base first stood beyond every `end_past` line of the checks (s), if it did.
+    pub time_past: Option<f64>,
+}
+
+/// How long a run goes on after the controller detected a fall (s), to record it.
+const AFTER_FALL: f64 = 0.5;
+
+/// A tilt (rad) past which the run ends even without the controller's fall detection: the robot
+/// is on its side.
+const ON_ITS_SIDE: f64 = 1.047;
+
+/// Least normal force (N) for a wheel to count as carrying load at the end of a run.
+const LOADED_WHEEL: f64 = 5.0;
+
+/// The refusal a planner status reports, described.
+fn refusal_text(status: &hylo_locomotion::footstep::PlannerStatus) -> Option<String> {
+    let issue = status.reactions.stopped_before_obstacle?;
+    let obstacle = status
+        .reactions
+        .obstacle
+        .map_or_else(|| "an obstacle".to_owned(), |k| format!("obstacle {k}"));
+    Some(format!("{obstacle}: {}", issue.describe()))
 }
 
 /// A finished run.
@@ -219,7 +248,7 @@ impl ScenarioResult {
 /// # Errors
 /// [`RunError`] when a file or the set-up is refused; failed checks are in the result.
 pub fn run_scenario(scenario: &Scenario, options: &RunOptions) -> Result<ScenarioResult, RunError> {
-    let checks = scenario_checks(scenario)?;
+    let checks = scenario.checks();
     let terrain = scenario.build_terrain()?;
     let kin = PholusModel;
     let description = crate::open_loop::pholus_description().map_err(|message| RunError::File {
@@ -232,6 +261,10 @@ pub fn run_scenario(scenario: &Scenario, options: &RunOptions) -> Result<Scenari
     let mut controller_settings = options.controller.clone();
     controller_settings.planner = scenario.planner_settings_over(&controller_settings.planner);
     let start = (scenario.start.x, scenario.start.y, scenario.start.yaw);
+    let mut cl_settings = options.closed_loop.clone();
+    if let Some(r) = options.sensing_range.or(scenario.sensing_range()) {
+        cl_settings.perception.range = r;
+    }
     let mut cl = ClosedLoop::new(
         &pholus_urdf(),
         kin,
@@ -239,7 +272,7 @@ pub fn run_scenario(scenario: &Scenario, options: &RunOptions) -> Result<Scenari
         controller_settings,
         &terrain,
         start,
-        options.closed_loop.clone(),
+        cl_settings,
     )?;
     let n_legs = legs.len();
     // Sim wheel index of each leg.
@@ -257,6 +290,7 @@ pub fn run_scenario(scenario: &Scenario, options: &RunOptions) -> Result<Scenari
     let ground = terrain.ground_height();
     let wall = std::time::Instant::now();
     let mut tick_time = 0.0;
+    let mut fall_at: Option<f64> = None;
     for k in 0..ticks {
         let t = k as f64 * dt;
         let command = scenario.control_command_at(t);
@@ -277,7 +311,20 @@ pub fn run_scenario(scenario: &Scenario, options: &RunOptions) -> Result<Scenari
             if figures.first_fault.is_none() {
                 figures.first_fault = Some(format!("t = {t:.3} s: {f}"));
             }
+            if matches!(f, ControllerFault::Fall { .. }) && fall_at.is_none() {
+                fall_at = Some(t);
+                figures.cut_short = Some(format!(
+                    "t = {t:.3} s: the controller detected a fall ({f})"
+                ));
+            }
         }
+        let refusal = report.planner.as_ref().and_then(refusal_text);
+        if let Some(text) = &refusal {
+            if !figures.refusals.iter().any(|r| r.ends_with(text.as_str())) {
+                figures.refusals.push(format!("t = {t:.3} s: {text}"));
+            }
+        }
+        figures.final_refusal = refusal;
         // Planned and IK curves.
         let targets = cl.controller().ik_targets().clone();
         let q_ik = cl.controller().commanded_configuration().to_vec();
@@ -294,6 +341,16 @@ pub fn run_scenario(scenario: &Scenario, options: &RunOptions) -> Result<Scenari
             .collect();
         let gt = cl.sim().ground_truth().clone();
         let est = cl.estimate().q[..3].to_vec();
+        if figures.time_past.is_none()
+            && !checks.end_past.is_empty()
+            && checks
+                .end_past
+                .iter()
+                .all(|e| e.beyond([gt.q[0], gt.q[1]]) >= e.distance)
+        {
+            figures.time_past = Some(t);
+        }
+
         let wheels = cl.sim().wheels().to_vec();
         let (roll, pitch, _) = gt.base.rotation.euler_angles();
         let hubs = (0..n_legs)
@@ -350,11 +407,28 @@ pub fn run_scenario(scenario: &Scenario, options: &RunOptions) -> Result<Scenari
                 p(&scenario.name, (k + 1) as f64 / ticks as f64);
             }
         }
-        // A robot on its side ends the run: the rest would be noise.
-        if roll.abs().max(pitch.abs()) > 60f64.to_radians() {
+        // A fall ends the run (shortly after the controller detects it, or when the robot is on
+        // its side): the rest would be noise.
+        let tilt = roll.abs().max(pitch.abs());
+        if tilt > ON_ITS_SIDE && figures.cut_short.is_none() {
+            figures.cut_short = Some(format!(
+                "t = {t:.3} s: the robot is on its side (tilt {:.0}°)",
+                tilt.to_degrees()
+            ));
+        }
+        if tilt > ON_ITS_SIDE || fall_at.is_some_and(|t0| t >= t0 + AFTER_FALL) {
             break;
         }
     }
+    if let Some(last) = samples.last() {
+        figures.final_support = last.support.clone();
+        figures.final_wheel_load = last.normal_force.clone();
+    }
+    figures.final_speed = cl.sim().ground_truth().v[..2]
+        .iter()
+        .map(|v| v * v)
+        .sum::<f64>()
+        .sqrt();
     let wall_time = wall.elapsed().as_secs_f64();
     let gt = cl.sim().ground_truth().clone();
     summarise(
@@ -375,20 +449,6 @@ pub fn run_scenario(scenario: &Scenario, options: &RunOptions) -> Result<Scenari
         figures,
         checks,
     })
-}
-
-fn scenario_checks(s: &Scenario) -> Result<Checks, RunError> {
-    match &s.checks {
-        None => Ok(Checks::default()),
-        Some(table) => {
-            toml::Value::Table(table.clone())
-                .try_into()
-                .map_err(|e: toml::de::Error| RunError::Checks {
-                    file: s.origin.clone(),
-                    message: e.message().to_owned(),
-                })
-        }
-    }
 }
 
 fn rms(sum_sq: f64, n: usize) -> f64 {
@@ -548,6 +608,34 @@ fn evaluate(c: &Checks, f: &Figures) -> Vec<CheckOutcome> {
             d,
         ));
     }
+    for e in &c.end_past {
+        out.push(CheckOutcome::at_least(
+            &format!(
+                "final base beyond ({}, {}) along ({}, {}) (m)",
+                e.point[0], e.point[1], e.direction[0], e.direction[1]
+            ),
+            e.beyond([f.final_base[0], f.final_base[1]]),
+            e.distance,
+        ));
+    }
+    if c.end_on_all_wheels {
+        let down = f
+            .final_support
+            .iter()
+            .zip(&f.final_wheel_load)
+            .filter(|(s, w)| **s && **w >= LOADED_WHEEL)
+            .count();
+        out.push(CheckOutcome::at_least(
+            "wheels down and loaded at the end",
+            down as f64,
+            f.final_support.len() as f64,
+        ));
+    }
+    out.push(CheckOutcome::at_most(
+        "run cut short by a fall",
+        f64::from(u8::from(f.cut_short.is_some())),
+        0.0,
+    ));
     let swings: usize = f.swings.iter().sum();
     if let Some(n) = c.min_swings {
         out.push(CheckOutcome::at_least("lift-offs", swings as f64, n as f64));

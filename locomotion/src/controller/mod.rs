@@ -23,9 +23,13 @@
 //! stamp; a non-finite command; a planner, MPC or IK failure: the tick sends the **safe command**
 //! (the last safe posture, wheels braking to zero speed), says why in [`TickReport::fault`], and the
 //! next good tick restarts the layers from the measured state. A command is never NaN.
+//!
+//! A **fall** (the estimated tilt or its rate past [`FallSettings`]) is a fault that latches: the
+//! safe command, without torque feed-forward, on every tick until [`Controller::reset`].
 
 mod balance;
 mod command;
+mod fall;
 mod load;
 mod report;
 mod settings;
@@ -34,6 +38,7 @@ mod touchdown;
 use balance::LineBalance;
 pub use balance::{BalanceReport, BalanceSettings};
 pub use command::{ControlCommand, ControlMode, JointCommand, MeasuredState};
+pub use fall::{tilt_and_rate, FallSettings};
 use load::StaticLoad;
 pub use report::{ControllerFault, MpcSummary, TickReport};
 pub use settings::{BaseFeedback, ControllerSettings, ControllerSettingsError};
@@ -168,6 +173,8 @@ pub struct Controller<K: Kinematics> {
     faulted: bool,
     last_stance: Stance,
     tick_count: u64,
+    /// The fall detected, latched until `reset`.
+    fallen: Option<ControllerFault>,
 }
 
 impl<K: Kinematics> Controller<K> {
@@ -265,6 +272,7 @@ impl<K: Kinematics> Controller<K> {
             faulted: false,
             last_stance: Stance::NOMINAL,
             tick_count: 0,
+            fallen: None,
             kin,
             description,
             settings,
@@ -341,10 +349,12 @@ impl<K: Kinematics> Controller<K> {
         &self.report
     }
 
-    /// Forgets the running state: the next tick starts again from the measured state.
+    /// Forgets the running state, a latched fall included: the next tick starts again from the
+    /// measured state.
     pub fn reset(&mut self) {
         self.clock = None;
         self.faulted = false;
+        self.fallen = None;
     }
 
     /// One control tick (paper Fig. 1): planner → MPC → IK.
@@ -409,8 +419,13 @@ impl<K: Kinematics> Controller<K> {
         self.command.is_finite() && self.q_ref.iter().all(|v| v.is_finite())
     }
 
-    /// The safe command: hold the last safe posture, brake the wheels.
+    /// The safe command: hold the last safe posture, brake the wheels; after a fall also without
+    /// the torque feed-forward (the planned load no longer holds).
     fn fault(&mut self, fault: ControllerFault) {
+        if matches!(fault, ControllerFault::Fall { .. }) {
+            self.command.effort.fill(0.0);
+            self.fallen = Some(fault.clone());
+        }
         self.report.fault = Some(fault);
         self.faulted = true;
         self.q_ref.copy_from_slice(&self.q_safe);
@@ -431,7 +446,11 @@ impl<K: Kinematics> Controller<K> {
         terrain: &Terrain,
         observer: &mut impl FnMut(TickStage),
     ) -> Result<(), ControllerFault> {
+        if let Some(fall) = &self.fallen {
+            return Err(fall.clone());
+        }
         self.check_measured(measured)?;
+        self.check_fall(measured)?;
         if !(command.velocity.is_finite()
             && command.stance.length_scale.is_finite()
             && command.stance.width_scale.is_finite())
@@ -742,6 +761,19 @@ impl<K: Kinematics> Controller<K> {
                     upper: lim.upper,
                 });
             }
+        }
+        Ok(())
+    }
+
+    /// A fall of the measured (estimated) base, by [`FallSettings`]; a fixed base never falls.
+    fn check_fall(&self, m: &MeasuredState<'_>) -> Result<(), ControllerFault> {
+        if self.kin.base().nq() != 7 {
+            return Ok(());
+        }
+        let (tilt, tilt_rate) =
+            tilt_and_rate([m.q[3], m.q[4], m.q[5], m.q[6]], [m.v[3], m.v[4], m.v[5]]);
+        if self.settings.fall.is_falling(tilt, tilt_rate) {
+            return Err(ControllerFault::Fall { tilt, tilt_rate });
         }
         Ok(())
     }

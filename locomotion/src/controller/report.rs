@@ -70,6 +70,16 @@ pub enum ControllerFault {
     /// The command came out non-finite and was replaced by the safe command.
     #[error("the computed command was not finite")]
     NonFiniteOutput,
+    /// The robot is falling: its estimated tilt, or its tilt and tilt rate, passed the thresholds
+    /// of [`FallSettings`](super::FallSettings). Latched until
+    /// [`Controller::reset`](super::Controller::reset).
+    #[error("fall detected: tilt {:.1}° at {:.2} rad/s", tilt.to_degrees(), tilt_rate)]
+    Fall {
+        /// Tilt of the base from upright when the fall was detected (rad).
+        tilt: f64,
+        /// Its rate away from upright (rad/s).
+        tilt_rate: f64,
+    },
 }
 
 /// The MPC's part of the report (paper Sec. II-B).

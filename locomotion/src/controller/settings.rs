@@ -2,7 +2,7 @@
 
 use hylo_solver::QpSettings;
 
-use super::{BalanceSettings, TouchdownSettings};
+use super::{BalanceSettings, FallSettings, TouchdownSettings};
 use crate::com_mpc::{ComMpcSettings, ZmpReference};
 use crate::footstep::PlannerSettings;
 use crate::wbik::WholeBodyIkSettings;
@@ -88,6 +88,8 @@ pub struct ControllerSettings {
     /// hold their targets without sagging. Default true; off, the efforts are zero (for drives
     /// that take no torque input).
     pub load_feed_forward: bool,
+    /// Fall detection from the estimated base tilt and its rate ([`FallSettings`]).
+    pub fall: FallSettings,
     /// The IK's QP solver settings. *Setup-only.*
     #[cfg_attr(feature = "serde", serde(skip))]
     pub ik_solver: QpSettings,
@@ -119,6 +121,7 @@ impl Default for ControllerSettings {
             balance: BalanceSettings::default(),
             touchdown: TouchdownSettings::default(),
             load_feed_forward: true,
+            fall: FallSettings::default(),
             ik_solver: QpSettings::default(),
         }
     }
@@ -224,6 +227,9 @@ impl ControllerSettings {
                 name: "balance.max_speed",
                 reason: "must be a finite positive number",
             });
+        }
+        if let Err((name, reason)) = self.fall.check() {
+            return Err(ControllerSettingsError::OutOfRange { name, reason });
         }
         self.ik.validate()?;
         Ok(())

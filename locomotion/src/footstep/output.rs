@@ -82,6 +82,17 @@ pub enum ObstacleIssue {
     TooManyLegsAtOnce,
 }
 
+impl ObstacleIssue {
+    /// A short description for reports (`too tall to cross`).
+    pub fn describe(self) -> &'static str {
+        match self {
+            ObstacleIssue::ModeDoesNotCross => "the mode does not cross obstacles",
+            ObstacleIssue::TooTall => "too tall to cross",
+            ObstacleIssue::TooManyLegsAtOnce => "crossing would lift too many legs at once",
+        }
+    }
+}
+
 /// Documented safe reactions and notes of one tick. Several may hold at once.
 #[derive(Copy, Clone, Debug, Default, PartialEq)]
 pub struct Reactions {

@@ -212,6 +212,15 @@ pub struct HybridPlanner {
     /// Time (s, from this tick) at which the robot, held short of a gate by a lift's hold, drives
     /// on; infinite when no hold holds it. The contact plan predicts the run-up from it.
     hold_release: f64,
+    /// Path distance (τ, from this tick) within which the robot will have stopped before an
+    /// obstacle it does not cross; infinite when none. The contact plan predicts the stop.
+    stop_distance: f64,
+    /// Whether this step stops the robot (`Stop`, or winding down to a gait): a swing not yet
+    /// over its obstacle lands where it is, one over it finishes first (see [`PlannerSettings::finish_speed`]).
+    stopping: bool,
+    /// Whether this step brakes at the braking limit to respect a gate: no leg lifts then while
+    /// the robot can still stop before its obstacle (it stops, or slows, on all wheels first).
+    braking_for_gate: bool,
 }
 
 /// A leg's next conflict as seen by the governor.
@@ -293,6 +302,9 @@ impl HybridPlanner {
             lift_at_speed: vec![false; n],
             run_up: vec![false; n],
             hold_release: f64::INFINITY,
+            stop_distance: f64::INFINITY,
+            stopping: false,
+            braking_for_gate: false,
             model: model.clone(),
             settings: *settings,
         })
@@ -490,10 +502,18 @@ impl HybridPlanner {
 
     /// Advances the plan to time `t` (s) under `command` and `terrain`, and returns the references.
     ///
-    /// Mode changes: between `Drive`, `HybridCrossing` and `Stop` immediately (swings that have
-    /// started are finished in any mode); to or from `Walk` and `Moonwalk` once the robot has come
-    /// to rest with all feet supporting (it decelerates and finishes its swings first, reported as
+    /// Mode changes land swinging legs first, then act. Between `Drive`, `HybridCrossing` and
+    /// `Stop` the new mode holds at once for the legs on the ground; a leg in the air lands first:
+    /// where it is, on the surface under it, if the robot can stop before the obstacle it lifted
+    /// for; otherwise (its foot over the obstacle or too close to stop) it finishes the crossing
+    /// with the robot at no more than [`PlannerSettings::finish_speed`], and the robot stops
+    /// after it has landed. To or from `Walk` and `Moonwalk` once the robot has come to rest with
+    /// all feet supporting (it decelerates and lands its swings the same way, reported as
     /// `mode_change_pending`). Nothing jumps.
+    ///
+    /// Obstacles it does not cross ([`ObstacleIssue`]) it stops before, on all wheels, reporting
+    /// the reason in [`Reactions::stopped_before_obstacle`]; the contact plan
+    /// ([`HybridPlanner::fill_contact_plan`]) then predicts that stop and no lift.
     ///
     /// # Errors
     /// [`PlannerError`] for a non-finite command, a time that does not advance or a stale gap, a
@@ -682,7 +702,16 @@ impl HybridPlanner {
         terrain: &Terrain,
     ) {
         let stop = self.active == MotionMode::Stop || winding_down;
-        let target = if stop { Twist::ZERO } else { *xi_cmd };
+        self.stopping = stop;
+        let target = if !stop {
+            *xi_cmd
+        } else if self.swing_committed() {
+            // A swing over its obstacle (or unable to stop before it) finishes before the robot
+            // stops: on at no more than the finishing speed until it has landed.
+            self.dir.scaled(self.settings.finish_speed)
+        } else {
+            Twist::ZERO
+        };
         let lam_target = target.speed(self.rho);
         self.lambda_target = lam_target;
         let lam_a = self.xi.speed(self.rho);
@@ -748,6 +777,7 @@ impl HybridPlanner {
         let mut cap_is_gate = false;
         // the cap of the hold that binds, and when that hold ends
         let mut hold_cap: Option<(f64, f64)> = None;
+        self.stop_distance = f64::INFINITY;
         let n = self.legs.len();
         for i in 0..n {
             self.gate[i] = None;
@@ -805,6 +835,7 @@ impl HybridPlanner {
                             let stop_tau = (self.settings.stop_margin
                                 / self.look.legs[i].foot_rate.max(1e-9))
                             .min(d);
+                            self.stop_distance = self.stop_distance.min((d - stop_tau).max(0.0));
                             let c = (2.0 * a_norm * (d - stop_tau).max(0.0)).sqrt();
                             if c < cap {
                                 cap = c;
@@ -1014,6 +1045,7 @@ impl HybridPlanner {
         if over_gate && lam_a > cap + a_norm * h {
             self.reactions.emergency_brake = true;
         }
+        self.braking_for_gate = over_gate;
         self.xi = rate_limit(&self.xi, &goal, lin * h, ang * h);
 
         // Integrate the virtual centre and check that no foot would touch an obstacle.
@@ -1048,6 +1080,33 @@ impl HybridPlanner {
             leg.vel = Vector3::new(v.x, v.y, vz);
         }
         self.steer(h, &target, true);
+    }
+
+    /// Whether a swing in the air must finish before the robot stops: its foot is over its
+    /// obstacle or past it, or the robot cannot stop (at the braking limit, with the stop margin)
+    /// before the foot meets it. Other swings land where they are when the robot stops.
+    fn swing_committed(&self) -> bool {
+        if !self.look.valid {
+            return false;
+        }
+        let tau = self.sigma - self.look.sigma0;
+        let lam = self.xi.speed(self.rho);
+        let brake = self.accel_lambda(&self.dir, self.model.max_braking_deceleration);
+        let stopping = lam * lam / (2.0 * brake);
+        self.legs.iter().enumerate().any(|(i, leg)| {
+            if !leg.swing || leg.descending {
+                return false;
+            }
+            if leg.cleared {
+                return true;
+            }
+            let path = &self.look.legs[i];
+            let margin = self.settings.stop_margin / path.foot_rate.max(1e-9);
+            match path.next_conflict(tau) {
+                Some((_, st)) => st.start - tau <= stopping + margin,
+                None => false,
+            }
+        })
     }
 
     fn gate_of(&self, i: usize, tau: f64, crossing: bool) -> Option<Gate> {
@@ -1160,6 +1219,8 @@ impl HybridPlanner {
         let path_idx = self.look.legs[i].index_at(tau);
         let st = self.look.legs[i].stretches[path_idx];
         let slack = self.lift_slack(i);
+        let braking_for_gate = self.braking_for_gate;
+        let a_brake = self.accel_lambda(&self.dir, self.model.max_braking_deceleration);
         let may_lift = self.may_lift(i)
             && self.lift_wait[i] <= 1e-9
             && (!self.lift_at_speed[i] || lam_now >= LINE_LIFT_SPEED_FRACTION * lam_goal);
@@ -1177,6 +1238,30 @@ impl HybridPlanner {
             if st.is_conflict() {
                 leg.cleared = true;
                 leg.task.1 = self.look.sigma0 + st.end;
+            }
+            // Stopping before the obstacle this swing lifted for: land where it is, on the level
+            // stretch under the foot (mode changes land swinging legs first).
+            if self.stopping && !leg.cleared && t >= leg.moves_end() {
+                if let StretchKind::Level { z, .. } = st.kind {
+                    let stop_tau = lam_now * lam_now / (2.0 * a_norm.max(1e-9));
+                    let ahead = gate.map_or(f64::INFINITY, |g| g.start - tau);
+                    if ahead > stop_tau + margin_tau {
+                        let top = leg.planned_top();
+                        let t_down = lift_time(top - z, vz).max(1e-3);
+                        leg.push_move(
+                            t,
+                            Move {
+                                t0: t,
+                                duration: t_down,
+                                dz: z - top,
+                            },
+                        );
+                        leg.descending = true;
+                        leg.t_td = t + t_down;
+                        leg.land_z = z;
+                        return;
+                    }
+                }
             }
             // Raise the apex if the conflict ahead (or under) needs it.
             if let StretchKind::Conflict { top, .. } = st.kind {
@@ -1246,6 +1331,16 @@ impl HybridPlanner {
         }
         let t_up = lift_time(g.apex - leg.support_z, vz);
         let d = g.start - tau;
+        // Never lift while braking hard for a gate if the robot can still stop before this
+        // obstacle on all its wheels: it slows (or stops) first, and lifts at the speed it
+        // then has (from rest at the latest). Only a robot that cannot stop in time lifts while
+        // braking, the lesser evil than driving the wheel into the obstacle's side.
+        if braking_for_gate {
+            let stopping = lam_now * lam_now / (2.0 * a_brake);
+            if stopping + margin_tau < d {
+                return;
+            }
+        }
         // Eq. 7: lift when the distance to the obstacle is what the foot covers while lifting
         // (a lift that leaves a line support with the slack of `LINE_LIFT_SLACK_STEPS`).
         if ramp_distance(lam_now, lam_goal, a_norm, t_up + 2.0 * h) + slack >= d {
@@ -1721,6 +1816,14 @@ impl HybridPlanner {
     /// speed once the hold is over.
     fn predicted_distance(&self, lam0: f64, lam1: f64, a: f64, tk: f64) -> f64 {
         let release = self.hold_release;
+        if self.stop_distance.is_finite() {
+            return ramp_distance(lam0, lam1, a, tk).min(braking_distance(
+                lam0,
+                a,
+                self.stop_distance,
+                tk,
+            ));
+        }
         if tk <= release {
             return ramp_distance(lam0, lam1, a, tk);
         }
@@ -1788,6 +1891,16 @@ impl HybridPlanner {
                 continue;
             };
             let apex = top.max(z) + self.settings.clearance;
+            // A conflict the planner does not cross (its gate refused, or too tall from here):
+            // the leg stays down, the robot stops before it.
+            let refused = if first {
+                self.gate[i].is_some_and(|g| g.crossable.is_err())
+            } else {
+                apex - z > self.model.max_lift_height + 1e-9
+            };
+            if refused {
+                return (z, true);
+            }
             let t_up = lift_time(apex - z, vz);
             // (a lift after a run-up comes that much before Eq. 7's distance)
             let slack = if first { self.lift_slack(i) } else { 0.0 };
@@ -1916,6 +2029,23 @@ impl HybridPlanner {
     }
 }
 
+/// Distance covered in `t` by a robot at speed `v0` that stops within `stop` at deceleration `a`
+/// as the governor brakes it: on at `v0` (no faster than it can still stop from) until the braking
+/// point, then braking at `a` to rest at `stop`.
+fn braking_distance(v0: f64, a: f64, stop: f64, t: f64) -> f64 {
+    let v = v0.min((2.0 * a * stop.max(0.0)).sqrt());
+    if v <= 1e-12 {
+        return 0.0;
+    }
+    let coast = (stop - v * v / (2.0 * a)).max(0.0);
+    let t1 = coast / v;
+    if t <= t1 {
+        return v * t;
+    }
+    let tb = (t - t1).min(v / a);
+    coast + v * tb - 0.5 * a * tb * tb
+}
+
 fn is_rolling(m: MotionMode) -> bool {
     matches!(
         m,
@@ -1997,3 +2127,7 @@ pub fn check_kinematics(
     }
     out
 }
+
+#[cfg(test)]
+#[path = "planner_tests.rs"]
+mod tests;

@@ -95,6 +95,10 @@ pub struct PlannerSettings {
     /// Distance kept between a wheel's footprint and an obstacle when stopping before it (m),
     /// beyond `horizontal_margin`. Default 0.03.
     pub stop_margin: f64,
+    /// Speed at which a swing that is over its obstacle (or cannot stop before it) finishes
+    /// crossing when the robot is told to stop or to change mode (generalised speed, m/s): the
+    /// robot goes on at no more than this until the swing has landed, then stops. Default 0.05.
+    pub finish_speed: f64,
     /// Misalignment of the wheel headings from the commanded directions above which the base
     /// waits for the wheels to turn (rad). Default 0.35 (20°).
     pub steering_wait_angle: f64,
@@ -136,6 +140,7 @@ impl Default for PlannerSettings {
             preview_distance: 2.5,
             preview_step: 0.02,
             stop_margin: 0.03,
+            finish_speed: 0.05,
             steering_wait_angle: 0.35,
             steering_ok_angle: 0.05,
             steering_speed_threshold: 0.02,
@@ -159,6 +164,7 @@ impl PlannerSettings {
             ("max_stride", self.max_stride),
             ("clearance", self.clearance),
             ("step_on_min_length", self.step_on_min_length),
+            ("finish_speed", self.finish_speed),
             ("preview_distance", self.preview_distance),
             ("preview_step", self.preview_step),
             ("steering_wait_angle", self.steering_wait_angle),

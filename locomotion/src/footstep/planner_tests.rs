@@ -1,0 +1,223 @@
+//! Unit tests of the planner's safe behaviour off the script: refused obstacles predicted as
+//! stops, obstacles across both sides stepped on, late obstacles, mode changes mid-swing.
+
+use super::*;
+use crate::footstep::{LocomotionCommand, MotionMode};
+use hylo_dynamics::terrain::WheelCylinder;
+use hylo_dynamics::Obstacle;
+
+const DT: f64 = 0.005;
+const LF: usize = 0;
+
+fn block(x: f64, y: f64, lx: f64, ly: f64, h: f64) -> Obstacle {
+    Obstacle::resting(x, y, 0.0, 0.0, Vector3::new(lx, ly, h))
+}
+
+fn terrain_of(obstacles: &[Obstacle]) -> Terrain {
+    let mut t = Terrain::default();
+    for o in obstacles {
+        t.push(*o).unwrap();
+    }
+    t
+}
+
+fn crossing(v: f64) -> LocomotionCommand {
+    LocomotionCommand::new(MotionMode::HybridCrossing, v, 0.0, 0.0)
+}
+
+/// A planner at the origin, its contact plan template (20 knots of 0.1 s) and the model.
+fn planner(terrain: &Terrain) -> (HybridPlanner, ContactPlan, PlannerModel) {
+    let model = PlannerModel::pholus();
+    let mut p = HybridPlanner::new(&model, &PlannerSettings::default()).unwrap();
+    p.reset_nominal(0.0, 0.0, 0.0, 0.0, terrain);
+    let plan = ContactPlan::new(4, 20, 0.1);
+    (p, plan, model)
+}
+
+/// Deepest penetration of any wheel into the terrain in this output (m).
+fn penetration(out: &PlannerOutput, model: &PlannerModel, terrain: &Terrain) -> f64 {
+    out.feet
+        .iter()
+        .map(|f| {
+            terrain.wheel_penetration(&WheelCylinder {
+                contact: f.position,
+                heading: f.steering_yaw,
+                radius: model.wheel_radius,
+                width: model.wheel_width,
+            })
+        })
+        .fold(0.0, f64::max)
+}
+
+/// Paper Eqs. 7-8 refused (too tall): the planner stops before the box and its contact plan, on
+/// every tick of the approach, predicts every wheel down and the robot stopping short of it
+/// (it predicted the lift before, and the MPC then moved the CoM back over the hind axle).
+#[test]
+fn a_refused_obstacle_is_predicted_as_a_stop_on_all_wheels() {
+    let terrain = terrain_of(&[block(1.5, 0.222, 0.3, 0.3, 0.4)]);
+    let (mut p, mut plan, model) = planner(&terrain);
+    let mut refused = 0;
+    for k in 1..=(25.0 / DT) as usize {
+        let out = p.tick(k as f64 * DT, &crossing(0.3), &terrain).unwrap();
+        assert!(out.feet.iter().all(|f| f.in_contact), "a leg lifted");
+        if out.status.reactions.stopped_before_obstacle == Some(ObstacleIssue::TooTall) {
+            refused += 1;
+            p.fill_contact_plan(&mut plan).unwrap();
+            for knot in 0..plan.n_knots() {
+                for leg in 0..4 {
+                    assert!(
+                        plan.in_contact(knot, leg),
+                        "knot {knot} leg {leg} predicted up"
+                    );
+                }
+                // the front wheels are predicted to stop short of the box (x 1.35..1.65)
+                let front = plan.point(knot, LF);
+                let reach = wheel_footprint_radius(model.wheel_radius, model.wheel_width);
+                assert!(
+                    front.x + reach < 1.35,
+                    "knot {knot}: front wheel at {}",
+                    front.x
+                );
+            }
+        }
+    }
+    assert!(refused > 100, "the refusal was reported on {refused} ticks");
+    let out = p.output();
+    assert!(out.centre.twist.vx.abs() < 1e-9, "stopped");
+    assert!(out.centre.position.x < 1.35 - 0.25, "before the box");
+}
+
+/// Bricks across both sides are crossed by the pairs one after the other (paper Fig. 3 c), the
+/// pairs landing on the bricks when they are long enough to roll on (Fig. 4); bricks whose length
+/// puts the front pair's step down where the hind pair's step up is (all four legs up at once)
+/// are refused, the robot stopping before them on all wheels with no lift predicted.
+#[test]
+fn bricks_across_both_sides_are_crossed_by_pairs_or_refused() {
+    for (length, crossed) in [(0.9, true), (0.45, false)] {
+        let terrain = terrain_of(&[block(1.6, 0.0, length, 1.2, 0.08)]);
+        let (mut p, mut plan, model) = planner(&terrain);
+        let mut max_up = 0;
+        let mut deepest: f64 = 0.0;
+        for k in 1..=(60.0 / DT) as usize {
+            let out = p.tick(k as f64 * DT, &crossing(0.1), &terrain).unwrap();
+            max_up = max_up.max(out.feet.iter().filter(|f| !f.in_contact).count());
+            deepest = deepest.max(penetration(out, &model, &terrain));
+            if out.status.reactions.stopped_before_obstacle.is_some() {
+                p.fill_contact_plan(&mut plan).unwrap();
+                assert!(plan.contacts_at(plan.n_knots() - 1).iter().all(|&c| c));
+            }
+        }
+        let out = p.output();
+        let past = out.centre.position.x > 1.6 + 0.5 * length + 0.4;
+        assert!(max_up <= 2, "{length} m: {max_up} legs up at once");
+        assert!(deepest < 1e-9, "{length} m: penetration {deepest}");
+        assert!(
+            out.feet.iter().all(|f| f.in_contact),
+            "{length} m: a leg up"
+        );
+        assert_eq!(past, crossed, "{length} m: at {}", out.centre.position.x);
+        if !crossed {
+            assert_eq!(
+                out.status.reactions.stopped_before_obstacle,
+                Some(ObstacleIssue::TooManyLegsAtOnce)
+            );
+            assert!(max_up == 0);
+        }
+    }
+}
+
+/// An obstacle first seen 0.3 m ahead of the front wheel at 0.5 m/s: the planner either lifts at
+/// the speed it has or slows on all wheels first; it never lifts while braking at the braking
+/// limit when it could still stop, and no wheel enters the obstacle.
+#[test]
+fn a_late_obstacle_is_not_lifted_for_while_braking_hard() {
+    let late = terrain_of(&[block(2.5, 0.222, 0.03, 0.3, 0.10)]);
+    let empty = Terrain::default();
+    let (mut p, _, model) = planner(&empty);
+    let mut seen = false;
+    let mut lifted_while_braking = false;
+    let mut deepest: f64 = 0.0;
+    let mut was_up = [false; 4];
+    let mut v_prev = 0.0;
+    for k in 1..=(20.0 / DT) as usize {
+        let t = k as f64 * DT;
+        let front = p.output().feet[LF].position.x + model.wheel_radius;
+        seen |= 2.5 - 0.015 - front <= 0.3;
+        let terrain = if seen { &late } else { &empty };
+        let out = p.tick(t, &crossing(0.5), terrain).unwrap();
+        let v = out.centre.twist.vx;
+        let decel = (v_prev - v) / DT;
+        for (i, f) in out.feet.iter().enumerate() {
+            let up = !f.in_contact;
+            if up && !was_up[i] && decel > model.max_linear_acceleration + 1e-6 {
+                lifted_while_braking = true;
+            }
+            was_up[i] = up;
+        }
+        v_prev = v;
+        deepest = deepest.max(penetration(out, &model, &late));
+    }
+    assert!(seen);
+    assert!(!lifted_while_braking, "a leg lifted while braking hard");
+    assert!(deepest < 1e-9, "penetration {deepest}");
+    assert!(p.output().centre.position.x > 3.0, "crossed");
+}
+
+/// Runs the thin plane at 0.1 m/s and commands `stop` at `t_stop`; returns the planner after 15 s
+/// and the leg that was in the air at the stop.
+fn stop_at(t_stop: f64) -> (HybridPlanner, Vec<bool>) {
+    let terrain = terrain_of(&[block(1.5, 0.222, 0.03, 0.3, 0.10)]);
+    let (mut p, _, _) = planner(&terrain);
+    let mut up_at_stop = vec![false; 4];
+    for k in 1..=((t_stop + 15.0) / DT) as usize {
+        let t = k as f64 * DT;
+        let cmd = if t < t_stop {
+            crossing(0.1)
+        } else {
+            LocomotionCommand::stop()
+        };
+        let out = p.tick(t, &cmd, &terrain).unwrap();
+        if (t - t_stop).abs() < 0.5 * DT {
+            up_at_stop = out.feet.iter().map(|f| !f.in_contact).collect();
+        }
+    }
+    (p, up_at_stop)
+}
+
+/// `stop` while a leg is in the air: the leg lands (back where it was, before the obstacle, or
+/// beyond it after finishing the crossing), then the robot stands on all wheels at rest. Before,
+/// a swing that had not passed its obstacle stayed in the air for good.
+#[test]
+fn stop_mid_swing_lands_the_leg_then_stops() {
+    // When does LF lift and land without a stop?
+    let terrain = terrain_of(&[block(1.5, 0.222, 0.03, 0.3, 0.10)]);
+    let (mut p, _, _) = planner(&terrain);
+    let (mut lift, mut land) = (None, None);
+    for k in 1..=(20.0 / DT) as usize {
+        let t = k as f64 * DT;
+        let out = p.tick(t, &crossing(0.1), &terrain).unwrap();
+        let up = !out.feet[LF].in_contact;
+        if up && lift.is_none() {
+            lift = Some(t);
+        }
+        if !up && lift.is_some() && land.is_none() {
+            land = Some(t);
+        }
+    }
+    let (lift, land) = (lift.unwrap(), land.unwrap());
+    // just after the lift-off (before the plane), and late in the swing (over or past it)
+    for t_stop in [lift + 0.1, lift + 0.8 * (land - lift)] {
+        let (p, up) = stop_at(t_stop);
+        assert!(up[LF], "LF was up at {t_stop}");
+        let out = p.output();
+        assert!(
+            out.feet.iter().all(|f| f.in_contact),
+            "stop at {t_stop}: a leg is still up"
+        );
+        assert!(out.centre.twist.vx.abs() < 1e-9, "stop at {t_stop}: moving");
+        assert!(
+            out.feet.iter().all(|f| (f.position.z).abs() < 1e-9),
+            "stop at {t_stop}: a wheel stands off the ground"
+        );
+    }
+}
