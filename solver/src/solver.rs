@@ -1184,6 +1184,7 @@ impl QpSolver {
             &self.settings,
             &self.asw.cert,
             &mut self.hx,
+            1e-9,
         )
     }
 
@@ -1199,6 +1200,7 @@ impl QpSolver {
                     &self.settings,
                     &self.asw.cert,
                     &mut self.hx,
+                    self.settings.admm.eps_prim_inf,
                 )
             }
             SolveStatus::DualInfeasible => {
