@@ -15,6 +15,7 @@ pub mod open_loop;
 #[cfg(feature = "plots")]
 pub mod plot;
 pub mod qp_record;
+pub mod robots;
 #[cfg(feature = "sim")]
 pub mod run;
 pub mod scenario;

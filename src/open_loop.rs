@@ -29,7 +29,7 @@ use hylo_robot::{Kinematics, PholusModel, Placements};
 use nalgebra::Vector3;
 
 /// Pholus's robot description (`robot/urdf/pholus.toml`), embedded.
-pub const PHOLUS_DESCRIPTION: &str = include_str!("../robot/urdf/pholus.toml");
+pub const PHOLUS_DESCRIPTION: &str = hylo_robot::PHOLUS_DESCRIPTION;
 
 /// Time standing (`Stop`) before the mode's commands start (s).
 pub const SETTLE_TIME: f64 = 1.0;
@@ -40,8 +40,8 @@ pub const SETTLE_TIME: f64 = 1.0;
 /// A message if the embedded description does not parse or does not fit the model (a build
 /// problem, not a user error).
 pub fn pholus_description() -> Result<ResolvedDescription, String> {
-    let d: RobotDescription =
-        toml::from_str(PHOLUS_DESCRIPTION).map_err(|e| format!("pholus.toml: {e}"))?;
+    let d = RobotDescription::from_toml_str(PHOLUS_DESCRIPTION, "robot/urdf/pholus.toml")
+        .map_err(|e| e.to_string())?;
     d.resolve(&PholusModel)
         .map_err(|e| format!("pholus.toml: {e}"))
 }
@@ -111,9 +111,10 @@ const PLANE_PASSED: f64 = -0.6;
 /// [`TickStage::ALL`](hylo_locomotion::controller::TickStage::ALL)).
 pub type StageTimes = [Duration; 7];
 
-/// A controller on Pholus run open loop in one [`OpenLoopMode`].
-pub struct OpenLoop {
-    ctrl: Controller<PholusModel>,
+/// A controller run open loop in one [`OpenLoopMode`]: on Pholus's generated kinematics by
+/// default, on any robot with [`OpenLoop::for_robot`].
+pub struct OpenLoop<K: Kinematics = PholusModel> {
+    ctrl: Controller<K>,
     mode: OpenLoopMode,
     terrain: Terrain,
     q: Vec<f64>,
@@ -145,8 +146,22 @@ impl OpenLoop {
     /// # Errors
     /// A message if the description or the controller's set-up fails.
     pub fn with_settings(mode: OpenLoopMode, settings: ControllerSettings) -> Result<Self, String> {
-        let desc = pholus_description()?;
-        let kin = PholusModel;
+        OpenLoop::for_robot(PholusModel, pholus_description()?, mode, settings)
+    }
+}
+
+impl<K: Kinematics> OpenLoop<K> {
+    /// A run of `mode` on robot `kin` with its resolved description, standing at its home
+    /// posture on flat ground.
+    ///
+    /// # Errors
+    /// A message if the home posture or the controller's set-up is refused.
+    pub fn for_robot(
+        kin: K,
+        desc: ResolvedDescription,
+        mode: OpenLoopMode,
+        settings: ControllerSettings,
+    ) -> Result<Self, String> {
         // Stand on z = 0.
         let mut q = desc.home.clone();
         let mut ws = kin.new_workspace();
@@ -181,7 +196,7 @@ impl OpenLoop {
     }
 
     /// The controller (its last report, its layers' last QPs).
-    pub fn controller(&self) -> &Controller<PholusModel> {
+    pub fn controller(&self) -> &Controller<K> {
         &self.ctrl
     }
 

@@ -250,6 +250,10 @@ pub struct Scenario {
     pub description: String,
     /// Duration of the run (s).
     pub duration: Spanned<f64>,
+    /// The robot's description file, relative to the scenario file (absent: Pholus, or the one
+    /// `hylo run --robot` names, which wins).
+    #[serde(default)]
+    pub robot: Option<String>,
     /// Start pose.
     #[serde(default)]
     pub start: StartPose,
@@ -292,6 +296,18 @@ fn key_on_line(text: &str, line: usize) -> String {
 }
 
 impl Scenario {
+    /// The scenario's `robot` description file, relative to the scenario file (for a shipped
+    /// scenario, relative to the repository).
+    pub fn robot_path(&self) -> Option<std::path::PathBuf> {
+        let r = self.robot.as_ref()?;
+        let base = if self.origin.starts_with("shipped:") {
+            std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("scenarios/x.toml")
+        } else {
+            std::path::PathBuf::from(&self.origin)
+        };
+        Some(crate::robots::relative_to(&base, r))
+    }
+
     /// Parses and validates a scenario from TOML text; `origin` names it in errors.
     ///
     /// # Errors

@@ -100,3 +100,14 @@ pub use hylo_robot_model::{
     LoadSettings, ModelError, RobotModel,
 };
 pub use kinematics::{Kinematics, Placements};
+
+/// Pholus's robot description for the controller (`robot/urdf/pholus.toml`, next to its URDF):
+/// the text, parsed by `hylo_locomotion::description::RobotDescription`.
+pub const PHOLUS_DESCRIPTION: &str = include_str!("../urdf/pholus.toml");
+
+/// The path of Pholus's URDF in the source tree (`robot/urdf/pholus.urdf`).
+pub const PHOLUS_URDF_PATH: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/urdf/pholus.urdf");
+
+/// The text of the URDF [`PholusModel`] was generated from: a front end given a URDF with this
+/// text may take the generated kinematics (the fast path) instead of the runtime model.
+pub const PHOLUS_URDF: &str = include_str!("../urdf/pholus.urdf");

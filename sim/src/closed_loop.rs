@@ -111,8 +111,9 @@ pub enum ClosedLoopError {
     /// An estimator update was refused (a sensor gave NaN, ...).
     #[error("state estimator: {0}")]
     Estimator(#[from] EstimatorError),
-    /// The IMU frame is not one of the kinematic model's frames.
-    #[error("the kinematic model has no frame `{0}` for the IMU")]
+    /// The description's IMU frame is not a link of the URDF (the simulator mounts the IMU on a
+    /// link).
+    #[error("the URDF has no link `{0}` for the IMU (the description's imu_frame)")]
     NoImuFrame(String),
     /// The physics time step does not divide the control period.
     #[error(
@@ -201,7 +202,13 @@ impl<K: Kinematics + Clone> ClosedLoop<K> {
             });
         }
         let scene = Scene::from_terrain(terrain);
-        let mut sim = Sim::for_model(urdf, &kin, &scene, &settings.sim)?;
+        // The IMU sits where the robot's description says (one source: the description).
+        let imu = description.imu;
+        let mut sim_settings = settings.sim.clone();
+        kin.frame_name(imu).clone_into(&mut sim_settings.imu_link);
+        // Wheels of a URDF without collision geometry: the description's size.
+        sim_settings.synthetic_wheel = Some([description.wheel_radius, description.wheel_width]);
+        let mut sim = Sim::for_model(urdf, &kin, &scene, &sim_settings)?;
 
         // Standing at home, at the start pose.
         let mut q = description.home.clone();
@@ -212,10 +219,9 @@ impl<K: Kinematics + Clone> ClosedLoop<K> {
         q[2] = sim.standing_height(&q)?;
         sim.reset(&q)?;
 
-        let imu_name = settings.sim.imu_link.clone();
-        let imu = kin
-            .frame_id(&imu_name)
-            .ok_or(ClosedLoopError::NoImuFrame(imu_name))?;
+        if sim.imu_link() != sim_settings.imu_link {
+            return Err(ClosedLoopError::NoImuFrame(sim_settings.imu_link));
+        }
         let legs: Vec<OdometryLeg> = description
             .legs
             .iter()

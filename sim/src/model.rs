@@ -267,6 +267,7 @@ pub(crate) fn build(
     };
 
     configure_compiler_and_options(&mut spec, settings);
+    repair_degenerate_inertias(&mut spec, &facts.link_names);
 
     // Free joint on the root link.
     {
@@ -279,6 +280,11 @@ pub(crate) fn build(
         root.add_free_joint()
             .set_name(ROOT_JOINT)
             .map_err(edit_err)?;
+    }
+
+    // A URDF without any collision geometry (mesh-free copies of commercial robots): primitives.
+    if robot.links.iter().all(|l| l.collision.is_empty()) {
+        synthesise_collisions(&mut spec, &robot, &wheel_names, settings)?;
     }
 
     // Name every robot collision geom `<link>/<k>` and give it the robot contact bits.
@@ -444,6 +450,124 @@ pub(crate) fn build(
         obstacle_names,
     )?;
     Ok((model, layout, mjcf))
+}
+
+/// Collision primitives for a URDF that has none: a cylinder of
+/// [`SimSettings::synthetic_wheel`]'s radius and width on every wheel link, about its joint's
+/// axis; on every other link a capsule of radius [`SimSettings::bone_radius`] from the link's
+/// origin to each child joint's origin farther than two radii (a "bone" skeleton, which is what
+/// an obstacle touches). The geoms carry no mass: the URDF's inertias stay the only ones.
+fn synthesise_collisions(
+    spec: &mut MjSpec,
+    robot: &urdf_rs::Robot,
+    wheel_names: &[String],
+    settings: &SimSettings,
+) -> Result<(), SimError> {
+    let Some([radius, width]) = settings.synthetic_wheel else {
+        return Err(SimError::MuJoCo {
+            what: "the URDF",
+            message: "it has no collision geometry, and no wheel size to synthesise wheels from \
+                      (SimSettings::synthetic_wheel)"
+                .to_owned(),
+        });
+    };
+    let wheel_joints: Vec<&urdf_rs::Joint> = robot
+        .joints
+        .iter()
+        .filter(|j| wheel_names.contains(&j.name))
+        .collect();
+    for j in &wheel_joints {
+        let a = j.axis.xyz.0;
+        let body = spec
+            .body_mut(&j.child.link)
+            .ok_or_else(|| SimError::WheelJoint(j.name.clone()))?;
+        let g = body
+            .add_geom()
+            .with_type(MjtGeomBase::mjGEOM_CYLINDER)
+            .with_size([radius, 0.5 * width, 0.0])
+            .with_quat(quat_z_to(a));
+        g.set_density(0.0);
+        g.set_mass(0.0);
+    }
+    let r = settings.bone_radius;
+    for link in &robot.links {
+        if wheel_joints.iter().any(|j| j.child.link == link.name) {
+            continue;
+        }
+        let Some(body) = spec.body_mut(&link.name) else {
+            continue;
+        };
+        for j in robot.joints.iter().filter(|j| j.parent.link == link.name) {
+            let p = j.origin.xyz.0;
+            let len = (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();
+            if len <= 2.0 * r {
+                continue;
+            }
+            let dir = [p[0] / len, p[1] / len, p[2] / len];
+            let g = body
+                .add_geom()
+                .with_type(MjtGeomBase::mjGEOM_CAPSULE)
+                .with_size([r, 0.5 * len, 0.0])
+                .with_pos([0.5 * p[0], 0.5 * p[1], 0.5 * p[2]])
+                .with_quat(quat_z_to(dir));
+            g.set_density(0.0);
+            g.set_mass(0.0);
+        }
+    }
+    Ok(())
+}
+
+/// The MuJoCo quaternion (w, x, y, z) turning the z axis onto `a` (any length).
+fn quat_z_to(a: [f64; 3]) -> [f64; 4] {
+    let n = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt();
+    if n < 1e-12 {
+        return [1.0, 0.0, 0.0, 0.0];
+    }
+    let a = [a[0] / n, a[1] / n, a[2] / n];
+    if a[2] < -1.0 + 1e-9 {
+        return [0.0, 1.0, 0.0, 0.0];
+    }
+    // Half-way quaternion: (1 + z·a, z × a), normalised.
+    let q = [1.0 + a[2], -a[1], a[0], 0.0];
+    let m = q.iter().map(|v| v * v).sum::<f64>().sqrt();
+    [q[0] / m, q[1] / m, q[2] / m, q[3] / m]
+}
+
+/// The smallest principal inertia given to a link whose URDF inertia is degenerate (kg m²).
+const MIN_INERTIA: f64 = 1e-6;
+
+/// MuJoCo refuses an inertia matrix without positive eigenvalues; some published URDFs give
+/// sensor links placeholders of 1e-27 kg m² (the Unitree B2-W's lidar). Such a link gets a
+/// diagonal inertia of at least [`MIN_INERTIA`]: a change no controller can see.
+fn repair_degenerate_inertias(spec: &mut MjSpec, links: &[String]) {
+    for link in links {
+        let Some(body) = spec.body_mut(link) else {
+            continue;
+        };
+        let f = *body.fullinertia();
+        if f[0].is_nan() {
+            // A diagonal inertia: only a massive link with a placeholder one.
+            let d = *body.inertia();
+            if body.mass() > 0.0 && d.iter().any(|&v| v < MIN_INERTIA * 1e-3) {
+                *body.inertia_mut() = d.map(|v| v.max(MIN_INERTIA));
+            }
+            continue;
+        }
+        // fullinertia = (ixx, iyy, izz, ixy, ixz, iyz); Sylvester's criterion.
+        let [xx, yy, zz, xy, xz, yz] = f;
+        let m2 = xx * yy - xy * xy;
+        let m3 = xx * (yy * zz - yz * yz) - xy * (xy * zz - yz * xz) + xz * (xy * yz - yy * xz);
+        let tiny = MIN_INERTIA * MIN_INERTIA;
+        if xx > MIN_INERTIA * 1e-3 && m2 > tiny * 1e-6 && m3 > tiny * MIN_INERTIA * 1e-9 {
+            continue;
+        }
+        *body.fullinertia_mut() = [f64::NAN; 6];
+        *body.inertia_mut() = [
+            xx.max(MIN_INERTIA),
+            yy.max(MIN_INERTIA),
+            zz.max(MIN_INERTIA),
+        ];
+    }
 }
 
 fn edit_err(e: mujoco_rs::error::MjEditError) -> SimError {

@@ -169,9 +169,17 @@ pub struct SimSettings {
     /// Whether robot bodies collide with each other (not with their parent). Default false: only
     /// robot–environment contacts exist, so a leg crossing another is not detected.
     pub self_collision: bool,
-    /// Name of the URDF link whose frame is the IMU's. Default `"imu"`; if the URDF has no such
-    /// link, the root link is used.
+    /// Name of the URDF link whose frame is the IMU's, for a [`Sim`](crate::Sim) used alone.
+    /// Default `"imu"`; if the URDF has no such link, the root link is used. A
+    /// [`ClosedLoop`](crate::ClosedLoop) replaces it with the robot description's `imu_frame`.
     pub imu_link: String,
+    /// Wheel radius and width (m) for a URDF without collision geometry: each wheel link then
+    /// gets a cylinder of this size about its joint's axis (the closed loop takes them from the
+    /// robot description). Default `None`: such a URDF is refused.
+    pub synthetic_wheel: Option<[f64; 2]>,
+    /// Radius of the capsules ("bones", link origin to child joint) given to the other links of a
+    /// URDF without collision geometry (m, default 0.03).
+    pub bone_radius: f64,
     /// Sensor noise. Default none.
     pub noise: SensorNoise,
     /// Seed of the sensor-noise generator. Default 0.
@@ -197,6 +205,8 @@ impl Default for SimSettings {
             impratio: 10.0,
             self_collision: false,
             imu_link: "imu".to_owned(),
+            synthetic_wheel: None,
+            bone_radius: 0.03,
             noise: SensorNoise::default(),
             seed: 0,
             max_contacts: 128,
@@ -222,6 +232,20 @@ impl SimSettings {
             return Err(SettingsError::OutOfRange {
                 field: "gravity",
                 expected: "finite",
+            });
+        }
+        if let Some([r, w]) = self.synthetic_wheel {
+            if !(positive(r) && positive(w)) {
+                return Err(SettingsError::OutOfRange {
+                    field: "synthetic_wheel",
+                    expected: "radius > 0 and width > 0 m",
+                });
+            }
+        }
+        if !positive(self.bone_radius) {
+            return Err(SettingsError::OutOfRange {
+                field: "bone_radius",
+                expected: "> 0 m",
             });
         }
         let servo_ok = |s: &JointServo| {

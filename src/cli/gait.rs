@@ -2,8 +2,9 @@
 //! scenario (its virtual centre integrated from its own command) and renders the extended gait
 //! graph of paper Fig. 2.
 
+use crate::robots::RobotSpec;
 use crate::scenario::Scenario;
-use hylo_locomotion::footstep::{CrossingPattern, PlannerModel};
+use hylo_locomotion::footstep::CrossingPattern;
 use std::path::PathBuf;
 
 /// Arguments of `hylo gait`.
@@ -18,6 +19,12 @@ pub struct GaitArgs {
     /// Planner rate (Hz).
     #[arg(long, default_value_t = 200.0)]
     pub rate: f64,
+    /// The robot's description file (default: the scenario's `robot`, else Pholus).
+    #[arg(long)]
+    pub robot: Option<PathBuf>,
+    /// A URDF overriding the description's `urdf`.
+    #[arg(long)]
+    pub urdf: Option<PathBuf>,
 }
 
 /// Runs `hylo gait`; returns the exit status.
@@ -36,7 +43,13 @@ fn run_inner(args: &GaitArgs) -> Result<(), String> {
         return Err(format!("--rate {} must be within 10..10000 Hz", args.rate));
     }
     let scenario = Scenario::resolve(&args.scenario).map_err(|e| e.to_string())?;
-    let model = PlannerModel::pholus();
+    let spec = RobotSpec {
+        description: args.robot.clone().or_else(|| scenario.robot_path()),
+        urdf: args.urdf.clone(),
+    };
+    let model = crate::robots::load(&spec)
+        .and_then(|r| r.planner_model())
+        .map_err(|e| e.to_string())?;
     let mut reactions = Vec::new();
     let mut last = None;
     let graph = scenario

@@ -28,8 +28,13 @@ use serde_json::{json, Map, Value};
 /// Arguments of `hylo inspect`.
 #[derive(Debug, clap::Args)]
 pub struct InspectArgs {
-    /// The URDF file.
-    pub urdf: PathBuf,
+    /// The URDF file (with `--robot`: a URDF overriding the description's).
+    #[arg(required_unless_present = "robot")]
+    pub urdf: Option<PathBuf>,
+    /// A robot description (TOML): check it against its URDF and print what the controller makes
+    /// of it (legs, hubs at the home posture against the nominal stance, CoM height, limits).
+    #[arg(long, value_name = "DESCRIPTION.toml")]
+    pub robot: Option<PathBuf>,
     /// Joint angles as a JSON object {"joint name": angle} (rad, or m for prismatic joints); joints
     /// not named stay at 0.
     #[arg(long, value_name = "ANGLES.json")]
@@ -55,8 +60,18 @@ pub fn run(args: &InspectArgs) -> i32 {
 
 /// The report, or a one-line error.
 fn inspect(args: &InspectArgs) -> Result<String, String> {
-    let model = RobotModel::from_urdf_file(&args.urdf)
-        .map_err(|e| format!("{}: {e}", args.urdf.display()))?;
+    if let Some(robot) = &args.robot {
+        return inspect_description(robot, args.urdf.as_deref());
+    }
+    let urdf = args.urdf.clone().unwrap_or_default();
+    let args = &InspectArgs {
+        urdf: Some(urdf.clone()),
+        robot: None,
+        config: args.config.clone(),
+        json: args.json,
+    };
+    let model =
+        RobotModel::from_urdf_file(&urdf).map_err(|e| format!("{}: {e}", urdf.display()))?;
     let mut q = DVector::zeros(model.nq());
     neutral_configuration(&model, q.as_mut_slice());
     if let Some(path) = &args.config {
@@ -67,7 +82,7 @@ fn inspect(args: &InspectArgs) -> Result<String, String> {
     let mut ws = model.new_workspace();
     let fk = model
         .forward_kinematics(&mut ws, q.as_slice())
-        .map_err(|e| format!("{}: {e}", args.urdf.display()))?;
+        .map_err(|e| format!("{}: {e}", urdf.display()))?;
     let nv = model.nv();
     let mut jac = DMatrix::zeros(6, nv);
     let mut jcom = DMatrix::zeros(3, nv);
@@ -122,7 +137,7 @@ fn inspect(args: &InspectArgs) -> Result<String, String> {
         let com = fk.com();
         let doc = json!({
             "robot": model.name(),
-            "urdf": args.urdf.display().to_string(),
+            "urdf": urdf.display().to_string(),
             "base": "floating",
             "dof": model.dof(),
             "nq": model.nq(),
@@ -215,7 +230,8 @@ fn table(
         "at the neutral pose (all joints 0)"
     };
     let com = fk.com();
-    let _ = writeln!(s, "{} ({})", model.name(), args.urdf.display());
+    let urdf = args.urdf.clone().unwrap_or_default();
+    let _ = writeln!(s, "{} ({})", model.name(), urdf.display());
     let _ = writeln!(
         s,
         "  floating base; {} actuated joints; nq = {}, nv = {}; {} bodies, {} links",
@@ -318,4 +334,118 @@ fn table(
         }
     }
     s
+}
+
+/// `hylo inspect --robot FILE.toml [URDF]`: the description checked against its URDF, and what
+/// the controller makes of it.
+fn inspect_description(path: &Path, urdf: Option<&Path>) -> Result<String, String> {
+    use crate::robots::{load, AnyRobot, RobotSpec};
+    let spec = RobotSpec {
+        description: Some(path.to_path_buf()),
+        urdf: urdf.map(Path::to_path_buf),
+    };
+    let robot = load(&spec).map_err(|e| e.to_string())?;
+    match &robot {
+        AnyRobot::Generated(r) => describe(r, "generated (Pholus's fast path)"),
+        AnyRobot::Runtime(r) => describe(r, "runtime URDF model"),
+    }
+}
+
+fn describe<K: Kinematics + Clone>(
+    r: &crate::robots::Robot<K>,
+    kinematics: &str,
+) -> Result<String, String> {
+    use hylo_locomotion::controller::{Controller, ControllerSettings};
+    let d = &r.resolved;
+    let mut s = String::new();
+    let _ = writeln!(s, "robot {} ({})", r.description.name, r.origin);
+    let _ = writeln!(s, "URDF {} ({kinematics})", r.urdf.display());
+    let _ = writeln!(
+        s,
+        "{} joints, mass {:.3} kg, pelvis frame `{}`, IMU frame `{}`",
+        r.kin.dof(),
+        r.kin.total_mass(),
+        r.kin.frame_name(d.pelvis),
+        r.kin.frame_name(d.imu)
+    );
+    let _ = writeln!(
+        s,
+        "wheels: radius {:.3} m, width {:.3} m",
+        d.wheel_radius, d.wheel_width
+    );
+    let mut ws = r.kin.new_workspace();
+    let fk = r
+        .kin
+        .forward_kinematics(&mut ws, &d.home)
+        .map_err(|e| format!("home posture: {e}"))?;
+    let hubs: Vec<_> = d
+        .legs
+        .iter()
+        .map(|l| fk.frame_pose(l.hub).translation.vector)
+        .collect();
+    let n = hubs.len() as f64;
+    let centroid = hubs.iter().fold(nalgebra::Vector3::zeros(), |a, h| a + h) / n;
+    let ground = centroid.z - d.wheel_radius;
+    let _ = writeln!(
+        s,
+        "home posture: pelvis {:.3} m, CoM {:.3} m above the ground; CoM {:+.3} m ahead of, {:+.3} m left of the wheels' centroid",
+        -ground,
+        fk.com().z - ground,
+        fk.com().x - centroid.x,
+        fk.com().y - centroid.y
+    );
+    let _ = writeln!(
+        s,
+        "{:<6} {:<16} {:<18} {:<20} {:>26} {:>18} {:>8}",
+        "leg", "steering", "wheel", "hub frame", "hub at home (m)", "nominal foot", "off (mm)"
+    );
+    let mut worst: f64 = 0.0;
+    for (i, l) in d.legs.iter().enumerate() {
+        // The virtual centre starts at the pelvis (at the origin here).
+        let h = hubs[i];
+        let off = ((h.x - l.nominal_foot.x).powi(2) + (h.y - l.nominal_foot.y).powi(2)).sqrt();
+        worst = worst.max(off);
+        let steering = l
+            .steering
+            .map_or("fixed wheel".to_owned(), |j| r.kin.joint_name(j).to_owned());
+        let _ = writeln!(
+            s,
+            "{:<6} {:<16} {:<18} {:<20} ({:+.3}, {:+.3}, {:+.3}) ({:+.3}, {:+.3}) {:>8.1}",
+            l.name,
+            steering,
+            r.kin.joint_name(l.wheel),
+            r.kin.frame_name(l.hub),
+            hubs[i].x,
+            hubs[i].y,
+            hubs[i].z,
+            l.nominal_foot.x,
+            l.nominal_foot.y,
+            1e3 * off
+        );
+    }
+    if worst > 0.01 {
+        let _ = writeln!(
+            s,
+            "warning: the nominal stance is {:.0} mm from the hubs of the home posture (relative to the pelvis)",
+            1e3 * worst
+        );
+    }
+    let m = r.planner_model().map_err(|e| e.to_string())?;
+    let lim = &r.description.limits;
+    for (name, v) in lim.named() {
+        let _ = writeln!(s, "{name} = {v}");
+    }
+    let _ = writeln!(
+        s,
+        "planner: {} legs, lift sequence {:?}",
+        m.n_legs(),
+        d.lift_sequence
+            .iter()
+            .map(|&i| d.legs[i].name.as_str())
+            .collect::<Vec<_>>()
+    );
+    Controller::new(r.kin.clone(), d.clone(), ControllerSettings::default())
+        .map_err(|e| format!("the controller refuses the robot: {e}"))?;
+    let _ = writeln!(s, "the controller builds for it");
+    Ok(s)
 }

@@ -29,6 +29,13 @@ pub struct RunArgs {
     /// Sensing range of the perception (m).
     #[arg(long, default_value_t = 2.5)]
     pub sensing_range: f64,
+    /// The robot's description file (TOML; `robot/descriptions/` has Centauro, Unitree B2-W and
+    /// Go2-W). Default: each scenario's `robot`, else Pholus.
+    #[arg(long)]
+    pub robot: Option<PathBuf>,
+    /// A URDF overriding the description's `urdf` (relative to the working directory).
+    #[arg(long)]
+    pub urdf: Option<PathBuf>,
     /// No plots (CSV and summary only).
     #[arg(long)]
     pub no_plots: bool,
@@ -88,10 +95,23 @@ fn run_inner(args: &RunArgs) -> Result<bool, String> {
     options.closed_loop.perception.smoothing = args.perception_smoothing;
     options.closed_loop.perception.range = args.sensing_range;
     options.progress = Some(progress);
+    options.robot = crate::robots::RobotSpec {
+        description: args.robot.clone(),
+        urdf: args.urdf.clone(),
+    };
     let mut rows = Vec::new();
     let mut all_passed = true;
     for s in &scenarios {
-        eprintln!("running {} ({} s simulated)", s.name, s.duration());
+        let robot = run::robot_spec(s, &options);
+        eprintln!(
+            "running {} ({} s simulated) on {}",
+            s.name,
+            s.duration(),
+            robot
+                .description
+                .as_ref()
+                .map_or("pholus".to_owned(), |p| p.display().to_string())
+        );
         let result = run::run_scenario(s, &options).map_err(|e| e.to_string())?;
         let dir = args.out.join(&s.name);
         run::output::write_all(&result, &dir, !args.no_plots)?;

@@ -8,7 +8,7 @@ use serde::{Deserialize, Serialize};
 /// ```toml
 /// [checks]
 /// max_tilt_deg = 10.0          # |roll|, |pitch| of the pelvis (deg)
-/// base_height = [0.6, 1.3]     # pelvis height above the ground (m)
+/// base_height = [0.6, 1.3]     # pelvis height above the ground (m); default: 0.65-1.4 x home
 /// end_x_min = 2.2              # the base ends at least this far along x (m), past the obstacle
 /// max_displacement = 0.03      # base displacement from start to end (m), for the moonwalk
 /// com_rms_max = 0.02           # measured vs planned CoM (m RMS)
@@ -23,8 +23,9 @@ use serde::{Deserialize, Serialize};
 pub struct Checks {
     /// Largest |roll| or |pitch| of the pelvis (deg). Default 10.
     pub max_tilt_deg: f64,
-    /// Allowed pelvis height above the ground (m). Default [0.6, 1.3].
-    pub base_height: [f64; 2],
+    /// Allowed pelvis height above the ground (m). Default `None`: 0.65 to 1.4 times the robot's
+    /// pelvis height at its home posture ([`HOME_HEIGHT_BAND`]; Pholus: 0.60 to 1.30 m).
+    pub base_height: Option<[f64; 2]>,
     /// The base must end at least this far along x (m). Default none.
     pub end_x_min: Option<f64>,
     /// The base must end within this distance of its start (m). Default none.
@@ -43,11 +44,25 @@ pub struct Checks {
     pub max_swings: Option<usize>,
 }
 
+/// The default band of the pelvis height, as fractions of its height at the home posture.
+pub const HOME_HEIGHT_BAND: [f64; 2] = [0.65, 1.4];
+
+impl Checks {
+    /// The pelvis height band (m) for a robot whose pelvis stands `home_height` above the ground
+    /// at its home posture.
+    pub fn base_height_band(&self, home_height: f64) -> [f64; 2] {
+        self.base_height.unwrap_or([
+            HOME_HEIGHT_BAND[0] * home_height,
+            HOME_HEIGHT_BAND[1] * home_height,
+        ])
+    }
+}
+
 impl Default for Checks {
     fn default() -> Self {
         Self {
             max_tilt_deg: 10.0,
-            base_height: [0.6, 1.3],
+            base_height: None,
             end_x_min: None,
             max_displacement: None,
             com_rms_max: 0.02,

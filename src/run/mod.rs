@@ -2,7 +2,8 @@
 //! trace, checks and figures.
 //!
 //! [`run_scenario`] builds the [`ClosedLoop`] (physics at 1 kHz, controller at 200 Hz, state
-//! estimator, perception) for Pholus, plays the scenario's command timeline, and records per
+//! estimator, perception) for the robot of [`RunOptions::robot`] (else the scenario's `robot`,
+//! else Pholus; see [`crate::robot`]), plays the scenario's command timeline, and records per
 //! control tick the three curves of paper Fig. 6 for the CoM and every wheel hub: *planned*
 //! (the MPC's CoM and the planner's hubs, the IK's targets), *IK* (forward kinematics of the IK's
 //! configuration) and *measured* (the simulator's ground truth). [`ScenarioResult`] then holds
@@ -11,11 +12,12 @@
 pub mod checks;
 pub mod output;
 
+use crate::robots::{AnyRobot, Robot, RobotSpec};
 use crate::scenario::{Scenario, ScenarioError};
 use checks::{CheckOutcome, Checks};
 use hylo_locomotion::controller::{ControlMode, ControllerSettings};
 use hylo_locomotion::footstep::GaitGraph;
-use hylo_robot::{Kinematics, PholusModel, Placements};
+use hylo_robot::{Kinematics, Placements};
 use hylo_sim::{ClosedLoop, ClosedLoopSettings, ContactPartner, ObstacleFace, StateSource};
 use nalgebra::Vector3;
 use serde::Serialize;
@@ -23,7 +25,7 @@ use std::path::{Path, PathBuf};
 
 /// The project's Pholus URDF.
 pub fn pholus_urdf() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("robot/urdf/pholus.urdf")
+    PathBuf::from(hylo_robot::PHOLUS_URDF_PATH)
 }
 
 /// Why a run could not be made (a failed check is not an error: it is in the result).
@@ -48,6 +50,9 @@ pub enum RunError {
         /// What is wrong.
         message: String,
     },
+    /// The robot's description or URDF.
+    #[error("{0}")]
+    Robot(#[from] crate::robots::RobotError),
     /// The closed loop refused its set-up or a step.
     #[error("closed loop: {0}")]
     ClosedLoop(#[from] hylo_sim::ClosedLoopError),
@@ -60,6 +65,10 @@ pub struct RunOptions {
     pub controller: ControllerSettings,
     /// Physics, estimator, perception.
     pub closed_loop: ClosedLoopSettings,
+    /// The robot (`hylo run --robot FILE [--urdf FILE]`): a description given here wins over the
+    /// scenario's `robot`; none anywhere: Pholus. The URDF given here overrides the
+    /// description's.
+    pub robot: RobotSpec,
     /// Called with the fraction done, now and then.
     pub progress: Option<fn(&str, f64)>,
 }
@@ -195,6 +204,8 @@ pub struct Figures {
 pub struct ScenarioResult {
     /// The scenario.
     pub scenario: Scenario,
+    /// The robot's name (its description's).
+    pub robot: String,
     /// Leg names, leg order.
     pub legs: Vec<String>,
     /// The trace.
@@ -214,18 +225,43 @@ impl ScenarioResult {
     }
 }
 
-/// Runs `scenario` closed loop on Pholus.
+/// The robot a run of `scenario` with `options` is for: [`RunOptions::robot`]'s description,
+/// else the scenario's `robot` (relative to the scenario file), else Pholus.
+pub fn robot_spec(scenario: &Scenario, options: &RunOptions) -> RobotSpec {
+    RobotSpec {
+        description: options
+            .robot
+            .description
+            .clone()
+            .or_else(|| scenario.robot_path()),
+        urdf: options.robot.urdf.clone(),
+    }
+}
+
+/// Runs `scenario` closed loop on its robot ([`robot_spec`]).
 ///
 /// # Errors
 /// [`RunError`] when a file or the set-up is refused; failed checks are in the result.
 pub fn run_scenario(scenario: &Scenario, options: &RunOptions) -> Result<ScenarioResult, RunError> {
+    match crate::robots::load(&robot_spec(scenario, options))? {
+        AnyRobot::Generated(robot) => run_scenario_on(scenario, options, &robot),
+        AnyRobot::Runtime(robot) => run_scenario_on(scenario, options, &robot),
+    }
+}
+
+/// Runs `scenario` closed loop on `robot`.
+///
+/// # Errors
+/// As [`run_scenario`].
+pub fn run_scenario_on<K: Kinematics + Clone>(
+    scenario: &Scenario,
+    options: &RunOptions,
+    robot: &Robot<K>,
+) -> Result<ScenarioResult, RunError> {
     let checks = scenario_checks(scenario)?;
     let terrain = scenario.build_terrain()?;
-    let kin = PholusModel;
-    let description = crate::open_loop::pholus_description().map_err(|message| RunError::File {
-        file: "robot/urdf/pholus.toml".into(),
-        message,
-    })?;
+    let kin = robot.kin.clone();
+    let description = robot.resolved.clone();
     let legs: Vec<String> = description.legs.iter().map(|l| l.name.clone()).collect();
     let hub_frames: Vec<_> = description.legs.iter().map(|l| l.hub).collect();
     let wheel_joints: Vec<_> = description.legs.iter().map(|l| l.wheel).collect();
@@ -233,7 +269,7 @@ pub fn run_scenario(scenario: &Scenario, options: &RunOptions) -> Result<Scenari
     controller_settings.planner = scenario.planner_settings_over(&controller_settings.planner);
     let start = (scenario.start.x, scenario.start.y, scenario.start.yaw);
     let mut cl = ClosedLoop::new(
-        &pholus_urdf(),
+        &robot.urdf,
         kin,
         description,
         controller_settings,
@@ -248,13 +284,16 @@ pub fn run_scenario(scenario: &Scenario, options: &RunOptions) -> Result<Scenari
         .map(|j| (0..cl.sim().wheel_count()).find(|&w| cl.sim().wheel_joint(w) == j.index()))
         .collect();
     let mut gait_graph = GaitGraph::for_model(cl.controller().planner().model());
-    let mut ws = PholusModel.new_workspace();
+    let fk_model = robot.kin.clone();
+    let mut ws = fk_model.new_workspace();
     let dt = cl.control_dt();
     let ticks = (scenario.duration() / dt).round() as usize;
     let mut samples = Vec::with_capacity(ticks);
     let mut figures = Figures::default();
     let start_base = cl.sim().ground_truth().q[..3].to_vec();
     let ground = terrain.ground_height();
+    // Standing at home on the ground: the pelvis height the default band is relative to.
+    let home_height = start_base[2] - ground;
     let wall = std::time::Instant::now();
     let mut tick_time = 0.0;
     for k in 0..ticks {
@@ -281,7 +320,7 @@ pub fn run_scenario(scenario: &Scenario, options: &RunOptions) -> Result<Scenari
         // Planned and IK curves.
         let targets = cl.controller().ik_targets().clone();
         let q_ik = cl.controller().commanded_configuration().to_vec();
-        let fk = PholusModel
+        let fk = fk_model
             .forward_kinematics(&mut ws, &q_ik)
             .map_err(|e| RunError::File {
                 file: "IK configuration".into(),
@@ -366,9 +405,10 @@ pub fn run_scenario(scenario: &Scenario, options: &RunOptions) -> Result<Scenari
         wall_time,
         tick_time,
     );
-    let checks = evaluate(&checks, &figures);
+    let checks = evaluate(&checks, &figures, home_height);
     Ok(ScenarioResult {
         scenario: scenario.clone(),
+        robot: robot.description.name.clone(),
         legs,
         samples,
         gait_graph,
@@ -496,7 +536,8 @@ fn summarise(
     };
 }
 
-fn evaluate(c: &Checks, f: &Figures) -> Vec<CheckOutcome> {
+fn evaluate(c: &Checks, f: &Figures, home_height: f64) -> Vec<CheckOutcome> {
+    let band = c.base_height_band(home_height);
     let mut out = vec![
         CheckOutcome::at_most(
             "no fall: max |roll|, |pitch| (deg)",
@@ -506,13 +547,9 @@ fn evaluate(c: &Checks, f: &Figures) -> Vec<CheckOutcome> {
         CheckOutcome::at_least(
             "no fall: lowest pelvis height (m)",
             f.base_height_range[0],
-            c.base_height[0],
+            band[0],
         ),
-        CheckOutcome::at_most(
-            "highest pelvis height (m)",
-            f.base_height_range[1],
-            c.base_height[1],
-        ),
+        CheckOutcome::at_most("highest pelvis height (m)", f.base_height_range[1], band[1]),
         CheckOutcome::at_most(
             "CoM measured vs planned (m RMS)",
             f.com.measured_vs_planned,

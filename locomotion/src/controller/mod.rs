@@ -204,28 +204,7 @@ impl<K: Kinematics> Controller<K> {
             }
         };
 
-        let names: Vec<&str> = description.legs.iter().map(|l| l.name.as_str()).collect();
-        let feet: Vec<Vector2<f64>> = description.legs.iter().map(|l| l.nominal_foot).collect();
-        let mut pm = PlannerModel::new(
-            &names,
-            &feet,
-            &description.lift_sequence,
-            r,
-            description.wheel_width,
-        )
-        .map_err(PlannerError::from)?;
-        let lim = description.limits;
-        pm.min_foot_distance.fill(lim.min_foot_distance);
-        pm.max_foot_distance.fill(lim.max_foot_distance);
-        pm.max_vertical_speed = lim.max_vertical_foot_speed;
-        pm.max_lift_height = lim.max_lift_height;
-        pm.max_linear_speed = lim.max_linear_speed;
-        pm.max_angular_speed = lim.max_angular_speed;
-        pm.max_steering_rate = lim.max_steering_rate;
-        pm.max_linear_acceleration = settings.max_linear_acceleration;
-        pm.max_angular_acceleration = settings.max_angular_acceleration;
-        pm.max_braking_deceleration = settings.max_braking_deceleration;
-        pm.validate().map_err(PlannerError::from)?;
+        let pm = PlannerModel::from_description(&description).map_err(PlannerError::from)?;
         let planner = HybridPlanner::with_capacity(&pm, &settings.planner, settings.max_obstacles)?;
 
         let mut mpc_settings = settings.mpc.clone();

@@ -49,12 +49,6 @@ pub struct ControllerSettings {
     /// How far a measured joint may lie outside its URDF limits before the state is refused (rad or
     /// m, default 0.05).
     pub joint_limit_tolerance: f64,
-    /// Base acceleration limit of the command (m/s², default 0.5).
-    pub max_linear_acceleration: f64,
-    /// Yaw acceleration limit of the command (rad/s², default 1.0).
-    pub max_angular_acceleration: f64,
-    /// Braking deceleration (m/s², default 1.0).
-    pub max_braking_deceleration: f64,
     /// The nominal CoM height above the supporting feet (m); `None` (default): the model's, at the
     /// home posture. *Setup-only.*
     pub nominal_com_height: Option<f64>,
@@ -99,9 +93,6 @@ impl Default for ControllerSettings {
             rate: 200.0,
             max_state_age: 0.05,
             joint_limit_tolerance: 0.05,
-            max_linear_acceleration: 0.5,
-            max_angular_acceleration: 1.0,
-            max_braking_deceleration: 1.0,
             nominal_com_height: None,
             max_obstacles: 16,
             base_feedback: BaseFeedback::default(),
@@ -160,13 +151,7 @@ impl ControllerSettings {
                 });
             }
         }
-        let positive = [
-            ("rate", self.rate),
-            ("max_state_age", self.max_state_age),
-            ("max_linear_acceleration", self.max_linear_acceleration),
-            ("max_angular_acceleration", self.max_angular_acceleration),
-            ("max_braking_deceleration", self.max_braking_deceleration),
-        ];
+        let positive = [("rate", self.rate), ("max_state_age", self.max_state_age)];
         for (name, v) in positive {
             if !(v.is_finite() && v > 0.0) {
                 return Err(ControllerSettingsError::OutOfRange {

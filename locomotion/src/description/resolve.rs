@@ -77,12 +77,13 @@ pub struct ResolvedLeg {
     pub name: String,
     /// The wheel-hub frame.
     pub hub: FrameId,
-    /// The steering joint.
-    pub steering: JointId,
+    /// The steering joint; `None` for a fixed wheel (its heading is the body's; the robot turns
+    /// by skid steering).
+    pub steering: Option<JointId>,
     /// The wheel spin joint.
     pub wheel: JointId,
-    /// Index of the steering joint in v.
-    pub steering_v: usize,
+    /// Index of the steering joint in v (`None` for a fixed wheel).
+    pub steering_v: Option<usize>,
     /// Index of the wheel joint in v.
     pub wheel_v: usize,
     /// Index of the wheel joint in q.
@@ -112,6 +113,8 @@ pub struct ResolvedDescription {
     pub name: String,
     /// The pelvis (floating-base) frame.
     pub pelvis: FrameId,
+    /// The frame the IMU reports.
+    pub imu: FrameId,
     /// Wheel radius r (m).
     pub wheel_radius: f64,
     /// Wheel width (m).
@@ -133,6 +136,11 @@ impl ResolvedDescription {
     /// Number of legs.
     pub fn n_legs(&self) -> usize {
         self.legs.len()
+    }
+
+    /// Whether leg `leg` has a steering joint (false: a fixed wheel).
+    pub fn steers(&self, leg: usize) -> bool {
+        self.legs[leg].steering.is_some()
     }
 
     /// Whether v-index `i` is a wheel's spin joint.
@@ -171,6 +179,7 @@ impl RobotDescription {
             return Err(bad("wheel.width", "must be a positive number of metres"));
         }
         let pelvis = frame(model, "pelvis_frame", &self.pelvis_frame)?;
+        let imu = frame(model, "imu_frame", &self.imu_frame)?;
         let mut roles: Vec<(JointId, String)> = Vec::new();
         let mut claim = |joint: JointId, role: String| -> Result<(), DescriptionError> {
             if let Some((_, first)) = roles.iter().find(|(j, _)| *j == joint) {
@@ -187,8 +196,12 @@ impl RobotDescription {
         let mut legs = Vec::with_capacity(self.legs.len());
         for (i, leg) in self.legs.iter().enumerate() {
             let field = |f: &str| format!("legs[{i}].{f}");
-            let hub = frame(model, &field("hub_frame"), &leg.hub_frame)?;
-            let steering = joint(model, &field("steering_joint"), &leg.steering_joint)?;
+            let hub = frame(model, &field("hub_frame"), &self.hub_frame_name(i))?;
+            let steering = if leg.steering_joint.is_empty() {
+                None
+            } else {
+                Some(joint(model, &field("steering_joint"), &leg.steering_joint)?)
+            };
             let spin = joint(model, &field("wheel_joint"), &leg.wheel_joint)?;
             let kind = model.joint_kind(spin);
             if kind != JointKind::Continuous {
@@ -199,16 +212,18 @@ impl RobotDescription {
                     expected: "continuous",
                 });
             }
-            let kind = model.joint_kind(steering);
-            if !kind.is_rotational() {
-                return Err(DescriptionError::WrongJointKind {
-                    field: field("steering_joint"),
-                    name: leg.steering_joint.clone(),
-                    kind: kind.urdf_name(),
-                    expected: "revolute",
-                });
+            if let Some(steering) = steering {
+                let kind = model.joint_kind(steering);
+                if !kind.is_rotational() {
+                    return Err(DescriptionError::WrongJointKind {
+                        field: field("steering_joint"),
+                        name: leg.steering_joint.clone(),
+                        kind: kind.urdf_name(),
+                        expected: "revolute",
+                    });
+                }
+                claim(steering, field("steering_joint"))?;
             }
-            claim(steering, field("steering_joint"))?;
             claim(spin, field("wheel_joint"))?;
             let [x, y] = leg.nominal_foot;
             if !(x.is_finite() && y.is_finite()) {
@@ -219,7 +234,7 @@ impl RobotDescription {
                 hub,
                 steering,
                 wheel: spin,
-                steering_v: model.joint_idx_v(steering),
+                steering_v: steering.map(|j| model.joint_idx_v(j)),
                 wheel_v: model.joint_idx_v(spin),
                 wheel_q: model.joint_idx_q(spin),
                 nominal_foot: Vector2::new(x, y),
@@ -290,18 +305,7 @@ impl RobotDescription {
             seq
         };
         let lim = self.limits;
-        for (name, v) in [
-            ("limits.min_foot_distance", lim.min_foot_distance),
-            ("limits.max_foot_distance", lim.max_foot_distance),
-            (
-                "limits.max_vertical_foot_speed",
-                lim.max_vertical_foot_speed,
-            ),
-            ("limits.max_lift_height", lim.max_lift_height),
-            ("limits.max_linear_speed", lim.max_linear_speed),
-            ("limits.max_angular_speed", lim.max_angular_speed),
-            ("limits.max_steering_rate", lim.max_steering_rate),
-        ] {
+        for (name, v) in lim.named() {
             if !(v.is_finite() && v > 0.0) {
                 return Err(bad(name, "must be a positive number"));
             }
@@ -318,6 +322,7 @@ impl RobotDescription {
             limits: lim,
             name: self.name.clone(),
             pelvis,
+            imu,
             wheel_radius: wheel.radius,
             wheel_width: wheel.width,
             legs,

@@ -3,6 +3,8 @@
 
 use nalgebra::Vector2;
 
+use crate::description::{LocomotionLimits, ResolvedDescription};
+
 /// Bad model data.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum ModelError {
@@ -37,43 +39,46 @@ pub struct PlannerModel {
     /// Nominal foot configuration $\mathbf L_i$ (paper Eq. 6): contact points relative to the
     /// virtual centre in its heading frame (m). The virtual centre is their centroid (paper Eq. 4).
     pub nominal_feet: Vec<Vector2<f64>>,
+    /// Per leg, whether it has a steering joint. A leg without one is a **fixed wheel**: its
+    /// heading is the body's, and the robot turns by skid steering (Unitree B2-W, Go2-W).
+    pub steers: Vec<bool>,
     /// Lift sequence of the periodic gaits (walk, moonwalk), as leg indices (Pholus: LF → RH → RF →
     /// LH, paper Sec. II-A-2).
     pub lift_sequence: Vec<usize>,
-    /// Wheel radius r (m). Pholus: 0.078.
+    /// Wheel radius r (m).
     pub wheel_radius: f64,
-    /// Wheel width (m). Pholus: 0.07.
+    /// Wheel width (m).
     pub wheel_width: f64,
     /// $\underline L_{ij}$ of paper Eq. 2, row-major n×n (m; diagonal unused).
     pub min_foot_distance: Vec<f64>,
     /// $\bar L_{ij}$ of paper Eq. 2, row-major n×n (m; diagonal unused).
     pub max_foot_distance: Vec<f64>,
-    /// $\dot r^z_{max}$ of paper Eq. 7: maximum vertical foot speed (m/s). Default 0.3.
+    /// $\dot r^z_{max}$ of paper Eq. 7: maximum vertical foot speed (m/s).
     pub max_vertical_speed: f64,
-    /// Highest a foot can be lifted above the surface it leaves or lands on (m). Pholus: 0.25.
+    /// Highest a foot can be lifted above the surface it leaves or lands on (m).
     pub max_lift_height: f64,
-    /// Limit of the commanded linear speed $|\dot{\mathbf r}_0|$ (m/s). Default 1.0.
+    /// Limit of the commanded linear speed $|\dot{\mathbf r}_0|$ (m/s).
     pub max_linear_speed: f64,
-    /// Limit of the commanded yaw rate $|\omega|$ (rad/s). Default 1.0.
+    /// Limit of the commanded yaw rate $|\omega|$ (rad/s).
     pub max_angular_speed: f64,
-    /// Linear acceleration limit of the virtual centre (m/s²). Default 0.5.
+    /// Linear acceleration limit of the virtual centre (m/s²).
     pub max_linear_acceleration: f64,
-    /// Angular acceleration limit of the virtual centre (rad/s²). Default 1.0.
+    /// Angular acceleration limit of the virtual centre (rad/s²).
     pub max_angular_acceleration: f64,
-    /// Deceleration used to brake (stop command, emergency before an obstacle) (m/s²). Default 1.5.
+    /// Deceleration used to brake (stop command, emergency before an obstacle) (m/s²).
     pub max_braking_deceleration: f64,
-    /// Steering rate limit of each wheel (rad/s). Default 3.0.
+    /// Steering rate limit of each wheel (rad/s).
     pub max_steering_rate: f64,
     /// Speed limit of a foot's movement $\dot{\mathbf l}_i$ relative to the virtual centre when the
-    /// support shape changes while driving (m/s). Default 0.1.
+    /// support shape changes while driving (m/s).
     pub max_stance_speed: f64,
-    /// Acceleration limit of that movement (m/s²). Default 0.2.
+    /// Acceleration limit of that movement (m/s²).
     pub max_stance_acceleration: f64,
 }
 
 impl PlannerModel {
-    /// A model with the given legs and nominal feet, the default limits and Eq. 2 distances of
-    /// `0.6 ×` the smallest and `1.6 ×` the largest nominal distance between two feet.
+    /// A model with the given legs, nominal feet and hardware limits (every leg steering); Eq. 2
+    /// distances the same for every pair of legs.
     ///
     /// # Errors
     /// [`ModelError`] for inconsistent data.
@@ -83,62 +88,71 @@ impl PlannerModel {
         lift_sequence: &[usize],
         wheel_radius: f64,
         wheel_width: f64,
+        limits: &LocomotionLimits,
     ) -> Result<Self, ModelError> {
         let n = nominal_feet.len();
-        let mut dmin = f64::INFINITY;
-        let mut dmax: f64 = 0.0;
-        for i in 0..n {
-            for j in 0..n {
-                if i != j {
-                    let d = (nominal_feet[i] - nominal_feet[j]).norm();
-                    dmin = dmin.min(d);
-                    dmax = dmax.max(d);
-                }
-            }
-        }
-        if n == 1 {
-            dmin = 1.0;
-            dmax = 1.0;
-        }
         let m = Self {
             leg_names: leg_names.iter().map(|s| s.to_string()).collect(),
             nominal_feet: nominal_feet.to_vec(),
+            steers: vec![true; n],
             lift_sequence: lift_sequence.to_vec(),
             wheel_radius,
             wheel_width,
-            min_foot_distance: vec![0.6 * dmin; n * n],
-            max_foot_distance: vec![1.6 * dmax; n * n],
-            max_vertical_speed: 0.3,
-            max_lift_height: 0.25,
-            max_linear_speed: 1.0,
-            max_angular_speed: 1.0,
-            max_linear_acceleration: 0.5,
-            max_angular_acceleration: 1.0,
-            max_braking_deceleration: 1.5,
-            max_steering_rate: 3.0,
-            max_stance_speed: 0.1,
-            max_stance_acceleration: 0.2,
+            min_foot_distance: vec![limits.min_foot_distance; n * n],
+            max_foot_distance: vec![limits.max_foot_distance; n * n],
+            max_vertical_speed: limits.max_vertical_foot_speed,
+            max_lift_height: limits.max_lift_height,
+            max_linear_speed: limits.max_linear_speed,
+            max_angular_speed: limits.max_angular_speed,
+            max_linear_acceleration: limits.max_linear_acceleration,
+            max_angular_acceleration: limits.max_angular_acceleration,
+            max_braking_deceleration: limits.max_braking_deceleration,
+            max_steering_rate: limits.max_steering_rate,
+            max_stance_speed: limits.max_stance_speed,
+            max_stance_acceleration: limits.max_stance_acceleration,
         };
         m.validate()?;
         Ok(m)
     }
 
-    /// Pholus (paper Fig. 1): legs LF, RF, LH, RH, nominal feet at (±0.25, ±0.222) m around the
-    /// virtual centre (the wheel centres of `robot/urdf/pholus.urdf`), wheels of radius 0.078 m and
-    /// width 0.07 m, lift sequence LF → RH → RF → LH, leg lift capability 0.25 m.
+    /// The planner's model of a robot from its resolved description (the one source of the
+    /// robot's facts): legs, nominal stance $\mathbf L_i$, which legs steer, wheels, lift
+    /// sequence and `[limits]`.
+    ///
+    /// # Errors
+    /// [`ModelError`] when the description's figures are inconsistent (e.g. the nominal stance
+    /// breaks its own Eq. 2 distances).
+    pub fn from_description(d: &ResolvedDescription) -> Result<Self, ModelError> {
+        let names: Vec<&str> = d.legs.iter().map(|l| l.name.as_str()).collect();
+        let feet: Vec<Vector2<f64>> = d.legs.iter().map(|l| l.nominal_foot).collect();
+        let mut m = Self::new(
+            &names,
+            &feet,
+            &d.lift_sequence,
+            d.wheel_radius,
+            d.wheel_width,
+            &d.limits,
+        )?;
+        m.steers = d.legs.iter().map(|l| l.steering.is_some()).collect();
+        Ok(m)
+    }
+
+    /// Pholus's model (paper Fig. 1), from `robot/urdf/pholus.toml` resolved against the
+    /// generated kinematics (feature `toml`).
+    ///
+    /// # Panics
+    /// Never for the shipped file (tests resolve it).
+    #[cfg(feature = "toml")]
     pub fn pholus() -> Self {
-        let feet = [
-            Vector2::new(0.25, 0.222),
-            Vector2::new(0.25, -0.222),
-            Vector2::new(-0.25, 0.222),
-            Vector2::new(-0.25, -0.222),
-        ];
-        let mut m = Self::new(&["LF", "RF", "LH", "RH"], &feet, &[0, 3, 1, 2], 0.078, 0.07)
-            .expect("the Pholus model is consistent");
-        // Wheels must stay apart (two footprint radii plus a gap) and within the legs' reach.
-        m.min_foot_distance.fill(0.2);
-        m.max_foot_distance.fill(1.0);
-        m
+        let d = crate::description::RobotDescription::pholus()
+            .resolve(&hylo_robot::PholusModel)
+            .unwrap_or_else(|e| panic!("robot/urdf/pholus.toml: {e}"));
+        Self::from_description(&d).unwrap_or_else(|e| panic!("robot/urdf/pholus.toml: {e}"))
+    }
+
+    /// Whether leg `i` is a fixed wheel (no steering joint: its heading is the body's).
+    pub fn is_fixed_wheel(&self, i: usize) -> bool {
+        !self.steers[i]
     }
 
     /// Number of legs n (paper Eq. 1).
@@ -172,7 +186,7 @@ impl PlannerModel {
     /// [`ModelError`] naming the problem.
     pub fn validate(&self) -> Result<(), ModelError> {
         let n = self.nominal_feet.len();
-        if n == 0 || self.leg_names.len() != n {
+        if n == 0 || self.leg_names.len() != n || self.steers.len() != n {
             return Err(ModelError::LegCount {
                 names: self.leg_names.len(),
                 feet: n,
@@ -245,21 +259,37 @@ impl PlannerModel {
 mod tests {
     use super::*;
 
-    #[test]
-    fn pholus_is_valid() {
-        let m = PlannerModel::pholus();
-        assert_eq!(m.n_legs(), 4);
-        assert_eq!(m.leg_index("RH"), Some(3));
-        assert!(m.validate().is_ok());
+    fn limits() -> LocomotionLimits {
+        LocomotionLimits {
+            min_foot_distance: 0.1,
+            max_foot_distance: 1.0,
+            max_vertical_foot_speed: 0.3,
+            max_lift_height: 0.2,
+            max_linear_speed: 1.0,
+            max_angular_speed: 1.0,
+            max_linear_acceleration: 0.5,
+            max_angular_acceleration: 1.0,
+            max_braking_deceleration: 1.0,
+            max_steering_rate: 3.0,
+            max_stance_speed: 0.1,
+            max_stance_acceleration: 0.2,
+        }
     }
 
     #[test]
     fn bad_models_are_refused() {
         let f = [Vector2::new(0.3, 0.0), Vector2::new(-0.3, 0.0)];
-        assert!(PlannerModel::new(&["A", "B"], &f, &[0, 0], 0.1, 0.05).is_err());
-        assert!(PlannerModel::new(&["A"], &f, &[0, 1], 0.1, 0.05).is_err());
-        assert!(PlannerModel::new(&["A", "B"], &f, &[1, 0], -0.1, 0.05).is_err());
+        let l = limits();
+        assert!(PlannerModel::new(&["A", "B"], &f, &[0, 0], 0.1, 0.05, &l).is_err());
+        assert!(PlannerModel::new(&["A"], &f, &[0, 1], 0.1, 0.05, &l).is_err());
+        assert!(PlannerModel::new(&["A", "B"], &f, &[1, 0], -0.1, 0.05, &l).is_err());
+        // Feet closer than the Eq. 2 minimum.
+        let near = LocomotionLimits {
+            min_foot_distance: 0.7,
+            ..l
+        };
+        assert!(PlannerModel::new(&["A", "B"], &f, &[1, 0], 0.1, 0.05, &near).is_err());
         // A biped and a hexapod are fine.
-        assert!(PlannerModel::new(&["A", "B"], &f, &[1, 0], 0.1, 0.05).is_ok());
+        assert!(PlannerModel::new(&["A", "B"], &f, &[1, 0], 0.1, 0.05, &l).is_ok());
     }
 }

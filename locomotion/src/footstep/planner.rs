@@ -1310,8 +1310,9 @@ impl HybridPlanner {
         }
         let s = &self.settings;
         let mut worst: f64 = 0.0;
-        for leg in &self.legs {
-            if leg.swing {
+        for (i, leg) in self.legs.iter().enumerate() {
+            // A fixed wheel cannot be aligned: it heads where the body does.
+            if leg.swing || self.model.is_fixed_wheel(i) {
                 continue;
             }
             let v = point_velocity(self.pose.theta, target, &leg.l, &Vector2::zeros());
@@ -1327,12 +1328,18 @@ impl HybridPlanner {
     }
 
     /// Steering: each wheel toward its foot velocity (or the commanded direction when slow),
-    /// rate-limited, never turning by more than 90° (reverse spin instead).
+    /// rate-limited, never turning by more than 90° (reverse spin instead). A fixed wheel heads
+    /// where the body does (skid steering).
     fn steer(&mut self, h: f64, target: &Twist, rolling: bool) {
         let rate = self.model.max_steering_rate;
         let thr = self.settings.steering_speed_threshold;
         let theta = self.pose.theta;
-        for leg in self.legs.iter_mut() {
+        for (i, leg) in self.legs.iter_mut().enumerate() {
+            if self.model.is_fixed_wheel(i) {
+                leg.heading = theta;
+                leg.heading_rate = self.xi.omega;
+                continue;
+            }
             let v = leg.vel.xy();
             let want = if (rolling || !leg.swing) && v.norm() >= thr {
                 Some(v.y.atan2(v.x))

@@ -206,15 +206,18 @@ pub fn build_ik_problem<P: Placements>(
         // steering: nᵀ J_ω v = ψ̇_ref + K_s (ψ_ref − ψ); heading measured in the plane ⟂ n
         let steer_row = base + 3;
         let upright_row = base + 4;
-        match wheel_forward(&spin, &n) {
-            Some(f) => {
+        // A fixed wheel (no steering joint) heads where the body does: no steering task, and its
+        // camber follows the leg (no upright task).
+        let steering = leg.steering;
+        match (steering, wheel_forward(&spin, &n)) {
+            (Some(_), Some(f)) => {
                 let psi = heading_about(&f, &n);
                 let e = wrap_angle(t.heading - psi);
                 angular_combination(&p.jac6, &n, row_mut(&mut p.task_a, nv, steer_row));
                 p.task_b[steer_row] = t.heading_rate + s.steering_gain * e;
                 p.task_w[steer_row] = ts * s.steering_weight;
             }
-            None => {
+            _ => {
                 p.task_w[steer_row] = 0.0;
                 p.task_b[steer_row] = 0.0;
             }
@@ -224,14 +227,22 @@ pub fn build_ik_problem<P: Placements>(
         // fixes the one redundant direction of a leg whose three pitch joints would otherwise
         // drift. The tilt a × n is removed by the tangential angular velocity of the hub:
         //   t_kᵀ J_ω v = K_u t_kᵀ (a × n),  k = 1, 2, t_k ⟂ n.
-        let a = fk.joint_axis(leg.steering).into_inner();
-        let tilt = a.cross(&n);
         let (t1, t2) = tangent_basis(&n);
         for (k, tk) in [t1, t2].iter().enumerate() {
             let row = upright_row + k;
-            angular_combination(&p.jac6, tk, row_mut(&mut p.task_a, nv, row));
-            p.task_b[row] = s.upright_gain * tk.dot(&tilt);
-            p.task_w[row] = ts * s.upright_weight;
+            match steering {
+                Some(joint) => {
+                    let a = fk.joint_axis(joint).into_inner();
+                    let tilt = a.cross(&n);
+                    angular_combination(&p.jac6, tk, row_mut(&mut p.task_a, nv, row));
+                    p.task_b[row] = s.upright_gain * tk.dot(&tilt);
+                    p.task_w[row] = ts * s.upright_weight;
+                }
+                None => {
+                    p.task_w[row] = 0.0;
+                    p.task_b[row] = 0.0;
+                }
+            }
         }
 
         if t.support {
@@ -239,6 +250,8 @@ pub fn build_ik_problem<P: Placements>(
             //   v_c = v_hub + (ω_hub + θ̇ s) × (−r n) = 0 along f and l, with f = s×n/|s×n|, l = n×f:
             //   fᵀ J_lin − r lᵀ J_ω − r |s×n| e_θ = 0      (forward speed = spin × radius)
             //   lᵀ J_lin + r fᵀ J_ω              = 0      (no lateral slip)
+            // A fixed wheel slides sideways when the robot turns by skid steering: its lateral
+            // row is relaxed (the foot task then decides its lateral motion).
             if let Some(f) = wheel_forward(&spin, &n) {
                 let l = n.cross(&f);
                 let e0 = ROLLING_ROWS * i;
@@ -253,7 +266,7 @@ pub fn build_ik_problem<P: Placements>(
                 }
                 p.a_eq[(e0, leg.wheel_v)] -= r * sxn_norm;
                 p.eq_active[e0] = true;
-                p.eq_active[e0 + 1] = true;
+                p.eq_active[e0 + 1] = steering.is_some();
             }
         }
     }

@@ -6,10 +6,7 @@ use clarabel::algebra::CscMatrix;
 use clarabel::solver::{
     DefaultSettingsBuilder, DefaultSolver, IPSolver, NonnegativeConeT, SolverStatus, ZeroConeT,
 };
-use hylo_locomotion::description::{
-    LegDescription, LocomotionLimits, PostureJoint, ResolvedDescription, RobotDescription,
-    WheelDescription,
-};
+use hylo_locomotion::description::{ResolvedDescription, RobotDescription};
 use hylo_locomotion::wbik::IkProblem;
 use hylo_robot::RobotModel;
 
@@ -23,63 +20,9 @@ pub fn pholus() -> RobotModel {
     RobotModel::from_urdf_file(pholus_urdf()).expect("pholus.urdf loads")
 }
 
-/// Pholus's description, as `robot/urdf/pholus.toml` states it (kept in sync by the front-end test
-/// that parses that file).
+/// Pholus's description: `robot/urdf/pholus.toml`, the one the front ends read.
 pub fn pholus_description() -> RobotDescription {
-    let leg = |name: &str, x: f64, y: f64| LegDescription {
-        name: name.into(),
-        hub_frame: format!("wheel_hub_{name}"),
-        steering_joint: format!("ankle_yaw_{name}"),
-        wheel_joint: format!("wheel_{name}"),
-        nominal_foot: [x, y],
-    };
-    let upper = [
-        ("torso_yaw", 0.0),
-        ("neck_yaw", 0.0),
-        ("neck_pitch", 0.0),
-        ("arm_l_1", 0.0),
-        ("arm_l_2", 0.15),
-        ("arm_l_3", 0.0),
-        ("arm_l_4", -0.4),
-        ("arm_l_5", 0.0),
-        ("arm_l_6", 0.0),
-        ("arm_l_7", 0.0),
-        ("arm_r_1", 0.0),
-        ("arm_r_2", -0.15),
-        ("arm_r_3", 0.0),
-        ("arm_r_4", -0.4),
-        ("arm_r_5", 0.0),
-        ("arm_r_6", 0.0),
-        ("arm_r_7", 0.0),
-    ];
-    RobotDescription {
-        name: "pholus".into(),
-        urdf: "pholus.urdf".into(),
-        pelvis_frame: "pelvis".into(),
-        wheel: WheelDescription {
-            radius: 0.078,
-            width: 0.07,
-        },
-        legs: vec![
-            leg("lf", 0.25, 0.222),
-            leg("rf", 0.25, -0.222),
-            leg("lh", -0.25, 0.222),
-            leg("rh", -0.25, -0.222),
-        ],
-        upper_body: upper
-            .iter()
-            .map(|&(j, p)| PostureJoint {
-                joint: j.into(),
-                position: p,
-            })
-            .collect(),
-        home: vec![],
-        lift_sequence: ["lf", "rh", "rf", "lh"]
-            .iter()
-            .map(|s| s.to_string())
-            .collect(),
-        limits: LocomotionLimits::default(),
-    }
+    RobotDescription::pholus()
 }
 
 /// Model and resolved description.

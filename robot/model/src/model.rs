@@ -1,5 +1,6 @@
 //! The kinematic tree: bodies, joints and frames.
 
+use crate::ModelError;
 use nalgebra::{IsometryMatrix3, Matrix3, Unit, Vector3};
 
 /// Whether the root body moves freely (a free-flyer) or is welded to the world.
@@ -327,6 +328,28 @@ impl RobotModel {
     /// The frame (URDF link) of that name.
     pub fn frame_id(&self, name: &str) -> Option<FrameId> {
         self.frames.iter().position(|f| f.name == name).map(FrameId)
+    }
+
+    /// Adds a frame named `name` at the origin of `joint` before its rotation: attached to the
+    /// joint's parent body at `parent_from_joint`. A wheel joint's such frame is the non-spinning
+    /// wheel hub that URDFs without a hub link lack. Set-up only; workspaces made before this call
+    /// do not place the new frame.
+    ///
+    /// # Errors
+    /// [`ModelError::DuplicateLink`] if a frame of that name exists.
+    pub fn add_joint_frame(&mut self, name: &str, joint: JointId) -> Result<FrameId, ModelError> {
+        if self.frame_id(name).is_some() {
+            return Err(ModelError::DuplicateLink(name.to_owned()));
+        }
+        let j = &self.joints[joint.0];
+        self.frames.push(Frame {
+            name: name.to_owned(),
+            body: j.parent,
+            body_from_frame: j.parent_from_joint,
+            is_body_frame: false,
+            link_mass: 0.0,
+        });
+        Ok(FrameId(self.frames.len() - 1))
     }
 
     /// The joints between the root and `body`, from `body` upwards (its own joint first).
