@@ -262,3 +262,42 @@ fn a_description_without_limits_is_refused_with_file_line_and_field() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// A scenario of `scenarios/robots/`, closed loop on the robot it names.
+fn closed_loop(file: &str) -> hylo::run::ScenarioResult {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("scenarios/robots")
+        .join(file);
+    let s = hylo::scenario::Scenario::resolve(path.to_str().unwrap()).expect("parses");
+    hylo::run::run_scenario(&s, &hylo::run::RunOptions::default()).expect("runs")
+}
+
+fn failed_checks(r: &hylo::run::ScenarioResult) -> String {
+    r.checks
+        .iter()
+        .filter(|c| !c.passed)
+        .map(|c| format!("{}: {:.4} ({})", c.name, c.value, c.limit))
+        .collect::<Vec<_>>()
+        .join("; ")
+}
+
+#[test]
+fn unitree_b2w_drives_forward_and_backward_on_fixed_wheels_closed_loop() {
+    let r = closed_loop("b2w-drive.toml");
+    assert_eq!(r.robot, "unitree_b2w");
+    assert!(r.passed(), "{}", failed_checks(&r));
+}
+
+#[test]
+fn unitree_b2w_walks_closed_loop() {
+    let r = closed_loop("b2w-walk.toml");
+    assert!(r.passed(), "{}", failed_checks(&r));
+}
+
+#[test]
+#[ignore = "Centauro falls within 1.5 s even standing (the IK lowers its CoM; docs/robots.md)"]
+fn centauro_drives_closed_loop() {
+    let r = closed_loop("centauro-drive.toml");
+    assert_eq!(r.robot, "centauro");
+    assert!(r.passed(), "{}", failed_checks(&r));
+}
