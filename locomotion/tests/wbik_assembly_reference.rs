@@ -149,7 +149,9 @@ fn reference<K: Kinematics, P: Placements>(
             }
             None => rows.push((vec![0.0; nv], 0.0, 0.0)),
         }
-        let a = fk.joint_axis(leg.steering).into_inner();
+        let a = fk
+            .joint_axis(leg.steering.expect("every Pholus leg steers"))
+            .into_inner();
         let tilt = a.cross(&n);
         let (t1, t2) = tangent_basis(&n);
         for tk in [t1, t2] {
