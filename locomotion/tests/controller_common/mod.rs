@@ -143,14 +143,17 @@ pub fn run(
                         e -= std::f64::consts::TAU;
                     }
                     stats.max_steering_error = stats.max_steering_error.max(e.abs());
-                    if std::env::var("HYLO_DEBUG").is_ok() && e.abs() > 0.05 {
+                    if let (true, Some(steering)) = (
+                        std::env::var("HYLO_DEBUG").is_ok() && e.abs() > 0.05,
+                        leg.steering,
+                    ) {
                         println!(
                             "t {t:.2} leg {i} err {:.4} heading plan {:+.3} ik {:+.3} ankle_yaw {:+.3} hip_yaw {:+.3} v {:+.3} {:+.3}",
                             (hub - targets.feet[i].position).norm(),
                             targets.feet[i].heading,
                             psi,
-                            q[7 + leg.steering.index()],
-                            q[7 + leg.steering.index() - 4],
+                            q[7 + steering.index()],
+                            q[7 + steering.index() - 4],
                             targets.feet[i].velocity.x,
                             targets.feet[i].velocity.y
                         );
