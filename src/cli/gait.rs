@@ -160,6 +160,8 @@ mod tests {
                     scenario: name.to_string(),
                     out: out.clone(),
                     rate: 200.0,
+                    robot: None,
+                    urdf: None,
                 };
                 assert_eq!(run(&args), 0, "{name}");
                 let bytes = std::fs::read(&out).unwrap();
@@ -182,12 +184,16 @@ mod tests {
             scenario: "no-such-scenario".into(),
             out: "x.svg".into(),
             rate: 200.0,
+            robot: None,
+            urdf: None,
         };
         assert_eq!(run(&args), 1);
         let args = GaitArgs {
             scenario: "walk".into(),
             out: std::env::temp_dir().join("x.pdf"),
             rate: 200.0,
+            robot: None,
+            urdf: None,
         };
         assert_eq!(run(&args), 1);
     }
