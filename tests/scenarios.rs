@@ -133,8 +133,9 @@ fn bound_balances_on_the_hind_axle_through_the_front_swing() {
 /// (or 2 s, if it does not come): the largest |pitch| (rad), the gap (s), and, at the lift-off,
 /// the measured capture point relative to the front axle, $(c - p) + (\dot c - \dot p)/\omega$
 /// (m, along x), and the planned speed of the hind wheels (m/s).
-fn bound_four_wheel_phase(touchdown_speed: f64) -> (f64, f64, Option<(f64, f64)>) {
+fn bound_four_wheel_phase(touchdown_speed: f64) -> (f64, f64, Option<(f64, f64)>, bool) {
     let r = run_with("bound", |o| o.controller.touchdown.speed = touchdown_speed);
+    let fell = r.figures.cut_short.is_some();
     let x = &r.samples;
     let lifted = |i: usize, a: usize, b: usize| !x[i].support[a] && !x[i].support[b];
     let up = (0..x.len())
@@ -167,7 +168,7 @@ fn bound_four_wheel_phase(touchdown_speed: f64) -> (f64, f64, Option<(f64, f64)>
         let speed = (x[i + 2].hubs[2][0].x - x[i - 2].hubs[2][0].x) / dt;
         ((c - p) + (dc - dp) / omega, speed)
     });
-    (pitch, x[end].time - x[down].time, at_lift)
+    (pitch, x[end].time - x[down].time, at_lift, fell)
 }
 
 /// The front pair lands on the far side of the plane and the robot, on four wheels again, carries
@@ -175,10 +176,10 @@ fn bound_four_wheel_phase(touchdown_speed: f64) -> (f64, f64, Option<(f64, f64)>
 /// pair at the commanded speed once the line support gap is over, with its capture point on the
 /// front axle; without the early-touchdown hold (the landing legs pressing the body up at the
 /// planned descent speed after the wheels met the ground early) it falls back over the hind axle
-/// right after the touchdown.
+/// right after the touchdown (the controller detects the fall and the run ends there).
 #[test]
 fn bound_lands_its_front_pair_and_moves_over_to_the_front_axle() {
-    let (pitch, gap, at_lift) = bound_four_wheel_phase(0.05);
+    let (pitch, gap, at_lift, _) = bound_four_wheel_phase(0.05);
     println!(
         "with the hold: max |pitch| {:.2}°, hind lift-off {gap:.2} s after the touchdown, (capture point ahead of the front axle, hind wheel speed) {at_lift:?} then",
         pitch.to_degrees()
@@ -195,10 +196,14 @@ fn bound_lands_its_front_pair_and_moves_over_to_the_front_axle() {
     );
     assert!(xi.abs() < 0.03, "capture point {xi} m off the front axle");
     assert!(speed > 0.09, "lifted at {speed} m/s");
-    let (pitch, _, _) = bound_four_wheel_phase(0.0);
-    println!("without: max |pitch| {:.2}°", pitch.to_degrees());
+    // (without it the robot falls: the controller's fall detection then ends the run)
+    let (pitch, _, _, fell) = bound_four_wheel_phase(0.0);
+    println!(
+        "without: max |pitch| {:.2}°, fall detected: {fell}",
+        pitch.to_degrees()
+    );
     assert!(
-        pitch > 10f64.to_radians(),
+        fell || pitch > 10f64.to_radians(),
         "without the hold the pitch stayed at {:.1}°",
         pitch.to_degrees()
     );

@@ -212,7 +212,7 @@ pub fn generate(seed: u64, facts: &RobotFacts, model: &PlannerModel) -> Result<G
     let path_length = far_side + facts.half_length + 0.1;
 
     // The timeline: the command, perhaps a mode change, then a stop.
-    let moving = (2.0 * path_length / speed.max(0.02) + 10.0).min(86.0);
+    let moving = (2.0 * path_length / speed.max(0.02) + 10.0).min(82.0);
     let mut segments = vec![(mode.name(), twist, moving)];
     if rng.gen_bool(0.3) {
         segments = mode_change(&mut rng, seed, mode, twist, moving, model, &boxes, yaw0)?;
