@@ -27,42 +27,13 @@ use clarabel::algebra::CscMatrix;
 use clarabel::solver::{DefaultSettings, DefaultSolver, IPSolver, SupportedConeT};
 use criterion::{criterion_group, Criterion};
 use hylo::qp_record::QpSequence;
-use hylo_solver::{QpProblem, QpSettings, QpSolver, SolveStatus};
+use hylo_solver::{QpSettings, QpSolver, SolveStatus};
+use hylo_testkit::DenseQp;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::hint::black_box;
 
 const TICKS: usize = 200;
-
-/// One tick of a QP sequence (column-major matrices).
-#[derive(Clone)]
-struct Tick {
-    h: Vec<f64>,
-    g: Vec<f64>,
-    a_eq: Vec<f64>,
-    b_eq: Vec<f64>,
-    c: Vec<f64>,
-    lo: Vec<f64>,
-    hi: Vec<f64>,
-    lb: Vec<f64>,
-    ub: Vec<f64>,
-}
-
-impl Tick {
-    fn problem(&self) -> QpProblem<'_> {
-        QpProblem {
-            h: &self.h,
-            g: &self.g,
-            a_eq: &self.a_eq,
-            b_eq: &self.b_eq,
-            c: &self.c,
-            lo: &self.lo,
-            hi: &self.hi,
-            lb: &self.lb,
-            ub: &self.ub,
-        }
-    }
-}
 
 fn randn(r: &mut ChaCha8Rng) -> f64 {
     let u1: f64 = r.gen_range(1e-12..1.0);
@@ -73,7 +44,7 @@ fn randn(r: &mut ChaCha8Rng) -> f64 {
 /// Whole-body-IK-shaped sequence: 6 tasks of 6 rows (CoM, feet, pelvis) with weight 1, a
 /// posture task on the 41 joints with weight 0.1, joint-velocity damping 0.1; three rolling
 /// equalities; velocity bounds on all 47 variables, ten of them tight enough to be active.
-fn ik_sequence() -> Vec<Tick> {
+fn ik_sequence() -> Vec<DenseQp> {
     let n = 47;
     let rows = 36;
     let mut r = ChaCha8Rng::seed_from_u64(47);
@@ -124,7 +95,8 @@ fn ik_sequence() -> Vec<Tick> {
     };
     // Bounds: solve tick 0 without bounds and clip the ten largest velocities to 60 %.
     let (h, g, a_eq) = build(0);
-    let free = Tick {
+    let free = DenseQp {
+        n,
         h,
         g,
         a_eq,
@@ -150,7 +122,8 @@ fn ik_sequence() -> Vec<Tick> {
         .map(|t| {
             let (h, g, a_eq) = build(t);
             let wobble = 1.0 + 0.05 * (t as f64 * 0.07).sin();
-            Tick {
+            DenseQp {
+                n,
                 h,
                 g,
                 a_eq,
@@ -169,7 +142,7 @@ fn ik_sequence() -> Vec<Tick> {
 /// knot kept in a support rectangle rotated by 0.3 rad that moves forward at 0.5 m/s, cost
 /// α‖jerk‖² + β‖Z − Z_ref‖² with a lateral ZMP reference that swings beyond the rectangle; the
 /// receding horizon advances 5 ms per tick and the CoM state follows the solution.
-fn mpc_sequence() -> Vec<Tick> {
+fn mpc_sequence() -> Vec<DenseQp> {
     let nk = 16;
     let n = 2 * nk;
     let dt = 0.1;
@@ -256,7 +229,8 @@ fn mpc_sequence() -> Vec<Tick> {
                     nrm[0] * (centre[0] - free[k][0]) + nrm[1] * (centre[1] - free[k][1]) + d;
             }
         }
-        let tk = Tick {
+        let tk = DenseQp {
+            n,
             h: h.clone(),
             g,
             a_eq: vec![],
@@ -317,7 +291,7 @@ struct ClarabelForm {
     meq: usize,
 }
 
-fn clarabel_form(t: &Tick, n: usize) -> ClarabelForm {
+fn clarabel_form(t: &DenseQp, n: usize) -> ClarabelForm {
     let meq = t.b_eq.len();
     let m = t.lo.len();
     let mut rows: Vec<(Vec<f64>, f64)> = vec![];
@@ -362,7 +336,7 @@ fn clarabel_form(t: &Tick, n: usize) -> ClarabelForm {
     }
 }
 
-fn clarabel_solver(first: &ClarabelForm, t: &Tick, n: usize) -> DefaultSolver<f64> {
+fn clarabel_solver(first: &ClarabelForm, t: &DenseQp, n: usize) -> DefaultSolver<f64> {
     let p = dense_csc(n, n, &t.h, true);
     let a = dense_csc(first.rows, n, &first.a, false);
     let mut cones = vec![];
@@ -379,7 +353,7 @@ fn clarabel_solver(first: &ClarabelForm, t: &Tick, n: usize) -> DefaultSolver<f6
 }
 
 /// Mean active constraints and iterations of a warm-started pass, printed with the results.
-fn describe(name: &str, ticks: &[Tick], full_update: bool) {
+fn describe(name: &str, ticks: &[DenseQp], full_update: bool) {
     let mut s = QpSolver::setup(&ticks[0].problem(), QpSettings::default()).unwrap();
     let (mut active, mut iters, mut reused, mut refined) = (0usize, 0usize, 0usize, 0usize);
     for t in ticks {
@@ -401,7 +375,7 @@ fn describe(name: &str, ticks: &[Tick], full_update: bool) {
     );
 }
 
-fn apply(s: &mut QpSolver, t: &Tick, full_update: bool) {
+fn apply(s: &mut QpSolver, t: &DenseQp, full_update: bool) {
     if full_update {
         s.update_hessian(&t.h).unwrap();
         s.update_eq(&t.a_eq, &t.b_eq).unwrap();
@@ -411,7 +385,7 @@ fn apply(s: &mut QpSolver, t: &Tick, full_update: bool) {
     s.update_bounds(&t.lb, &t.ub).unwrap();
 }
 
-fn bench_shape(c: &mut Criterion, name: &str, ticks: &[Tick], full_update: bool) {
+fn bench_shape(c: &mut Criterion, name: &str, ticks: &[DenseQp], full_update: bool) {
     describe(name, ticks, full_update);
     let n = ticks[0].g.len();
     let mut group = c.benchmark_group(name);
@@ -478,7 +452,7 @@ fn load_recorded(name: &str) -> QpSequence {
     QpSequence::parse(&text).unwrap_or_else(|e| panic!("{path}: {e}"))
 }
 
-/// Tick indices forward and back: 0, 1, …, n−1, n−2, …, 1 (then 0 again).
+/// DenseQp indices forward and back: 0, 1, …, n−1, n−2, …, 1 (then 0 again).
 fn ping_pong(n: usize) -> Vec<usize> {
     (0..n).chain((1..n.saturating_sub(1)).rev()).collect()
 }
@@ -575,7 +549,7 @@ fn qp(c: &mut Criterion) {
 /// Runs `ticks` warm ticks of one shape in a plain loop (for perf or callgrind, with
 /// `--toggle-collect=qp::profile_ticks`).
 #[inline(never)]
-fn profile_ticks(s: &mut QpSolver, seq: &[Tick], full_update: bool, ticks: usize) -> usize {
+fn profile_ticks(s: &mut QpSolver, seq: &[DenseQp], full_update: bool, ticks: usize) -> usize {
     let mut solved = 0;
     for i in 0..ticks {
         apply(s, &seq[i % seq.len()], full_update);

@@ -25,7 +25,7 @@ use hylo_locomotion::controller::{
     ControlCommand, ControlMode, Controller, ControllerSettings, MeasuredState,
 };
 use hylo_locomotion::description::{ResolvedDescription, RobotDescription};
-use hylo_robot::{Kinematics, PholusModel, Placements};
+use hylo_robot::{Kinematics, PholusModel};
 use nalgebra::Vector3;
 
 /// Pholus's robot description (`robot/urdf/pholus.toml`), embedded.
@@ -148,17 +148,9 @@ impl OpenLoop {
         let desc = pholus_description()?;
         let kin = PholusModel;
         // Stand on z = 0.
-        let mut q = desc.home.clone();
-        let mut ws = kin.new_workspace();
-        let fk = kin
-            .forward_kinematics(&mut ws, &q)
+        let q = desc
+            .home_on_ground(&kin, 0.0)
             .map_err(|e| format!("home configuration: {e}"))?;
-        let lowest = desc
-            .legs
-            .iter()
-            .map(|l| fk.frame_pose(l.hub).translation.vector.z - desc.wheel_radius)
-            .fold(f64::INFINITY, f64::min);
-        q[2] -= lowest;
         let v = vec![0.0; kin.nv()];
         let ctrl = Controller::new(kin, desc, settings).map_err(|e| e.to_string())?;
         Ok(Self {

@@ -5,7 +5,7 @@
 // generator changes. Body frames below are joint-aligned (the URDF link frame turned so
 // that z is the joint axis); the frames placed for the caller are the URDF ones.
 // Snapshot: robot/generated/, refreshed with
-// `UPDATE_SNAPSHOTS=1 cargo test -p hylo-robot --test generated_snapshot`.
+// `UPDATE_SNAPSHOTS=1 cargo test -p hylo-robot --test it generated_snapshot`.
 
 use nalgebra::DMatrixViewMut;
 /// Name of the robot (URDF `<robot name>`): `pholus`.

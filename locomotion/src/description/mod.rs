@@ -8,6 +8,7 @@
 //! [`ResolvedDescription`], is what the planner, the MPC and the whole-body IK are built from.
 
 mod resolve;
+mod stand;
 
 pub use resolve::{DescriptionError, ResolvedDescription, ResolvedLeg, ResolvedPostureJoint};
 

@@ -78,7 +78,7 @@ pub fn generate(model: &RobotModel, spec: &CodegenSpec<'_>) -> Result<String, Co
          // generator changes. Body frames below are joint-aligned (the URDF link frame turned so\n\
          // that z is the joint axis); the frames placed for the caller are the URDF ones.\n\
          // Snapshot: robot/generated/, refreshed with\n\
-         // `UPDATE_SNAPSHOTS=1 cargo test -p hylo-robot --test generated_snapshot`.\n\n{}",
+         // `UPDATE_SNAPSHOTS=1 cargo test -p hylo-robot --test it generated_snapshot`.\n\n{}",
         spec.source,
         spec.source_sha256,
         model.name(),

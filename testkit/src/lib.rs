@@ -1,0 +1,22 @@
+//! # hylo-testkit
+//!
+//! What the integration tests of several hylo crates share, so that each exists once:
+//!
+//! - [`alloc`]: a counting global allocator (per thread, so tests running in parallel in the same
+//!   binary cannot make a count fail or pass falsely) that fills fresh memory with `0x7F`;
+//! - [`qp`]: [`DenseQp`], an owned dense QP in hylo-solver's form
+//!   $\min \tfrac12 x^\top H x + g^\top x$ s.t. $A_{eq} x = b_{eq}$, $lo \le C x \le hi$,
+//!   $lb \le x \le ub$, with row builders and its objective;
+//! - [`clarabel`]: the independent reference, any [`hylo_solver::QpProblem`] solved by clarabel
+//!   (an interior-point solver) at tolerances of 1e-10.
+//!
+//! Dev-only (`publish = false`): it is a dev-dependency of the crates it tests and never part of
+//! the core's build.
+#![warn(missing_docs)]
+
+pub mod alloc;
+pub mod clarabel;
+pub mod qp;
+
+pub use alloc::{allocations_during, CountingAllocator};
+pub use qp::DenseQp;
