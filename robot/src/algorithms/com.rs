@@ -2,7 +2,7 @@
 
 use nalgebra::DMatrixViewMut;
 
-use super::kinematics::KinematicsWorkspace;
+use super::workspace::KinematicsWorkspace;
 use crate::{JointKind, RobotModel};
 
 /// Writes into `out` (3×nv) the CoM Jacobian

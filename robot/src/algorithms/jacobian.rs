@@ -2,7 +2,7 @@
 
 use nalgebra::{DMatrixViewMut, Vector3};
 
-use super::kinematics::KinematicsWorkspace;
+use super::workspace::KinematicsWorkspace;
 use crate::{BaseKind, BodyId, JointKind, RobotModel};
 
 /// Writes into `out` (6×nv) the Jacobian of the point `point` (world frame) fixed to `body`, with

@@ -2,7 +2,7 @@
 
 use nalgebra::{DMatrixViewMut, IsometryMatrix3, Unit, Vector3};
 
-use super::kinematics::KinematicsWorkspace;
+use super::workspace::KinematicsWorkspace;
 use super::{com, jacobian};
 use crate::kinematics::Placements;
 use crate::{FrameId, JointId, RobotModel};
