@@ -75,19 +75,18 @@ pub fn solve_with(p: &QpProblem<'_>, tol: Tolerances) -> Reference {
     let column_major_row = |a: &[f64], rows: usize, i: usize| -> Vec<f64> {
         (0..n).map(|j| a[j * rows + i]).collect()
     };
-    for i in 0..m_eq {
-        eq_rows.push((column_major_row(p.a_eq, m_eq, i), p.b_eq[i]));
+    for (i, &b) in p.b_eq.iter().enumerate() {
+        eq_rows.push((column_major_row(p.a_eq, m_eq, i), b));
     }
-    for i in 0..m {
+    for (i, (&lo, &hi)) in p.lo.iter().zip(p.hi).enumerate() {
         let row = column_major_row(p.c, m, i);
-        push_two_sided(&mut eq_rows, &mut in_rows, row, p.lo[i], p.hi[i]);
+        push_two_sided(&mut eq_rows, &mut in_rows, row, lo, hi);
     }
-    if !p.lb.is_empty() {
-        for j in 0..n {
-            let mut e = vec![0.0; n];
-            e[j] = 1.0;
-            push_two_sided(&mut eq_rows, &mut in_rows, e, p.lb[j], p.ub[j]);
-        }
+    // Simple bounds (none when lb and ub are empty).
+    for (j, (&lb, &ub)) in p.lb.iter().zip(p.ub).enumerate() {
+        let mut e = vec![0.0; n];
+        e[j] = 1.0;
+        push_two_sided(&mut eq_rows, &mut in_rows, e, lb, ub);
     }
     let (n_zero, n_nonneg) = (eq_rows.len(), in_rows.len());
     let rows: Vec<&(Vec<f64>, f64)> = eq_rows.iter().chain(in_rows.iter()).collect();
