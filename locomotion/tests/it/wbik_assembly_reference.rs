@@ -248,7 +248,12 @@ fn reference<K: Kinematics, P: Placements>(
     let mut lb = vec![0.0; nv];
     let mut ub = vec![0.0; nv];
     for i in 0..nv {
-        let joint = (i >= nb).then(|| JointId::new(i - nb));
+        // The joint at v index i (none for a base coordinate).
+        let joint = if i >= nb {
+            Some(JointId::new(i - nb))
+        } else {
+            None
+        };
         let vmax = match joint {
             None => s.max_base_velocity,
             Some(j) => {
