@@ -28,8 +28,9 @@
 //!   over, plus 10 s, at most 90 s.
 //!
 //! The scenario's `[checks]` are `hylo run`'s defaults plus `end_past`: the base ends beyond the
-//! last obstacle (its far side plus the robot's half length, along the path); for the moonwalk,
-//! which stays in place, `max_displacement = 0.05` instead.
+//! last obstacle (its far side plus the robot's half length, along the path), or, on a turning
+//! path (which curves back once past), `reach_past`: the base stood there at some time; for the
+//! moonwalk, which stays in place, `max_displacement = 0.05` instead.
 
 use crate::scenario::checks::{Checks, EndPast};
 use crate::scenario::Scenario;
@@ -229,13 +230,22 @@ pub fn generate(seed: u64, facts: &RobotFacts, model: &PlannerModel) -> Result<G
             ..Checks::default()
         }
     } else {
-        Checks {
-            end_past: vec![EndPast {
-                point: end.p,
-                direction: last_tangent,
-                distance: facts.half_length + 0.1,
-            }],
-            ..Checks::default()
+        let past = vec![EndPast {
+            point: end.p,
+            direction: last_tangent,
+            distance: facts.half_length + 0.1,
+        }];
+        if twist[2] == 0.0 {
+            Checks {
+                end_past: past,
+                ..Checks::default()
+            }
+        } else {
+            // a turning path curves back once past: the base must have been past at some time
+            Checks {
+                reach_past: past,
+                ..Checks::default()
+            }
         }
     };
     let text = write_toml(
@@ -465,12 +475,17 @@ fn write_toml(
     if let Some(d) = checks.max_displacement {
         let _ = writeln!(t, "max_displacement = {d}");
     }
-    for e in &checks.end_past {
-        let _ = writeln!(
-            t,
-            "end_past = [{{ point = [{:.4}, {:.4}], direction = [{:.6}, {:.6}], distance = {:.3} }}]",
-            e.point[0], e.point[1], e.direction[0], e.direction[1], e.distance
-        );
+    for (name, lines) in [
+        ("end_past", &checks.end_past),
+        ("reach_past", &checks.reach_past),
+    ] {
+        for e in lines {
+            let _ = writeln!(
+                t,
+                "{name} = [{{ point = [{:.4}, {:.4}], direction = [{:.6}, {:.6}], distance = {:.3} }}]",
+                e.point[0], e.point[1], e.direction[0], e.direction[1], e.distance
+            );
+        }
     }
     t
 }

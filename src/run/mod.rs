@@ -196,8 +196,29 @@ pub struct Figures {
     pub final_support: Vec<bool>,
     /// Per leg, the wheel's normal force at the end (N).
     pub final_wheel_load: Vec<f64>,
-    /// When the base first stood beyond every `end_past` line of the checks (s), if it did.
+    /// When the base first stood beyond every `end_past` and `reach_past` line of the checks
+    /// (s), if it did.
     pub time_past: Option<f64>,
+    /// Per `reach_past` line of the checks, the farthest the base stood beyond it (m).
+    pub reached_beyond: Vec<f64>,
+}
+
+/// Records the base's progress past the checks' `end_past` and `reach_past` lines at time `t`:
+/// the farthest beyond each `reach_past` line, and the first time past all of them.
+fn track_progress(figures: &mut Figures, checks: &Checks, base: [f64; 2], t: f64) {
+    figures
+        .reached_beyond
+        .resize(checks.reach_past.len(), f64::NEG_INFINITY);
+    for (far, e) in figures.reached_beyond.iter_mut().zip(&checks.reach_past) {
+        *far = far.max(e.beyond(base));
+    }
+    let mut lines = checks.end_past.iter().chain(&checks.reach_past).peekable();
+    if figures.time_past.is_none()
+        && lines.peek().is_some()
+        && lines.all(|e| e.beyond(base) >= e.distance)
+    {
+        figures.time_past = Some(t);
+    }
 }
 
 /// How long a run goes on after the controller detected a fall (s), to record it.
@@ -341,15 +362,7 @@ pub fn run_scenario(scenario: &Scenario, options: &RunOptions) -> Result<Scenari
             .collect();
         let gt = cl.sim().ground_truth().clone();
         let est = cl.estimate().q[..3].to_vec();
-        if figures.time_past.is_none()
-            && !checks.end_past.is_empty()
-            && checks
-                .end_past
-                .iter()
-                .all(|e| e.beyond([gt.q[0], gt.q[1]]) >= e.distance)
-        {
-            figures.time_past = Some(t);
-        }
+        track_progress(&mut figures, &checks, [gt.q[0], gt.q[1]], t);
 
         let wheels = cl.sim().wheels().to_vec();
         let (roll, pitch, _) = gt.base.rotation.euler_angles();
@@ -615,6 +628,21 @@ fn evaluate(c: &Checks, f: &Figures) -> Vec<CheckOutcome> {
                 e.point[0], e.point[1], e.direction[0], e.direction[1]
             ),
             e.beyond([f.final_base[0], f.final_base[1]]),
+            e.distance,
+        ));
+    }
+    for (k, e) in c.reach_past.iter().enumerate() {
+        let far = f
+            .reached_beyond
+            .get(k)
+            .copied()
+            .unwrap_or(f64::NEG_INFINITY);
+        out.push(CheckOutcome::at_least(
+            &format!(
+                "base reached beyond ({}, {}) along ({}, {}) (m)",
+                e.point[0], e.point[1], e.direction[0], e.direction[1]
+            ),
+            far,
             e.distance,
         ));
     }

@@ -15,6 +15,9 @@ use serde::{Deserialize, Serialize};
 /// end_past = [{ point = [1.5, 0.0], direction = [1.0, 0.0], distance = 0.6 }]
 ///                              # the base ends at least `distance` (m) beyond `point` along
 ///                              # `direction` (world frame; for paths that are not along x)
+/// reach_past = [{ point = [1.5, 0.0], direction = [1.0, 0.0], distance = 0.6 }]
+///                              # at some time of the run the base stood that far beyond (for
+///                              # turning paths, which may curve back once past)
 /// max_displacement = 0.03      # base displacement from start to end (m), for the moonwalk
 /// com_rms_max = 0.02           # measured vs planned CoM (m RMS)
 /// hub_rms_max = 0.02           # measured vs planned wheel hubs (m RMS, over all legs)
@@ -35,6 +38,8 @@ pub struct Checks {
     pub end_x_min: Option<f64>,
     /// The base must end beyond each of these lines. Default none.
     pub end_past: Vec<EndPast>,
+    /// At some time of the run the base stood beyond each of these lines. Default none.
+    pub reach_past: Vec<EndPast>,
     /// The base must end within this distance of its start (m). Default none.
     pub max_displacement: Option<f64>,
     /// Largest RMS distance of the measured CoM from the planned one (m). Default 0.02.
@@ -82,6 +87,7 @@ impl Default for Checks {
             base_height: [0.6, 1.3],
             end_x_min: None,
             end_past: Vec::new(),
+            reach_past: Vec::new(),
             max_displacement: None,
             com_rms_max: 0.02,
             hub_rms_max: 0.02,
@@ -133,13 +139,23 @@ impl Checks {
                 return bad("min_swings", "must not exceed max_swings");
             }
         }
-        for (k, e) in self.end_past.iter().enumerate() {
+        let lines = self
+            .end_past
+            .iter()
+            .enumerate()
+            .map(|(k, e)| ("end_past", k, e));
+        let reach = self
+            .reach_past
+            .iter()
+            .enumerate()
+            .map(|(k, e)| ("reach_past", k, e));
+        for (name, k, e) in lines.chain(reach) {
             let finite =
                 e.point.iter().chain(&e.direction).all(|v| v.is_finite()) && e.distance.is_finite();
             let dir = e.direction[0].hypot(e.direction[1]);
             if !finite || dir < 1e-9 {
                 return Err((
-                    format!("checks.end_past[{k}]"),
+                    format!("checks.{name}[{k}]"),
                     "needs finite point, distance and a non-zero direction",
                 ));
             }

@@ -79,9 +79,19 @@ fn the_counter_counts() {
     let before = allocations();
     let v: Vec<u64> = std::hint::black_box(vec![1, 2, 3]);
     assert!(allocations() > before);
-    // Fresh memory is filled with 0x7F.
-    let raw: Vec<u8> = Vec::with_capacity(16);
-    let filled = unsafe { std::slice::from_raw_parts(raw.as_ptr(), 16) };
-    assert!(filled.iter().all(|&b| b == 0x7F));
     drop(v);
+    // Fresh memory is filled with 0x7F. (Read through the allocator itself: bytes a `Vec` has
+    // not written are uninitialised to the compiler, whatever the allocator put there.)
+    use std::alloc::{GlobalAlloc, Layout};
+    let layout = Layout::from_size_align(16, 8).expect("valid layout");
+    let a = hylo_testkit::CountingAllocator;
+    // SAFETY: a non-zero-sized layout; the block is read only within its 16 bytes, which the
+    // allocator wrote, and freed with the same layout.
+    unsafe {
+        let p = a.alloc(layout);
+        assert!(!p.is_null());
+        let filled = std::slice::from_raw_parts(p, 16).iter().all(|&b| b == 0x7F);
+        a.dealloc(p, layout);
+        assert!(filled);
+    }
 }
