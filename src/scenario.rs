@@ -244,6 +244,7 @@ pub struct PlannerOverrides {
     pub preview_step: Option<f64>,
     pub stop_margin: Option<f64>,
     pub finish_speed: Option<f64>,
+    pub lift_notice: Option<f64>,
 }
 
 /// A scenario (see the module docs for the format).
@@ -609,6 +610,7 @@ impl Scenario {
             preview_step: o.preview_step.unwrap_or(d.preview_step),
             stop_margin: o.stop_margin.unwrap_or(d.stop_margin),
             finish_speed: o.finish_speed.unwrap_or(d.finish_speed),
+            lift_notice: o.lift_notice.unwrap_or(d.lift_notice),
             ..d
         }
     }

@@ -188,7 +188,8 @@ pub struct Figures {
     pub cut_short: Option<String>,
     /// Each obstacle the planner refused to cross, with the reason, when first reported.
     pub refusals: Vec<String>,
-    /// The refusal in force at the end of the run (stopped before an obstacle), if any.
+    /// The refusal in force at the end of the run (stopped before an obstacle), if any; a `stop`
+    /// command after it keeps it in force.
     pub final_refusal: Option<String>,
     /// Measured horizontal speed of the base at the end (m/s).
     pub final_speed: f64,
@@ -345,7 +346,11 @@ pub fn run_scenario(scenario: &Scenario, options: &RunOptions) -> Result<Scenari
                 figures.refusals.push(format!("t = {t:.3} s: {text}"));
             }
         }
-        figures.final_refusal = refusal;
+        // A `stop` command after a refusal leaves the robot where the refusal stopped it: the
+        // refusal stays in force (the planner, commanded to stand, reports none).
+        if refusal.is_some() || command.mode != ControlMode::Stop {
+            figures.final_refusal = refusal;
+        }
         // Planned and IK curves.
         let targets = cl.controller().ik_targets().clone();
         let q_ik = cl.controller().commanded_configuration().to_vec();

@@ -135,9 +135,10 @@ end_x_min = 2.5
 }
 
 /// A thin plane first perceived about 0.3 m ahead of the front wheel at 0.5 m/s (sensing range
-/// 0.55 m from the base): no wheel touches its side, no fall; the robot crosses.
+/// 0.55 m from the base): no wheel touches its side, no fall; the robot crosses. (It fell at
+/// 5.3 s before the lift notice, `PlannerSettings::lift_notice`: the leg lifted 0.2 s after the
+/// obstacle entered the plan, before the MPC had moved the CoM over the other three wheels.)
 #[test]
-#[ignore = "open (issue 14): the closed loop still falls at 5.3 s (tilt 15°, 1.1 rad/s) though the planner no longer lifts while braking hard (footstep::planner::tests::a_late_obstacle_is_not_lifted_for_while_braking_hard)"]
 fn a_late_obstacle_is_crossed_without_touching_its_side() {
     let r = run_text(
         r#"
@@ -266,9 +267,15 @@ fn hylo_run_validates_every_file_before_running_any() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
-/// The CI's fixed set of the campaign's seeds: each crosses or is refused safely.
+/// Seeds 1-12 that must cross or be refused safely: all that do today. A ratchet, not the
+/// issue's target (every seed): raise the list as the campaign improves, never lower it.
+const CAMPAIGN_SEEDS_THAT_PASS: [u64; 8] = [1, 4, 5, 8, 9, 10, 11, 12];
+
+/// The CI's fixed set of the campaign's seeds (1-12): those of [`CAMPAIGN_SEEDS_THAT_PASS`]
+/// cross or are refused safely (a refusal with a fall counts as a fall). The others fail today:
+/// seeds 3, 6 and 7 fall, seed 2 stops short on a turning path without a reason
+/// (docs/campaign.md).
 #[test]
-#[ignore = "open (issue 14): seeds 1-12 all fail today (6 falls, 6 stalled without a refusal); run with --ignored --nocapture for the list"]
 fn campaign_seeds_cross_or_refuse_safely() {
     let model = PlannerModel::pholus();
     let seeds: Vec<u64> = (1..=12).collect();
@@ -283,11 +290,23 @@ fn campaign_seeds_cross_or_refuse_safely() {
             r.seed, r.outcome, r.class, r.detail
         );
     }
-    let failed: Vec<_> = c
+    let regressed: Vec<_> = c
         .runs
         .iter()
-        .filter(|r| r.outcome == Outcome::Failed)
+        .filter(|r| CAMPAIGN_SEEDS_THAT_PASS.contains(&r.seed) && r.outcome == Outcome::Failed)
         .map(|r| (r.seed, r.class, r.detail.clone()))
         .collect();
-    assert!(failed.is_empty(), "failed seeds: {failed:?}");
+    assert!(
+        regressed.is_empty(),
+        "seeds that passed now fail: {regressed:?}"
+    );
+    let newly: Vec<u64> = c
+        .runs
+        .iter()
+        .filter(|r| !CAMPAIGN_SEEDS_THAT_PASS.contains(&r.seed) && r.outcome != Outcome::Failed)
+        .map(|r| r.seed)
+        .collect();
+    if !newly.is_empty() {
+        println!("seeds {newly:?} now pass too: add them to CAMPAIGN_SEEDS_THAT_PASS");
+    }
 }

@@ -202,6 +202,9 @@ pub struct HybridPlanner {
     /// Time (s) each supporting leg must still wait before it may lift for its gate: another
     /// leg's swing it may not overlap, then the support gap. Zero when free to lift.
     lift_wait: Vec<f64>,
+    /// Per leg, the obstacle of its crossable gate and when the contact plan first had the lift
+    /// for it (s): the start of [`PlannerSettings::lift_notice`].
+    gate_seen: Vec<Option<(usize, f64)>>,
     /// Whether each leg's next lift leaves a line support (two legs down): it lifts only at the
     /// speed the governor allows, not while the robot still accelerates (see
     /// [`LINE_LIFT_SPEED_FRACTION`]).
@@ -299,6 +302,7 @@ impl HybridPlanner {
             groups: vec![0; n],
             gate: vec![None; n],
             lift_wait: vec![0.0; n],
+            gate_seen: vec![None; n],
             lift_at_speed: vec![false; n],
             run_up: vec![false; n],
             hold_release: f64::INFINITY,
@@ -405,6 +409,7 @@ impl HybridPlanner {
         self.lambda_goal = 0.0;
         self.barrier = false;
         self.look.valid = false;
+        self.gate_seen.fill(None);
         for (i, leg) in self.legs.iter_mut().enumerate() {
             let f = init.feet[i];
             let surf = terrain.height_at(f.x, f.y);
@@ -791,6 +796,13 @@ impl HybridPlanner {
                 if self.gate[i].is_none() {
                     self.run_up[i] = false;
                 }
+                self.gate_seen[i] = match (self.gate[i], self.gate_seen[i]) {
+                    (Some(g), Some((k, seen))) if g.crossable.is_ok() && g.obstacle == k => {
+                        Some((k, seen))
+                    }
+                    (Some(g), _) if g.crossable.is_ok() => Some((g.obstacle, t)),
+                    _ => None,
+                };
             }
             // Legs whose conflicts overlap in τ must swing together.
             for i in 0..n {
@@ -807,7 +819,9 @@ impl HybridPlanner {
             for i in 0..n {
                 if let Some(g) = &mut self.gate[i] {
                     let size = self.groups[i].count_ones() as usize;
-                    if g.crossable.is_ok() && n - size < self.settings.min_support_legs_forced {
+                    let too_many = n - size < self.settings.min_support_legs_forced
+                        || !supports_straddle(&self.model.nominal_feet, self.groups[i]);
+                    if g.crossable.is_ok() && too_many {
                         g.crossable = Err(ObstacleIssue::TooManyLegsAtOnce);
                     }
                 }
@@ -920,6 +934,9 @@ impl HybridPlanner {
                     }
                     hold = f64::max(hold, rem + extra);
                 }
+                if !leg.swing {
+                    hold = hold.max(self.notice_left(i, t, d, lam_a));
+                }
                 if !leg.swing && hold > 1e-9 {
                     // May not lift before the hold is over: able to stop short of the gate. A
                     // lift that leaves a line support stops further back, by the run-up in
@@ -1003,6 +1020,8 @@ impl HybridPlanner {
                     }
                 }
             }
+        } else {
+            self.gate_seen.fill(None);
         }
 
         // Wheels turn first (steering alignment).
@@ -1107,6 +1126,27 @@ impl HybridPlanner {
                 None => false,
             }
         })
+    }
+
+    /// The rest of leg `i`'s [`PlannerSettings::lift_notice`] at time `t` (s), with its gate `d`
+    /// ahead (τ) and the robot at `lam_a`: zero once the notice is over, or if the robot can no
+    /// longer stop before the gate at the braking limit (it then lifts by Eq. 7 regardless, the
+    /// lesser evil than a wheel against the obstacle's side). A robot at rest before its gate
+    /// (stopped there in a mode that does not cross, say) always waits out the notice.
+    fn notice_left(&self, i: usize, t: f64, d: f64, lam_a: f64) -> f64 {
+        let Some((_, seen)) = self.gate_seen[i] else {
+            return 0.0;
+        };
+        let left = self.settings.lift_notice - (t - seen);
+        if left <= 0.0 {
+            return 0.0;
+        }
+        let a_brake = self.accel_lambda(&self.dir, self.model.max_braking_deceleration);
+        if lam_a * lam_a / (2.0 * a_brake) <= d {
+            left
+        } else {
+            0.0
+        }
     }
 
     fn gate_of(&self, i: usize, tau: f64, crossing: bool) -> Option<Gate> {
@@ -2032,6 +2072,20 @@ impl HybridPlanner {
 /// Distance covered in `t` by a robot at speed `v0` that stops within `stop` at deceleration `a`
 /// as the governor brakes it: on at `v0` (no faster than it can still stop from) until the braking
 /// point, then braking at `a` to rest at `stop`.
+/// Whether the legs outside `lifting` (a bit mask) keep feet on both sides of the heading's
+/// centre line (nominal feet, heading frame): a support left on one side only (both left legs up,
+/// say) is a line along that side, which the CoM cannot reach sideways.
+fn supports_straddle(nominal_feet: &[Vector2<f64>], lifting: u64) -> bool {
+    let (mut left, mut right) = (false, false);
+    for (j, f) in nominal_feet.iter().enumerate() {
+        if lifting & (1 << j) == 0 {
+            left |= f.y > 1e-6;
+            right |= f.y < -1e-6;
+        }
+    }
+    left && right
+}
+
 fn braking_distance(v0: f64, a: f64, stop: f64, t: f64) -> f64 {
     let v = v0.min((2.0 * a * stop.max(0.0)).sqrt());
     if v <= 1e-12 {

@@ -221,3 +221,114 @@ fn stop_mid_swing_lands_the_leg_then_stops() {
         );
     }
 }
+
+/// Runs the crossing at `v` toward a thin plane under the left wheels that appears when the front
+/// wheel is `ahead` (m) from it; returns when it appeared and when LF lifted (s), and the deepest
+/// penetration of any wheel (m).
+fn lift_after_perception(settings: &PlannerSettings, v: f64, ahead: f64) -> (f64, f64, f64) {
+    let plane = terrain_of(&[block(2.5, 0.222, 0.03, 0.3, 0.10)]);
+    let empty = Terrain::default();
+    let model = PlannerModel::pholus();
+    let mut p = HybridPlanner::new(&model, settings).unwrap();
+    p.reset_nominal(0.0, 0.0, 0.0, 0.0, &empty);
+    let (mut seen, mut lift) = (None, None);
+    let mut deepest: f64 = 0.0;
+    for k in 1..=(20.0 / DT) as usize {
+        let t = k as f64 * DT;
+        let front = p.output().feet[LF].position.x + model.wheel_radius;
+        if seen.is_none() && 2.5 - 0.015 - front <= ahead {
+            seen = Some(t);
+        }
+        let terrain = if seen.is_some() { &plane } else { &empty };
+        let out = p.tick(t, &crossing(v), terrain).unwrap();
+        if lift.is_none() && !out.feet[LF].in_contact {
+            lift = Some(t);
+        }
+        deepest = deepest.max(penetration(out, &model, &plane));
+    }
+    (seen.expect("perceived"), lift.expect("LF lifts"), deepest)
+}
+
+/// An obstacle perceived 0.2 m ahead of the front wheel at 0.3 m/s, which the robot can still
+/// stop before: LF lifts no sooner than `lift_notice` after the lift first entered the plan (the
+/// MPC's time to move the CoM), without touching the obstacle. Without the notice it lifts
+/// sooner (so the check can fail).
+#[test]
+fn a_lift_comes_with_the_notice_when_the_robot_can_stop() {
+    let settings = PlannerSettings::default();
+    let (seen, lift, deepest) = lift_after_perception(&settings, 0.3, 0.2);
+    assert!(
+        lift - seen >= settings.lift_notice - DT,
+        "lifted {:.3} s after perception",
+        lift - seen
+    );
+    assert!(deepest < 1e-9, "penetration {deepest}");
+    let none = PlannerSettings {
+        lift_notice: 0.0,
+        ..PlannerSettings::default()
+    };
+    let (seen0, lift0, _) = lift_after_perception(&none, 0.3, 0.2);
+    println!(
+        "lift after perception: {:.3} s, without the notice {:.3} s",
+        lift - seen,
+        lift0 - seen0
+    );
+    assert!(
+        lift0 - seen0 < settings.lift_notice - DT,
+        "without the notice LF lifted {:.3} s after perception",
+        lift0 - seen0
+    );
+}
+
+/// Lifting both legs of one side leaves a line along the other side, which the CoM cannot
+/// reach: such a group is not crossable. Pairs across (front, hind) and single legs are.
+#[test]
+fn a_support_on_one_side_only_is_refused() {
+    let model = PlannerModel::pholus();
+    let feet = &model.nominal_feet;
+    let left: u64 = (0..4)
+        .filter(|&j| feet[j].y > 0.0)
+        .fold(0, |m, j| m | 1 << j);
+    let front: u64 = (0..4)
+        .filter(|&j| feet[j].x > 0.0)
+        .fold(0, |m, j| m | 1 << j);
+    assert_eq!(left.count_ones(), 2);
+    assert!(!supports_straddle(feet, left), "both left legs up");
+    assert!(
+        !supports_straddle(feet, 0b1111 & !left),
+        "both right legs up"
+    );
+    assert!(supports_straddle(feet, front), "the front pair up");
+    assert!(supports_straddle(feet, 0b1111 & !front), "the hind pair up");
+    for j in 0..4 {
+        assert!(supports_straddle(feet, 1 << j), "leg {j} up");
+    }
+}
+
+/// A brick under the left wheels, yawed 27° from the path, whose crossing by LF and by LH
+/// overlap: never both left legs in the air at once, no wheel into the brick; the planner
+/// crosses or stops before it with `TooManyLegsAtOnce`.
+#[test]
+fn a_yawed_brick_on_one_side_never_lifts_both_legs_of_that_side() {
+    let brick = Obstacle::resting(2.914, 0.223, 0.0, -0.464, Vector3::new(0.39, 0.23, 0.075));
+    let terrain = terrain_of(&[brick]);
+    let (mut p, _, model) = planner(&terrain);
+    let left: Vec<usize> = (0..4).filter(|&j| model.nominal_feet[j].y > 0.0).collect();
+    let mut deepest: f64 = 0.0;
+    let mut refused = false;
+    for k in 1..=(40.0 / DT) as usize {
+        let t = k as f64 * DT;
+        let out = p.tick(t, &crossing(0.35), &terrain).unwrap();
+        let up = left.iter().filter(|&&j| !out.feet[j].in_contact).count();
+        assert!(up < 2, "t = {t:.3}: both left legs in the air");
+        deepest = deepest.max(penetration(out, &model, &terrain));
+        refused |=
+            out.status.reactions.stopped_before_obstacle == Some(ObstacleIssue::TooManyLegsAtOnce);
+    }
+    assert!(deepest < 1e-9, "penetration {deepest}");
+    let x = p.output().centre.position.x;
+    assert!(
+        x > 3.5 || refused,
+        "neither crossed (x = {x:.2}) nor refused"
+    );
+}

@@ -99,6 +99,12 @@ pub struct PlannerSettings {
     /// crossing when the robot is told to stop or to change mode (generalised speed, m/s): the
     /// robot goes on at no more than this until the swing has landed, then stops. Default 0.05.
     pub finish_speed: f64,
+    /// Least time (s) between a crossing lift-off first entering the contact plan and the lift,
+    /// the MPC's notice to move the CoM over the remaining supports (its horizon is 1.6 s). An
+    /// obstacle perceived later than that is met by braking, stopping if need be, and lifting once
+    /// the notice is over; only a robot that cannot stop before the obstacle any more (at the
+    /// braking limit) lifts at short notice. Default 1.0.
+    pub lift_notice: f64,
     /// Misalignment of the wheel headings from the commanded directions above which the base
     /// waits for the wheels to turn (rad). Default 0.35 (20°).
     pub steering_wait_angle: f64,
@@ -141,6 +147,7 @@ impl Default for PlannerSettings {
             preview_step: 0.02,
             stop_margin: 0.03,
             finish_speed: 0.05,
+            lift_notice: 1.0,
             steering_wait_angle: 0.35,
             steering_ok_angle: 0.05,
             steering_speed_threshold: 0.02,
@@ -189,6 +196,7 @@ impl PlannerSettings {
             ("stop_margin", self.stop_margin),
             ("support_gap", self.support_gap),
             ("line_support_gap", self.line_support_gap),
+            ("lift_notice", self.lift_notice),
         ];
         for (name, value) in nonneg {
             if !(value.is_finite() && value >= 0.0) {
