@@ -25,7 +25,8 @@
 //! - **Sensing range**: 0.5–2.5 m.
 //! - Walk and moonwalk meet their first obstacle 0.8–1.6 m from the start (they are slow).
 //! - The run ends with 4 s of `stop`; its duration covers the path at the commanded speed twice
-//!   over, plus 10 s, at most 90 s.
+//!   over, plus 10 s, at most 90 s; a moonwalk (in place) lasts 3–8 gait cycles after its start
+//!   delay (12–30 s).
 //!
 //! The scenario's `[checks]` are `hylo run`'s defaults plus `end_past`: the base ends beyond the
 //! last obstacle (its far side plus the robot's half length, along the path), or, on a turning
@@ -34,13 +35,15 @@
 
 use crate::scenario::checks::{Checks, EndPast};
 use crate::scenario::Scenario;
-use hylo_locomotion::footstep::PlannerModel;
+use hylo_locomotion::footstep::{PlannerModel, PlannerSettings};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::fmt::Write as _;
 
 /// Width of an obstacle "across the whole width" (m).
 const ACROSS_WIDTH: f64 = 1.2;
+/// Fewest and most gait cycles of a moonwalk (in place, it has no path to cover).
+const MOONWALK_CYCLES: (u32, u32) = (3, 8);
 /// Path integration step (s).
 const PATH_DT: f64 = 0.01;
 
@@ -213,7 +216,14 @@ pub fn generate(seed: u64, facts: &RobotFacts, model: &PlannerModel) -> Result<G
     let path_length = far_side + facts.half_length + 0.1;
 
     // The timeline: the command, perhaps a mode change, then a stop.
-    let moving = (2.0 * path_length / speed.max(0.02) + 10.0).min(82.0);
+    let moving = if mode == Mode::Moonwalk {
+        // in place: a number of gait cycles (T_sw + T_st each) after the start delay
+        let p = PlannerSettings::default();
+        let cycles = rng.gen_range(MOONWALK_CYCLES.0..=MOONWALK_CYCLES.1);
+        p.gait_start_delay + cycles as f64 * (p.swing_time + p.stance_time)
+    } else {
+        (2.0 * path_length / speed.max(0.02) + 10.0).min(82.0)
+    };
     let mut segments = vec![(mode.name(), twist, moving)];
     if rng.gen_bool(0.3) {
         segments = mode_change(&mut rng, seed, mode, twist, moving, model, &boxes, yaw0)?;
