@@ -2069,9 +2069,6 @@ impl HybridPlanner {
     }
 }
 
-/// Distance covered in `t` by a robot at speed `v0` that stops within `stop` at deceleration `a`
-/// as the governor brakes it: on at `v0` (no faster than it can still stop from) until the braking
-/// point, then braking at `a` to rest at `stop`.
 /// Whether the legs outside `lifting` (a bit mask) keep feet on both sides of the heading's
 /// centre line (nominal feet, heading frame): a support left on one side only (both left legs up,
 /// say) is a line along that side, which the CoM cannot reach sideways.
@@ -2086,6 +2083,9 @@ fn supports_straddle(nominal_feet: &[Vector2<f64>], lifting: u64) -> bool {
     left && right
 }
 
+/// Distance covered in `t` by a robot at speed `v0` that stops within `stop` at deceleration `a`
+/// as the governor brakes it: on at `v0` (no faster than it can still stop from) until the braking
+/// point, then braking at `a` to rest at `stop`.
 fn braking_distance(v0: f64, a: f64, stop: f64, t: f64) -> f64 {
     let v = v0.min((2.0 * a * stop.max(0.0)).sqrt());
     if v <= 1e-12 {
