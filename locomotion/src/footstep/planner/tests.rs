@@ -1,9 +1,11 @@
 //! Unit tests of the planner's safe behaviour off the script: refused obstacles predicted as
 //! stops, obstacles across both sides stepped on, late obstacles, mode changes mid-swing.
 
+use super::crossing::supports_straddle;
 use super::*;
-use crate::footstep::{LocomotionCommand, MotionMode};
+use crate::footstep::{LocomotionCommand, MotionMode, ObstacleIssue};
 use hylo_dynamics::terrain::WheelCylinder;
+use hylo_dynamics::ContactPlan;
 use hylo_dynamics::Obstacle;
 
 const DT: f64 = 0.005;
