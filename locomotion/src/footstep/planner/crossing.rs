@@ -1,7 +1,7 @@
 //! Hybrid obstacle crossing (paper Eqs. 7-8, Figs. 3-4): gates, lifts, swings and landings.
 
 use super::super::geometry::{lift_time, ramp_distance, Move};
-use super::super::lookahead::StretchKind;
+use super::super::lookahead::{Stretch, StretchKind};
 use super::super::model::PlannerModel;
 use super::super::output::{CrossingPattern, ObstacleIssue};
 use super::*;
@@ -120,19 +120,6 @@ impl HybridPlanner {
         })
     }
 
-    /// Whether legs `i` and `j` may be in the air together when their swings overlap only
-    /// because of speed.
-    pub(super) fn may_overlap(&self, i: usize, j: usize) -> bool {
-        let n = self.legs.len();
-        let together = (self.groups[i] | self.groups[j]).count_ones() as usize;
-        let required = if self.settings.allow_pace {
-            self.settings.min_support_legs_forced
-        } else {
-            self.settings.min_support_legs
-        };
-        n.saturating_sub(together) >= required
-    }
-
     /// Whether leg `i` may lift now given the legs in the air.
     pub(super) fn may_lift(&self, i: usize) -> bool {
         let n = self.legs.len();
@@ -152,195 +139,87 @@ impl HybridPlanner {
         after >= required
     }
 
-    #[allow(clippy::too_many_arguments)]
+    /// Leg `i`'s vertical motion in a rolling step: a swing lifts (paper Eq. 7), clears its
+    /// obstacle, lands (Eq. 8) or, when the robot stops before the obstacle, lands where it is.
     pub(super) fn update_leg_vertical(
         &mut self,
         i: usize,
         t: f64,
         tau: f64,
-        lam_now: f64,
-        lam_goal: f64,
-        a_norm: f64,
+        speeds: &StepSpeeds,
         crossing: bool,
-        h: f64,
     ) {
         let vz = self.model.max_vertical_speed;
-        let clearance = self.settings.clearance;
         if !self.look.valid {
             // No terrain in view: a swing lands where it is (an obstacle that vanished).
-            let leg = &mut self.legs[i];
-            if leg.swinging && !leg.swing.descending && t >= leg.swing.moves_end() {
-                let (z, _) = leg.swing_z(t);
-                let land = leg.land_z;
-                leg.swing.push_move(
-                    t,
-                    Move {
-                        t0: t,
-                        duration: lift_time(z - land, vz).max(1e-3),
-                        dz: land - z,
-                    },
-                );
-                leg.swing.descending = true;
-                leg.swing.t_td = leg.swing.moves_end();
-            }
-            if leg.swinging && leg.swing.descending && t >= leg.swing.t_td {
-                leg.swinging = false;
-                leg.support_z = leg.land_z;
-                leg.swing.n_moves = 0;
-                leg.swing.z_folded = 0.0;
-            }
+            self.legs[i].land_without_view(t, vz);
             return;
         }
-        let gate = self.gate[i];
-        let foot_rate = self.look.legs[i].foot_rate.max(1e-9);
-        let margin_tau = self.settings.stop_margin / foot_rate;
-        let path_idx = self.look.legs[i].index_at(tau);
-        let st = self.look.legs[i].stretches[path_idx];
+        let path = &self.look.legs[i];
+        let foot_rate = path.foot_rate.max(1e-9);
+        let view = SwingView {
+            t,
+            tau,
+            stretch: path.stretches[path.index_at(tau)],
+            gate: self.gate[i],
+            margin_tau: self.settings.stop_margin / foot_rate,
+            vz,
+            clearance: self.settings.clearance,
+            sigma0: self.look.sigma0,
+        };
+        if self.legs[i].swinging {
+            let stopping = self.stopping;
+            self.legs[i].advance_crossing_swing(&view, speeds, stopping);
+        } else {
+            self.lift_if_due(i, &view, speeds, crossing);
+        }
+    }
+
+    /// A supporting leg: keeps its surface in step with the terrain's level under it, and lifts
+    /// for its gate by paper Eq. 7 when it may.
+    fn lift_if_due(&mut self, i: usize, view: &SwingView, speeds: &StepSpeeds, crossing: bool) {
         let slack = self.lift_slack(i);
         let braking_for_gate = self.braking_for_gate;
         let a_brake = self.accel_lambda(&self.dir, self.model.max_braking_deceleration);
+        let lam_now = speeds.lam_now;
         let may_lift = self.may_lift(i)
             && self.lift_wait[i] <= 1e-9
-            && (!self.lift_at_speed[i] || lam_now >= LINE_LIFT_SPEED_FRACTION * lam_goal);
+            && (!self.lift_at_speed[i] || lam_now >= LINE_LIFT_SPEED_FRACTION * speeds.lam_goal);
         let leg = &mut self.legs[i];
-        if leg.swinging {
-            if leg.swing.descending {
-                if t >= leg.swing.t_td {
-                    leg.swinging = false;
-                    leg.support_z = leg.land_z;
-                    leg.swing.n_moves = 0;
-                    leg.swing.z_folded = 0.0;
-                }
-                return;
-            }
-            if st.is_conflict() {
-                leg.roll.cleared = true;
-                leg.roll.task.1 = self.look.sigma0 + st.end;
-            }
-            // Stopping before the obstacle this swing lifted for: land where it is, on the level
-            // stretch under the foot (mode changes land swinging legs first).
-            if self.stopping && !leg.roll.cleared && t >= leg.swing.moves_end() {
-                if let StretchKind::Level { z, .. } = st.kind {
-                    let stop_tau = lam_now * lam_now / (2.0 * a_norm.max(1e-9));
-                    let ahead = gate.map_or(f64::INFINITY, |g| g.start - tau);
-                    if ahead > stop_tau + margin_tau {
-                        let top = leg.swing.planned_top();
-                        let t_down = lift_time(top - z, vz).max(1e-3);
-                        leg.swing.push_move(
-                            t,
-                            Move {
-                                t0: t,
-                                duration: t_down,
-                                dz: z - top,
-                            },
-                        );
-                        leg.swing.descending = true;
-                        leg.swing.t_td = t + t_down;
-                        leg.land_z = z;
-                        return;
-                    }
-                }
-            }
-            // Raise the apex if the conflict ahead (or under) needs it.
-            if let StretchKind::Conflict { top, .. } = st.kind {
-                let need = top + clearance;
-                if need > leg.swing.planned_top() + APEX_RAISE_MIN {
-                    let start = leg.swing.moves_end().max(t);
-                    let dz = need - leg.swing.planned_top();
-                    leg.swing.push_move(
-                        t,
-                        Move {
-                            t0: start,
-                            duration: lift_time(dz, vz),
-                            dz,
-                        },
-                    );
-                    leg.swing.apex = need;
-                }
-            } else if let Some(g) = gate {
-                if !leg.roll.cleared && g.apex > leg.swing.planned_top() + APEX_RAISE_MIN {
-                    let start = leg.swing.moves_end().max(t);
-                    let dz = g.apex - leg.swing.planned_top();
-                    leg.swing.push_move(
-                        t,
-                        Move {
-                            t0: start,
-                            duration: lift_time(dz, vz),
-                            dz,
-                        },
-                    );
-                    leg.swing.apex = g.apex;
-                }
-            }
-            // Land once over a level stretch long enough for the descent.
-            if let StretchKind::Level { z, .. } = st.kind {
-                let nothing_ahead =
-                    gate.is_none_or(|g| g.start - tau > lam_now * 2.0 + 4.0 * margin_tau);
-                if (leg.roll.cleared || nothing_ahead) && t >= leg.swing.moves_end() {
-                    let top = leg.swing.planned_top();
-                    let t_down = lift_time(top - z, vz).max(1e-3);
-                    let travel = ramp_distance(lam_now, lam_goal, a_norm, t_down + h);
-                    if st.end - tau >= travel + margin_tau {
-                        leg.swing.push_move(
-                            t,
-                            Move {
-                                t0: t,
-                                duration: t_down,
-                                dz: z - top,
-                            },
-                        );
-                        leg.swing.descending = true;
-                        leg.swing.t_td = t + t_down;
-                        leg.land_z = z;
-                    }
-                }
-            }
-            return;
-        }
-        // Supporting leg: keep its surface in step with the terrain's level under it.
-        if let StretchKind::Level { z, .. } = st.kind {
+        if let StretchKind::Level { z, .. } = view.stretch.kind {
             if (z - leg.support_z).abs() < 0.01 {
                 leg.support_z = z;
             }
         }
-        let Some(g) = gate else { return };
+        let Some(g) = view.gate else { return };
         if g.crossable.is_err() || !crossing || !may_lift {
             return;
         }
-        let t_up = lift_time(g.apex - leg.support_z, vz);
-        let d = g.start - tau;
+        let t_up = lift_time(g.apex - leg.support_z, view.vz);
+        let d = g.start - view.tau;
         // Never lift while braking hard for a gate if the robot can still stop before this
         // obstacle on all its wheels: it slows (or stops) first, and lifts at the speed it
         // then has (from rest at the latest). Only a robot that cannot stop in time lifts while
         // braking, the lesser evil than driving the wheel into the obstacle's side.
         if braking_for_gate {
             let stopping = lam_now * lam_now / (2.0 * a_brake);
-            if stopping + margin_tau < d {
+            if stopping + view.margin_tau < d {
                 return;
             }
         }
         // Eq. 7: lift when the distance to the obstacle is what the foot covers while lifting
         // (a lift that leaves a line support with the slack of `LINE_LIFT_SLACK_STEPS`).
-        if ramp_distance(lam_now, lam_goal, a_norm, t_up + 2.0 * h) + slack >= d {
+        let t = view.t;
+        if ramp_distance(
+            lam_now,
+            speeds.lam_goal,
+            speeds.a_norm,
+            t_up + 2.0 * speeds.h,
+        ) + slack
+            >= d
+        {
             self.run_up[i] = false;
-            leg.swinging = true;
-            leg.swing.descending = false;
-            leg.roll.cleared = false;
-            leg.swing.t_lo = t;
-            leg.swing.z_lo = leg.support_z;
-            leg.swing.n_moves = 0;
-            leg.swing.z_folded = 0.0;
-            leg.swing.push_move(
-                t,
-                Move {
-                    t0: t,
-                    duration: t_up.max(1e-3),
-                    dz: g.apex - leg.support_z,
-                },
-            );
-            leg.swing.apex = g.apex;
-            leg.land_z = g.z_after;
-            leg.roll.task = (self.look.sigma0 + g.start, self.look.sigma0 + g.end);
+            leg.lift_for(t, &g, t_up, view.sigma0);
         }
     }
 
@@ -351,6 +230,176 @@ impl HybridPlanner {
             LINE_LIFT_SLACK_STEPS * self.look.dtau
         } else {
             0.0
+        }
+    }
+}
+
+/// The speeds of a rolling step, as the legs' vertical motion needs them.
+#[derive(Copy, Clone, Debug)]
+pub(super) struct StepSpeeds {
+    /// Generalised speed λ after this step's update.
+    pub(super) lam_now: f64,
+    /// The governor's allowed speed.
+    pub(super) lam_goal: f64,
+    /// Generalised acceleration at the linear acceleration limit.
+    pub(super) a_norm: f64,
+    /// Step length (s).
+    pub(super) h: f64,
+}
+
+/// What a leg's crossing swing sees of its path this step.
+#[derive(Copy, Clone, Debug)]
+pub(super) struct SwingView {
+    /// Time (s).
+    t: f64,
+    /// Path parameter τ of the virtual centre.
+    tau: f64,
+    /// The stretch of the leg's path under the foot.
+    stretch: Stretch,
+    /// The leg's next conflict.
+    gate: Option<Gate>,
+    /// The stop margin, in τ.
+    margin_tau: f64,
+    /// Vertical speed limit (m/s).
+    vz: f64,
+    /// Clearance over obstacles (m).
+    clearance: f64,
+    /// Odometer at the look-ahead's origin (σ0).
+    sigma0: f64,
+}
+
+impl Leg {
+    /// With no terrain in view: a swing descends from where it is onto its landing surface,
+    /// and lands.
+    fn land_without_view(&mut self, t: f64, vz: f64) {
+        if self.swinging && !self.swing.descending && t >= self.swing.moves_end() {
+            let (z, _) = self.swing_z(t);
+            let land = self.land_z;
+            self.swing.push_move(
+                t,
+                Move {
+                    t0: t,
+                    duration: lift_time(z - land, vz).max(1e-3),
+                    dz: land - z,
+                },
+            );
+            self.swing.descending = true;
+            self.swing.t_td = self.swing.moves_end();
+        }
+        if self.swinging && self.swing.descending && t >= self.swing.t_td {
+            self.touch_down();
+        }
+    }
+
+    /// Lifts for gate `g` at `t` (paper Eq. 7): up to the gate's apex in `t_up`, to land on
+    /// the surface after it.
+    fn lift_for(&mut self, t: f64, g: &Gate, t_up: f64, sigma0: f64) {
+        self.swinging = true;
+        self.swing.descending = false;
+        self.roll.cleared = false;
+        self.swing.restart(t, self.support_z);
+        self.swing.push_move(
+            t,
+            Move {
+                t0: t,
+                duration: t_up.max(1e-3),
+                dz: g.apex - self.support_z,
+            },
+        );
+        self.swing.apex = g.apex;
+        self.land_z = g.z_after;
+        self.roll.task = (sigma0 + g.start, sigma0 + g.end);
+    }
+
+    /// Time to descend from the swing's planned top to `z` (s).
+    fn descent_time(&self, z: f64, vz: f64) -> f64 {
+        lift_time(self.swing.planned_top() - z, vz).max(1e-3)
+    }
+
+    /// Starts the descent onto `z` at `t`, lasting `t_down` (paper Eq. 8).
+    fn descend_onto(&mut self, t: f64, z: f64, t_down: f64) {
+        let top = self.swing.planned_top();
+        self.swing.push_move(
+            t,
+            Move {
+                t0: t,
+                duration: t_down,
+                dz: z - top,
+            },
+        );
+        self.swing.descending = true;
+        self.swing.t_td = t + t_down;
+        self.land_z = z;
+    }
+
+    /// Queues a raise of the apex to `need`, after the moves queued.
+    fn raise_apex(&mut self, t: f64, need: f64, vz: f64) {
+        let start = self.swing.moves_end().max(t);
+        let dz = need - self.swing.planned_top();
+        self.swing.push_move(
+            t,
+            Move {
+                t0: start,
+                duration: lift_time(dz, vz),
+                dz,
+            },
+        );
+        self.swing.apex = need;
+    }
+
+    /// A crossing swing's step: lands when descended; clears its conflict; lands where it is
+    /// when the robot stops before the obstacle (`stopping`); raises its apex for the conflict
+    /// ahead or under it; descends once over a level stretch long enough (paper Eq. 8).
+    fn advance_crossing_swing(&mut self, v: &SwingView, speeds: &StepSpeeds, stopping: bool) {
+        let (t, tau, st) = (v.t, v.tau, v.stretch);
+        if self.swing.descending {
+            if t >= self.swing.t_td {
+                self.touch_down();
+            }
+            return;
+        }
+        if st.is_conflict() {
+            self.roll.cleared = true;
+            self.roll.task.1 = v.sigma0 + st.end;
+        }
+        let lam_now = speeds.lam_now;
+        // Stopping before the obstacle this swing lifted for: land where it is, on the level
+        // stretch under the foot (mode changes land swinging legs first).
+        if stopping && !self.roll.cleared && t >= self.swing.moves_end() {
+            if let StretchKind::Level { z, .. } = st.kind {
+                let stop_tau = lam_now * lam_now / (2.0 * speeds.a_norm.max(1e-9));
+                let ahead = v.gate.map_or(f64::INFINITY, |g| g.start - tau);
+                if ahead > stop_tau + v.margin_tau {
+                    let t_down = self.descent_time(z, v.vz);
+                    self.descend_onto(t, z, t_down);
+                    return;
+                }
+            }
+        }
+        // Raise the apex if the conflict ahead (or under) needs it.
+        if let StretchKind::Conflict { top, .. } = st.kind {
+            let need = top + v.clearance;
+            if need > self.swing.planned_top() + APEX_RAISE_MIN {
+                self.raise_apex(t, need, v.vz);
+            }
+        } else if let Some(g) = v.gate {
+            if !self.roll.cleared && g.apex > self.swing.planned_top() + APEX_RAISE_MIN {
+                self.raise_apex(t, g.apex, v.vz);
+            }
+        }
+        // Land once over a level stretch long enough for the descent.
+        if let StretchKind::Level { z, .. } = st.kind {
+            let nothing_ahead = v
+                .gate
+                .is_none_or(|g| g.start - tau > lam_now * 2.0 + 4.0 * v.margin_tau);
+            if (self.roll.cleared || nothing_ahead) && t >= self.swing.moves_end() {
+                let t_down = self.descent_time(z, v.vz);
+                let travel =
+                    ramp_distance(lam_now, speeds.lam_goal, speeds.a_norm, t_down + speeds.h);
+                if st.end - tau >= travel + v.margin_tau {
+                    self.descend_onto(t, z, t_down);
+                }
+            }
         }
     }
 }

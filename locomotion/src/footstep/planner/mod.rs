@@ -3,7 +3,9 @@
 mod checks;
 mod crossing;
 mod driving;
+mod governor;
 mod leg;
+mod moonwalk;
 mod prediction;
 mod walking;
 

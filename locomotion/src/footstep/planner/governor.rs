@@ -1,0 +1,541 @@
+//! The speed governor of the rolling modes: each leg's next conflict (its gate), the legs that
+//! must swing together (paper Fig. 3), and the speed caps that let every lift come at the
+//! distance of paper Eq. 7, keep the support pattern, or stop before what is not crossed.
+
+use super::super::command::Twist;
+use super::super::geometry::lift_time;
+use super::super::output::ObstacleIssue;
+use super::super::settings::PlannerSettings;
+use super::crossing::{supports_straddle, Gate, APEX_RAISE_MIN, LINE_LIFT_SLACK_STEPS};
+use super::leg::Leg;
+use super::HybridPlanner;
+
+/// The speeds and times of a rolling step, as the governor sees them before its update.
+#[derive(Copy, Clone, Debug)]
+pub(super) struct GovernorSpeeds {
+    /// Time (s).
+    pub(super) t: f64,
+    /// Step length (s).
+    pub(super) h: f64,
+    /// Path parameter τ of the virtual centre.
+    pub(super) tau: f64,
+    /// The commanded generalised speed λ (before the caps).
+    pub(super) lam_target: f64,
+    /// The generalised speed now.
+    pub(super) lam_now: f64,
+    /// Generalised acceleration at the linear acceleration limit.
+    pub(super) a_norm: f64,
+}
+
+/// The governor's cap on the generalised speed: the least of the caps the legs ask for.
+#[derive(Copy, Clone, Debug, PartialEq)]
+pub(super) struct SpeedCap {
+    /// Allowed generalised speed (infinite: no cap).
+    pub(super) cap: f64,
+    /// Whether a gate sets the cap: the robot then brakes at the braking limit to respect it.
+    pub(super) from_gate: bool,
+    /// The cap of the lift hold that binds, and when that hold ends (s from now).
+    pub(super) hold: Option<(f64, f64)>,
+}
+
+impl SpeedCap {
+    /// No cap.
+    pub(super) const NONE: Self = Self {
+        cap: f64::INFINITY,
+        from_gate: false,
+        hold: None,
+    };
+
+    /// Lowers the cap to `c` if it is lower (a gate's cap).
+    fn offer(&mut self, c: f64) {
+        if c < self.cap {
+            self.cap = c;
+            self.from_gate = true;
+        }
+    }
+
+    /// Lowers the cap to `c` if it is lower, the cap of a hold that ends at `release`.
+    fn offer_hold(&mut self, c: f64, release: f64) {
+        if c < self.cap {
+            self.cap = c;
+            self.from_gate = true;
+            self.hold = Some((c, release));
+        }
+    }
+}
+
+/// What one leg's gate asks of the governor ([`gate_speed_cap`]).
+#[derive(Copy, Clone, Debug, PartialEq)]
+pub(super) struct LegCap {
+    /// A gate not crossed: the cap that stops the robot before it, the path distance (τ) within
+    /// which it stops, and why it is not crossed. The other fields are then unused.
+    pub(super) refused: Option<(f64, f64, ObstacleIssue)>,
+    /// The cap that holds the robot short of the gate while the lift may not start, and when
+    /// the hold ends (s from now).
+    pub(super) hold: Option<(f64, f64)>,
+    /// The cap at which the foot is up by the time it reaches the gate, after the other legs'
+    /// swings it waits for (infinite: none).
+    pub(super) time_cap: f64,
+    /// Whether the time cap waits for other legs' swings (the support pattern), not only for
+    /// the lift itself.
+    pub(super) waits_for_pattern: bool,
+    /// Whether the lift leaves a line support (two legs down): it comes only at the speed the
+    /// governor allows.
+    pub(super) lift_at_speed: bool,
+    /// Time (s) the leg must still wait before it may lift.
+    pub(super) lift_wait: f64,
+    /// Whether the hold comes with a run-up (`None`: no hold, unchanged).
+    pub(super) run_up: Option<bool>,
+}
+
+impl LegCap {
+    fn refused(cap: f64, stop_distance: f64, issue: ObstacleIssue) -> Self {
+        Self {
+            refused: Some((cap, stop_distance, issue)),
+            ..Self::free()
+        }
+    }
+
+    fn free() -> Self {
+        Self {
+            refused: None,
+            hold: None,
+            time_cap: f64::INFINITY,
+            waits_for_pattern: false,
+            lift_at_speed: false,
+            lift_wait: 0.0,
+            run_up: None,
+        }
+    }
+}
+
+/// The planner state the governor reads to cap the speed for one leg's gate.
+#[derive(Copy, Clone, Debug)]
+pub(super) struct GateCapInputs<'a> {
+    pub(super) legs: &'a [Leg],
+    pub(super) gates: &'a [Option<Gate>],
+    /// Per leg, the legs (bit mask, itself included) whose conflicts overlap its own in τ.
+    pub(super) groups: &'a [u64],
+    pub(super) settings: &'a PlannerSettings,
+    /// Vertical speed limit (m/s).
+    pub(super) max_vertical_speed: f64,
+    /// The look-ahead's step in τ.
+    pub(super) dtau: f64,
+    pub(super) speeds: GovernorSpeeds,
+}
+
+/// Whether legs `i` and `j` may be in the air together when their swings overlap only
+/// because of speed.
+pub(super) fn may_overlap(groups: &[u64], settings: &PlannerSettings, i: usize, j: usize) -> bool {
+    let n = groups.len();
+    let together = (groups[i] | groups[j]).count_ones() as usize;
+    let required = if settings.allow_pace {
+        settings.min_support_legs_forced
+    } else {
+        settings.min_support_legs
+    };
+    n.saturating_sub(together) >= required
+}
+
+/// The speed cap leg `i` asks for its gate `g`, a pure function of the planner's state `c`,
+/// the leg's foot rate on its path (m per unit τ) and the rest of its lift notice `notice` (s):
+/// - a gate not crossed: stop before it, the stop margin short of it, at the normal
+///   deceleration;
+/// - a lift that may not start yet (the support gap after other legs' landings, the longer gap
+///   of a lift that leaves a line support, the lift notice): stop short of the gate while the
+///   hold lasts, or, for a lift that leaves a line support, stop at the start of a run-up that
+///   meets the lift point of Eq. 7 at the commanded speed as the hold ends;
+/// - the time cap: reach the gate no sooner than the foot is up, after the swings of the legs
+///   it may not be in the air with (paper Fig. 3's pattern).
+///
+/// `None` for a swing already over its conflict.
+pub(super) fn gate_speed_cap(
+    c: &GateCapInputs<'_>,
+    i: usize,
+    g: Gate,
+    foot_rate: f64,
+    notice: f64,
+) -> Option<LegCap> {
+    let s = c.settings;
+    let sp = &c.speeds;
+    let leg = &c.legs[i];
+    let d = (g.start - sp.tau).max(0.0);
+    let ready = if leg.swinging {
+        if leg.roll.cleared {
+            return None;
+        }
+        let extra = if g.apex > leg.swing.planned_top() + APEX_RAISE_MIN {
+            lift_time(g.apex - leg.swing.planned_top(), c.max_vertical_speed)
+        } else {
+            0.0
+        };
+        (leg.swing.moves_end() - sp.t).max(0.0) + extra
+    } else {
+        match g.crossable {
+            Ok(()) => lift_time(g.apex - leg.support_z, c.max_vertical_speed),
+            Err(issue) => {
+                // Stop before it at the normal deceleration.
+                let stop_tau = (s.stop_margin / foot_rate.max(1e-9)).min(d);
+                let cap = (2.0 * sp.a_norm * (d - stop_tau).max(0.0)).sqrt();
+                return Some(LegCap::refused(cap, (d - stop_tau).max(0.0), issue));
+            }
+        }
+    };
+    let waits = pattern_waits(c, i, &g);
+    let mut out = LegCap {
+        lift_at_speed: waits.leaves_line,
+        ..LegCap::free()
+    };
+    let hold = if leg.swinging {
+        waits.hold
+    } else {
+        waits.hold.max(notice)
+    };
+    if !leg.swinging && hold > 1e-9 {
+        // May not lift before the hold is over: able to stop short of the gate. A lift that
+        // leaves a line support stops further back, by the run-up in which the robot gets to
+        // the commanded speed and then lifts (paper Eq. 7) at it: on the line the ZMP stays on
+        // the line, and a line that accelerates away from the CoM balanced over it leaves the
+        // CoM behind.
+        out.lift_wait = hold;
+        let margin = s.stop_margin / foot_rate.max(1e-9);
+        // The run-up: only once the hold counts from landings alone: a hold that waits for a
+        // swing to land must not stop the robot that far back (the swing may need it to drive
+        // on to land at all).
+        let run_up = waits.leaves_line && sp.lam_target > 1e-9 && waits.landed_hold >= hold - 1e-9;
+        out.run_up = Some(run_up);
+        // Safety: stop short of the gate while the hold lasts.
+        let stop_cap = (2.0 * sp.a_norm * (d - margin.min(d))).sqrt();
+        out.hold = Some(if run_up {
+            let t_up = lift_time(g.apex - leg.support_z, c.max_vertical_speed);
+            run_up_cap(
+                sp,
+                d,
+                t_up,
+                hold,
+                LINE_LIFT_SLACK_STEPS * c.dtau,
+                c.dtau,
+                stop_cap,
+            )
+        } else {
+            (stop_cap, hold)
+        });
+    }
+    out.time_cap = if ready + waits.wait > 1e-9 {
+        (d - waits.wait_dist).max(0.0) / (ready + waits.wait)
+    } else {
+        f64::INFINITY
+    };
+    out.waits_for_pattern = waits.wait > 0.0;
+    Some(out)
+}
+
+/// What leg `i`'s lift waits for in the other legs' swings ([`pattern_waits`]).
+#[derive(Copy, Clone, Debug)]
+struct PatternWaits {
+    /// Whether the lift leaves a line support (two legs down).
+    leaves_line: bool,
+    /// Time (s) to wait before the foot may be up at the gate: the other swings' landings and
+    /// the support gap (paces the approach).
+    wait: f64,
+    /// Path distance (τ) to the end of the conflicts of the legs it waits for.
+    wait_dist: f64,
+    /// Time (s) before the lift may start, with the longer gap of a lift that leaves a line
+    /// support: the CoM must cross the quadrilateral from the line just landed on to the next
+    /// one, so the leg stops at its gate for the rest.
+    hold: f64,
+    /// The part of `hold` that counts from landings done or under way (its end is known, and no
+    /// swing waits for the robot to drive on to land).
+    landed_hold: f64,
+}
+
+/// The waits leg `i`'s lift for gate `g` has for the legs it may not be in the air with.
+fn pattern_waits(c: &GateCapInputs<'_>, i: usize, g: &Gate) -> PatternWaits {
+    let s = c.settings;
+    let t = c.speeds.t;
+    let tau = c.speeds.tau;
+    let n = c.legs.len();
+    let lifting = (c.groups[i] | 1 << i).count_ones() as usize;
+    let leaves_line = n.saturating_sub(lifting) <= 2;
+    let line_gap = if leaves_line {
+        s.line_support_gap.max(s.support_gap)
+    } else {
+        s.support_gap
+    };
+    let extra = line_gap - s.support_gap;
+    let gap = s.support_gap;
+    let mut w = PatternWaits {
+        leaves_line,
+        wait: 0.0,
+        wait_dist: 0.0,
+        hold: 0.0,
+        landed_hold: 0.0,
+    };
+    for j in 0..n {
+        if j == i || c.groups[i] & (1 << j) != 0 {
+            continue;
+        }
+        let other = &c.legs[j];
+        let overlap_ok = may_overlap(c.groups, s, i, j);
+        let Some(other_gate) = c.gates[j] else {
+            if other.swinging {
+                // Already past its conflict: its landing time, then the support gap.
+                let to_land = if other.swing.descending {
+                    other.swing.t_td - t
+                } else {
+                    lift_time(
+                        other.swing.planned_top() - other.land_z,
+                        c.max_vertical_speed,
+                    )
+                };
+                if !overlap_ok {
+                    w.wait = f64::max(w.wait, to_land.max(0.0) + gap);
+                    w.hold = f64::max(w.hold, to_land.max(0.0) + line_gap);
+                    if other.swing.descending {
+                        // (landing where it is: the robot need not drive on)
+                        w.landed_hold = f64::max(w.landed_hold, to_land.max(0.0) + line_gap);
+                    }
+                }
+            } else if !overlap_ok && other.swing.t_td > 0.0 {
+                // Landed a moment ago: the rest of the support gap.
+                let since = t - other.swing.t_td;
+                w.wait = f64::max(w.wait, gap - since);
+                w.hold = f64::max(w.hold, line_gap - since);
+                w.landed_hold = f64::max(w.landed_hold, line_gap - since);
+            }
+            continue;
+        };
+        // Only legs that meet their conflict first.
+        if other_gate.start > g.start || overlap_ok {
+            continue;
+        }
+        let to_land = if other.swing.descending {
+            (other.swing.t_td - t).max(0.0)
+        } else {
+            lift_time(other_gate.apex - other_gate.z_after, c.max_vertical_speed)
+        } + gap;
+        let d_other = (other_gate.end - tau).max(0.0);
+        if to_land + 0.0 > w.wait || d_other > w.wait_dist {
+            w.wait = w.wait.max(to_land);
+            w.wait_dist = w.wait_dist.max(d_other);
+        }
+        w.hold = f64::max(w.hold, to_land + extra);
+    }
+    w
+}
+
+/// The cap and hold release of a lift held with a run-up: the robot stops where, starting the
+/// run-up's time before the hold ends, it meets the lift point of Eq. 7 (`slack` before it) at
+/// the commanded speed just as the hold ends. `d` is the gate's distance (τ), `t_up` the lift
+/// time, `hold` the hold (s), `dtau` the look-ahead's step, `stop_cap` the cap that stops short
+/// of the gate.
+fn run_up_cap(
+    sp: &GovernorSpeeds,
+    d: f64,
+    t_up: f64,
+    hold: f64,
+    slack: f64,
+    dtau: f64,
+    stop_cap: f64,
+) -> (f64, f64) {
+    let v = sp.lam_target;
+    let a_norm = sp.a_norm;
+    let lam_a = sp.lam_now;
+    // distance to the lift point, and the ramp from rest to the speed
+    let e = d - (v * (t_up + 2.0 * sp.h) + slack);
+    let ramp = v * v / (2.0 * a_norm);
+    // The run-up starts one look-ahead step further back than the ramp needs: `d` is known to a
+    // step, and jumps by one as the look-ahead moves on. Still able to stop there (within that
+    // step), or stopped near it:
+    let can_stop = lam_a * lam_a <= 2.0 * a_norm * (e - ramp).max(0.0) + 1e-12 || lam_a < 0.2 * v;
+    if v * hold > e && can_stop {
+        // it would get there before the hold ends: stop at the run-up's start, and start as
+        // late as the ramp allows
+        let run_up_time = v / a_norm + (e - ramp).max(0.0) / v;
+        let c = if hold > run_up_time {
+            (2.0 * a_norm * (e - ramp - dtau).max(0.0)).sqrt()
+        } else {
+            f64::INFINITY
+        };
+        (c.min(stop_cap), (hold - run_up_time).max(0.0))
+    } else {
+        // it gets there after the hold anyway, or comes too fast to stop for a run-up: on at
+        // the commanded speed, lifting as the hold ends
+        (stop_cap, hold)
+    }
+}
+
+impl HybridPlanner {
+    /// The governor of a rolling step: finds each leg's gate and the crossing groups, and caps
+    /// the speed for them ([`gate_speed_cap`]) and for the landing feet, which stay over their
+    /// landing stretch until they touch down. Records the lift waits, the run-ups, the stop
+    /// distance and the reactions.
+    pub(super) fn speed_cap(
+        &mut self,
+        sp: &GovernorSpeeds,
+        need_look: bool,
+        crossing: bool,
+    ) -> SpeedCap {
+        let mut cap = SpeedCap::NONE;
+        self.stop_distance = f64::INFINITY;
+        let n = self.legs.len();
+        for i in 0..n {
+            self.gate[i] = None;
+            self.groups[i] = 1 << i;
+            self.lift_wait[i] = 0.0;
+            self.lift_at_speed[i] = false;
+        }
+        if !(need_look && self.look.valid) {
+            self.gate_seen.fill(None);
+            return cap;
+        }
+        self.find_gates(sp.t, sp.tau, crossing);
+        for i in 0..n {
+            let Some(g) = self.gate[i] else { continue };
+            let notice = if self.legs[i].swinging || g.crossable.is_err() {
+                0.0
+            } else {
+                self.notice_left(i, sp.t, (g.start - sp.tau).max(0.0), sp.lam_now)
+            };
+            let inputs = GateCapInputs {
+                legs: &self.legs,
+                gates: &self.gate,
+                groups: &self.groups,
+                settings: &self.settings,
+                max_vertical_speed: self.model.max_vertical_speed,
+                dtau: self.look.dtau,
+                speeds: *sp,
+            };
+            let foot_rate = self.look.legs[i].foot_rate;
+            if let Some(leg_cap) = gate_speed_cap(&inputs, i, g, foot_rate, notice) {
+                self.take_leg_cap(i, &g, &leg_cap, sp.lam_target, &mut cap);
+            }
+        }
+        self.cap_for_landings(sp.t, sp.tau, &mut cap);
+        cap
+    }
+
+    /// Each leg's gate (its next conflict), when the contact plan first had a lift for it, and
+    /// the crossing groups: legs whose conflicts overlap in τ swing together, and a group that
+    /// leaves too few legs down, or a support on one side only, is refused.
+    fn find_gates(&mut self, t: f64, tau: f64, crossing: bool) {
+        let n = self.legs.len();
+        for i in 0..n {
+            self.gate[i] = self.gate_of(i, tau, crossing);
+            if self.gate[i].is_none() {
+                self.run_up[i] = false;
+            }
+            self.gate_seen[i] = match (self.gate[i], self.gate_seen[i]) {
+                (Some(g), Some((k, seen))) if g.crossable.is_ok() && g.obstacle == k => {
+                    Some((k, seen))
+                }
+                (Some(g), _) if g.crossable.is_ok() => Some((g.obstacle, t)),
+                _ => None,
+            };
+        }
+        // Legs whose conflicts overlap in τ must swing together.
+        for i in 0..n {
+            for j in 0..n {
+                if i != j {
+                    if let (Some(a), Some(b)) = (self.gate[i], self.gate[j]) {
+                        if a.start < b.end && b.start < a.end {
+                            self.groups[i] |= 1 << j;
+                        }
+                    }
+                }
+            }
+        }
+        for i in 0..n {
+            if let Some(g) = &mut self.gate[i] {
+                let size = self.groups[i].count_ones() as usize;
+                let too_many = n - size < self.settings.min_support_legs_forced
+                    || !supports_straddle(&self.model.nominal_feet, self.groups[i]);
+                if g.crossable.is_ok() && too_many {
+                    g.crossable = Err(ObstacleIssue::TooManyLegsAtOnce);
+                }
+            }
+        }
+    }
+
+    /// Applies leg `i`'s cap for gate `g` to `cap`, and records what it says: the stop
+    /// distance and reason of a refusal, the lift wait, the run-up, and why the robot slows.
+    fn take_leg_cap(
+        &mut self,
+        i: usize,
+        g: &Gate,
+        leg_cap: &LegCap,
+        lam_target: f64,
+        cap: &mut SpeedCap,
+    ) {
+        if let Some((c, stop_distance, issue)) = leg_cap.refused {
+            self.stop_distance = self.stop_distance.min(stop_distance);
+            cap.offer(c);
+            if c < lam_target {
+                self.reactions.stopped_before_obstacle = Some(issue);
+                self.reactions.obstacle = Some(g.obstacle);
+            }
+            return;
+        }
+        self.lift_at_speed[i] = leg_cap.lift_at_speed;
+        if let Some(run_up) = leg_cap.run_up {
+            self.lift_wait[i] = leg_cap.lift_wait;
+            self.run_up[i] = run_up;
+        }
+        if let Some((c, release)) = leg_cap.hold {
+            cap.offer_hold(c, release);
+        }
+        cap.offer(leg_cap.time_cap);
+        if leg_cap.time_cap < lam_target {
+            if leg_cap.waits_for_pattern {
+                self.reactions.slowed_for_pattern = true;
+            } else {
+                self.reactions.slowed_to_lift = true;
+            }
+            self.reactions.obstacle = Some(g.obstacle);
+        }
+    }
+
+    /// Landing feet stay over their landing stretch until they touch down: caps the speed so
+    /// that the virtual centre covers no more than the rest of the stretch before then.
+    fn cap_for_landings(&self, t: f64, tau: f64, cap: &mut SpeedCap) {
+        for (leg, path) in self.legs.iter().zip(&self.look.legs) {
+            if leg.swinging && leg.swing.descending {
+                let st = path.stretches[path.index_at(tau)];
+                if !st.is_conflict() && st.end.is_finite() {
+                    let rem = (leg.swing.t_td - t).max(1e-6);
+                    cap.cap = cap.cap.min((st.end - tau).max(0.0) / rem);
+                }
+            }
+        }
+    }
+
+    /// The goal twist under the governor's cap and the wheels' steering alignment; records the
+    /// allowed speed, the hold's release and the speed scale.
+    pub(super) fn governed_goal(
+        &mut self,
+        target: &Twist,
+        lam_target: f64,
+        cap: &SpeedCap,
+    ) -> Twist {
+        let align = self.alignment(target, lam_target);
+        if align < 1.0 - 1e-12 && lam_target > 0.0 {
+            self.reactions.waiting_for_steering = true;
+        }
+        let lam_goal = (lam_target * align).min(cap.cap).max(0.0);
+        self.lambda_goal = lam_goal;
+        self.hold_release = match cap.hold {
+            Some((c, release)) if c <= cap.cap + 1e-12 => release,
+            _ => f64::INFINITY,
+        };
+        if lam_target > 0.0 {
+            self.out.status.speed_scale = lam_goal / lam_target;
+        } else {
+            self.out.status.speed_scale = 1.0;
+        }
+        if lam_target > 1e-12 {
+            target.scaled(lam_goal / lam_target)
+        } else {
+            Twist::ZERO
+        }
+    }
+}
