@@ -27,6 +27,36 @@
 //!
 //! Swings that have started are committed: their lift-off never repeats, their landing follows the
 //! terrain as perceived at each tick; new or moved obstacles change only the swings not yet started.
+//!
+//! # Glossary
+//!
+//! The planner's terms, with the paper's symbol where it has one.
+//!
+//! | paper | code | unit | what it is |
+//! |---|---|---|---|
+//! | $\mathbf r_i$, $\dot{\mathbf r}_i$ | `FootReference::position`, `velocity` | m, m/s | foot (wheel contact point) and its velocity, world frame |
+//! | $c_i$ | `FootReference::in_contact` (a leg not `swinging`) | – | contact status: 1 supporting, 0 in the air |
+//! | $\mathbf r_0$, θ | `VirtualCentre::position`, `yaw` (planner: `pose`) | m, rad | virtual centre and heading |
+//! | $(\dot{\mathbf r}_0, \omega)$ | [`Twist`] (planner: `xi`) | m/s, rad/s | virtual centre's twist, heading frame |
+//! | $\mathbf L_i$ | `PlannerModel::nominal_feet` | m | nominal foot offset from the virtual centre |
+//! | $\mathbf l_i$, $\dot{\mathbf l}_i$ | `RollingLeg::l`, `l_dot` | m, m/s | current foot offset (Eq. 4), toward the [`Stance`] target |
+//! | $\mathbf d_i$ (Eq. 7) | `ramp_distance(…, T_lf)` | m | distance before an obstacle at which a foot lifts |
+//! | $T_{lf}$ | [`lift_time`] | s | time of a vertical move of height Δz at the vertical speed limit |
+//! | $\dot r^z_{max}$ | `PlannerModel::max_vertical_speed` | m/s | vertical foot speed limit |
+//! | $T_{sw}$, $T_{st}$ | `PlannerSettings::swing_time`, `stance_time` | s | swing and stance time of the periodic gaits |
+//! | ρ | `PlannerModel::characteristic_radius` (`rho`) | m | turns a yaw rate into a speed |
+//! | λ | `lam_*`, `lambda_*` | m/s | generalised speed $\sqrt{v_x^2 + v_y^2 + (\rho\omega)^2}$; `lam_now` the current one, `lam_target` the command's, `lam_goal` the governor's |
+//! | σ | `sigma` | m | odometer: generalised distance travelled |
+//! | τ | `tau` | m | path parameter of the look-ahead, σ − σ₀ (σ₀ when it was built) |
+//! | – | stretch, conflict | – | an interval of τ over which a foot's path is level, or meets an obstacle |
+//! | – | gate | – | a leg's next conflict, as the governor sees it (`Gate`) |
+//! | – | group | – | legs whose conflicts overlap in τ and swing together (Fig. 3) |
+//! | – | cap | m/s | the governor's cap on λ (`SpeedCap`) |
+//! | – | hold | s | time a supporting leg must still wait before it may lift: support gap, line-support gap, lift notice |
+//! | – | run-up | – | the stop further back before a lift that leaves a line support, so that it lifts at the commanded speed |
+//! | – | support gap, line-support gap | s | least time between a landing and the next lift; longer when the lift leaves two legs down |
+//! | – | lift notice | s | least time between a lift entering the contact plan and the lift (the MPC's time to move the CoM) |
+//! | – | roll back | – | the moonwalk's return of a landed foot to its lift-off place (Eq. 9) |
 
 mod command;
 mod error;

@@ -63,11 +63,11 @@ impl HybridPlanner {
     }
 
     /// The rest of leg `i`'s [`PlannerSettings::lift_notice`] at time `t` (s), with its gate `d`
-    /// ahead (τ) and the robot at `lam_a`: zero once the notice is over, or if the robot can no
+    /// ahead (τ) and the robot at `lam_now`: zero once the notice is over, or if the robot can no
     /// longer stop before the gate at the braking limit (it then lifts by Eq. 7 regardless, the
     /// lesser evil than a wheel against the obstacle's side). A robot at rest before its gate
     /// (stopped there in a mode that does not cross, say) always waits out the notice.
-    pub(super) fn notice_left(&self, i: usize, t: f64, d: f64, lam_a: f64) -> f64 {
+    pub(super) fn notice_left(&self, i: usize, t: f64, d: f64, lam_now: f64) -> f64 {
         let Some((_, seen)) = self.gate_seen[i] else {
             return 0.0;
         };
@@ -76,7 +76,7 @@ impl HybridPlanner {
             return 0.0;
         }
         let a_brake = self.accel_lambda(&self.dir, self.model.max_braking_deceleration);
-        if lam_a * lam_a / (2.0 * a_brake) <= d {
+        if lam_now * lam_now / (2.0 * a_brake) <= d {
             left
         } else {
             0.0

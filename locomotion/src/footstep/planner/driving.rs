@@ -25,11 +25,11 @@ impl HybridPlanner {
         let target = self.rolling_target(xi_cmd, winding_down);
         let lam_target = target.speed(self.rho);
         self.lambda_target = lam_target;
-        let lam_a = self.xi.speed(self.rho);
+        let lam_now = self.xi.speed(self.rho);
         if lam_target > 1e-9 {
             self.dir = target.scaled(1.0 / lam_target);
-        } else if lam_a > 1e-9 {
-            self.dir = self.xi.scaled(1.0 / lam_a);
+        } else if lam_now > 1e-9 {
+            self.dir = self.xi.scaled(1.0 / lam_now);
         }
         let dir = self.dir;
         let a_norm = self.accel_lambda(&dir, self.model.max_linear_acceleration);
@@ -54,7 +54,7 @@ impl HybridPlanner {
             h,
             tau: self.sigma - self.look.sigma0,
             lam_target,
-            lam_now: lam_a,
+            lam_now,
             a_norm,
         };
         let cap = self.speed_cap(&speeds, need_look, crossing);
@@ -139,8 +139,8 @@ impl HybridPlanner {
         cap: &SpeedCap,
         terrain: &Terrain,
     ) {
-        let (t, h, lam_a) = (sp.t, sp.h, sp.lam_now);
-        let over_gate = cap.from_gate && lam_a > cap.cap * 1.001 + 1e-6;
+        let (t, h, lam_now) = (sp.t, sp.h, sp.lam_now);
+        let over_gate = cap.from_gate && lam_now > cap.cap * 1.001 + 1e-6;
         let brake = self.active == MotionMode::Stop || over_gate;
         let (lin, ang) = if brake {
             let r = self.model.max_braking_deceleration / self.model.max_linear_acceleration;
@@ -154,7 +154,7 @@ impl HybridPlanner {
                 self.model.max_angular_acceleration,
             )
         };
-        if over_gate && lam_a > cap.cap + sp.a_norm * h {
+        if over_gate && lam_now > cap.cap + sp.a_norm * h {
             self.reactions.emergency_brake = true;
         }
         self.braking_for_gate = over_gate;

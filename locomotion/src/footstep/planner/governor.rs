@@ -340,14 +340,15 @@ fn run_up_cap(
 ) -> (f64, f64) {
     let v = sp.lam_target;
     let a_norm = sp.a_norm;
-    let lam_a = sp.lam_now;
+    let lam_now = sp.lam_now;
     // distance to the lift point, and the ramp from rest to the speed
     let e = d - (v * (t_up + 2.0 * sp.h) + slack);
     let ramp = v * v / (2.0 * a_norm);
     // The run-up starts one look-ahead step further back than the ramp needs: `d` is known to a
     // step, and jumps by one as the look-ahead moves on. Still able to stop there (within that
     // step), or stopped near it:
-    let can_stop = lam_a * lam_a <= 2.0 * a_norm * (e - ramp).max(0.0) + 1e-12 || lam_a < 0.2 * v;
+    let can_stop =
+        lam_now * lam_now <= 2.0 * a_norm * (e - ramp).max(0.0) + 1e-12 || lam_now < 0.2 * v;
     if v * hold > e && can_stop {
         // it would get there before the hold ends: stop at the run-up's start, and start as
         // late as the ramp allows
@@ -502,8 +503,8 @@ impl HybridPlanner {
             if leg.swinging && leg.swing.descending {
                 let st = path.stretches[path.index_at(tau)];
                 if !st.is_conflict() && st.end.is_finite() {
-                    let rem = (leg.swing.t_td - t).max(1e-6);
-                    cap.cap = cap.cap.min((st.end - tau).max(0.0) / rem);
+                    let to_touch_down = (leg.swing.t_td - t).max(1e-6);
+                    cap.cap = cap.cap.min((st.end - tau).max(0.0) / to_touch_down);
                 }
             }
         }
@@ -537,5 +538,173 @@ impl HybridPlanner {
         } else {
             Twist::ZERO
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    //! The speed cap of one leg's gate, on hand-made planner states (four legs, leg 0 the one
+    //! asked about).
+    use super::*;
+
+    const VZ: f64 = 0.5;
+
+    fn speeds() -> GovernorSpeeds {
+        GovernorSpeeds {
+            t: 10.0,
+            h: 0.005,
+            tau: 1.0,
+            lam_target: 0.3,
+            lam_now: 0.3,
+            a_norm: 0.5,
+        }
+    }
+
+    fn gate(start: f64, apex: f64, crossable: Result<(), ObstacleIssue>) -> Gate {
+        Gate {
+            start,
+            end: start + 0.1,
+            obstacle: 0,
+            z_after: 0.0,
+            apex,
+            crossable,
+        }
+    }
+
+    struct State {
+        legs: [Leg; 4],
+        gates: [Option<Gate>; 4],
+        groups: [u64; 4],
+        settings: PlannerSettings,
+    }
+
+    impl State {
+        fn new() -> Self {
+            Self {
+                legs: [Leg::default(); 4],
+                gates: [None; 4],
+                groups: [1, 2, 4, 8],
+                settings: PlannerSettings::default(),
+            }
+        }
+
+        fn cap(&self, g: Gate, notice: f64) -> Option<LegCap> {
+            let inputs = GateCapInputs {
+                legs: &self.legs,
+                gates: &self.gates,
+                groups: &self.groups,
+                settings: &self.settings,
+                max_vertical_speed: VZ,
+                dtau: 0.01,
+                speeds: speeds(),
+            };
+            gate_speed_cap(&inputs, 0, g, 1.0, notice)
+        }
+    }
+
+    #[test]
+    fn a_refused_gate_stops_the_robot_the_stop_margin_short_of_it() {
+        let s = State::new();
+        let g = gate(2.0, 0.5, Err(ObstacleIssue::TooTall));
+        let cap = s.cap(g, 0.0).unwrap();
+        let (c, stop, issue) = cap.refused.unwrap();
+        let room = 1.0 - s.settings.stop_margin;
+        assert!((stop - room).abs() < 1e-12);
+        assert!((c - (2.0 * 0.5 * room).sqrt()).abs() < 1e-12);
+        assert_eq!(issue, ObstacleIssue::TooTall);
+        assert_eq!((cap.hold, cap.time_cap), (None, f64::INFINITY));
+    }
+
+    #[test]
+    fn a_free_lift_caps_the_speed_at_the_gate_distance_over_the_lift_time() {
+        let s = State::new();
+        let cap = s.cap(gate(1.6, 0.1, Ok(())), 0.0).unwrap();
+        let t_up = lift_time(0.1, VZ);
+        assert!((cap.time_cap - 0.6 / t_up).abs() < 1e-12);
+        assert!(cap.hold.is_none() && cap.refused.is_none());
+        assert!(!cap.waits_for_pattern && !cap.lift_at_speed);
+        assert_eq!(cap.run_up, None);
+    }
+
+    #[test]
+    fn the_lift_notice_holds_the_robot_short_of_the_gate() {
+        let s = State::new();
+        let cap = s.cap(gate(1.6, 0.1, Ok(())), 0.4).unwrap();
+        let (c, release) = cap.hold.unwrap();
+        let room = 0.6 - s.settings.stop_margin;
+        assert!((c - (2.0 * 0.5 * room).sqrt()).abs() < 1e-12);
+        assert_eq!(
+            (release, cap.lift_wait, cap.run_up),
+            (0.4, 0.4, Some(false))
+        );
+    }
+
+    #[test]
+    fn a_leg_landing_that_may_not_overlap_paces_the_approach() {
+        let mut s = State::new();
+        s.settings.allow_pace = false;
+        // Leg 1 descends, landing in 0.1 s: with it in the air leg 0 may not lift (3 supports
+        // required, two left).
+        s.legs[1].swinging = true;
+        s.legs[1].swing.descending = true;
+        s.legs[1].swing.t_td = 10.1;
+        let cap = s.cap(gate(1.6, 0.1, Ok(())), 0.0).unwrap();
+        let wait = 0.1 + s.settings.support_gap;
+        let t_up = lift_time(0.1, VZ);
+        assert!((cap.time_cap - 0.6 / (t_up + wait)).abs() < 1e-9);
+        assert!(cap.waits_for_pattern);
+        // With two supports enough, they may be in the air together.
+        s.settings.min_support_legs = 2;
+        let free = s.cap(gate(1.6, 0.1, Ok(())), 0.0).unwrap();
+        assert!((free.time_cap - 0.6 / t_up).abs() < 1e-12);
+        assert!(!free.waits_for_pattern);
+    }
+
+    #[test]
+    fn a_lift_that_leaves_a_line_support_waits_for_the_speed_and_runs_up() {
+        let mut s = State::new();
+        // Legs 0 and 1 lift together (a line support is left); leg 2 landed 0.1 s ago.
+        s.groups[0] = 0b0011;
+        s.groups[1] = 0b0011;
+        s.legs[2].swing.t_td = 9.9;
+        let g = gate(1.8, 0.1, Ok(()));
+        let cap = s.cap(g, 0.0).unwrap();
+        assert!(cap.lift_at_speed);
+        let hold = s.settings.line_support_gap - 0.1;
+        assert!((cap.lift_wait - hold).abs() < 1e-12);
+        assert_eq!(cap.run_up, Some(true));
+        // The run-up stops the robot further back than the plain hold does, and it starts
+        // before the hold is over.
+        let (c, release) = cap.hold.unwrap();
+        let plain = (2.0 * 0.5 * (0.8 - s.settings.stop_margin)).sqrt();
+        assert!(c < plain - 0.05, "{c} vs {plain}");
+        assert!(release > 0.0 && release < hold, "{release}");
+        // A hold that waits for the notice rather than for landings comes without a run-up.
+        s.legs[2].swing.t_td = 0.0;
+        let notice = s.cap(g, hold).unwrap();
+        assert_eq!(notice.run_up, Some(false));
+        assert_eq!(notice.hold.unwrap().0, plain);
+    }
+
+    #[test]
+    fn a_swing_already_over_its_conflict_asks_nothing() {
+        let mut s = State::new();
+        s.legs[0].swinging = true;
+        s.legs[0].roll.cleared = true;
+        assert_eq!(s.cap(gate(1.6, 0.1, Ok(())), 0.0), None);
+    }
+
+    #[test]
+    fn the_least_cap_binds_and_a_hold_is_kept_only_while_it_binds() {
+        let mut cap = SpeedCap::NONE;
+        cap.offer(0.5);
+        cap.offer_hold(0.6, 1.0);
+        assert_eq!((cap.cap, cap.hold), (0.5, None));
+        cap.offer_hold(0.2, 1.5);
+        cap.offer(0.3);
+        assert_eq!(
+            (cap.cap, cap.from_gate, cap.hold),
+            (0.2, true, Some((0.2, 1.5)))
+        );
     }
 }
