@@ -179,6 +179,17 @@ pub(crate) fn line_support(
     })
 }
 
+/// What the balance reads of a tick in both [`LineBalance::looks`] and [`LineBalance::tick`]: the
+/// robot's description, the settings, the measured state and the IK's velocity (of the last
+/// tick, length nv).
+#[derive(Clone, Copy)]
+pub(crate) struct BalanceInputs<'a> {
+    pub description: &'a ResolvedDescription,
+    pub settings: &'a BalanceSettings,
+    pub measured: &'a MeasuredState<'a>,
+    pub v_ik: &'a [f64],
+}
+
 /// The balance's state between ticks and its buffers (allocated once).
 pub(crate) struct LineBalance {
     com_jacobian: DMatrix<f64>,
@@ -207,14 +218,13 @@ impl LineBalance {
     /// Whether this tick must look at the measured wheels: the plan has a wheel up, the robot
     /// balanced on the last tick, or it tips (measured minus the IK's tilt rate above
     /// [`TIPPING_RATE`]). Otherwise all wheels are down, as planned, and nothing needs measuring.
-    pub(crate) fn looks(
-        &self,
-        description: &ResolvedDescription,
-        settings: &BalanceSettings,
-        feet_in_contact: usize,
-        m: &MeasuredState<'_>,
-        v_ik: &[f64],
-    ) -> bool {
+    pub(crate) fn looks(&self, inputs: &BalanceInputs<'_>, feet_in_contact: usize) -> bool {
+        let BalanceInputs {
+            description,
+            settings,
+            measured: m,
+            v_ik,
+        } = *inputs;
         let was_balancing = self.wheel_rates.iter().any(|&w| w != 0.0);
         let all_planned = feet_in_contact == description.legs.len();
         settings.gain > 0.0
@@ -227,18 +237,20 @@ impl LineBalance {
     /// plan says (a planned lift-off counts once the wheel is up indeed, a planned touchdown once
     /// it is down, and a robot tipping off two of its wheels is caught) — their extra rates from
     /// [`line_support`]. Returns what it did, `None` when not balancing (the rates are then zero).
-    #[allow(clippy::too_many_arguments)]
     pub(crate) fn tick<P: Placements>(
         &mut self,
+        inputs: &BalanceInputs<'_>,
         fk: Option<&P>,
-        description: &ResolvedDescription,
-        settings: &BalanceSettings,
-        m: &MeasuredState<'_>,
         com_ref: &ComState,
-        v_ik: &[f64],
         terrain: &Terrain,
         targets: &IkTargets,
     ) -> Option<BalanceReport> {
+        let BalanceInputs {
+            description,
+            settings,
+            measured: m,
+            v_ik,
+        } = *inputs;
         self.wheel_rates.fill(0.0);
         let fk = fk?;
         let tilt_rate = tilt_rate(m, v_ik);

@@ -27,6 +27,25 @@ use crate::com_mpc::ComState;
 use crate::description::ResolvedDescription;
 use crate::wbik::IkTargets;
 
+/// What [`StaticLoad::torques`] reads of a tick.
+pub(crate) struct LoadInputs<'a, P> {
+    /// The kinematics at the commanded configuration.
+    pub fk: &'a P,
+    /// Their CoM Jacobian, 3×nv.
+    pub com_jacobian: &'a DMatrix<f64>,
+    pub description: &'a ResolvedDescription,
+    /// The targets whose supporting feet carry the load.
+    pub targets: &'a IkTargets,
+    /// The CoM reference of this tick.
+    pub com: &'a ComState,
+    /// The MPC's cart-table model.
+    pub cart_table: &'a CartTable,
+    /// The robot's mass (kg).
+    pub mass: f64,
+    /// The number of base velocity coordinates (the joints' columns follow them).
+    pub base_nv: usize,
+}
+
 /// The feed-forward's buffers (allocated once).
 pub(crate) struct StaticLoad {
     hub_jacobian: DMatrix<f64>,
@@ -48,25 +67,24 @@ impl StaticLoad {
     }
 
     /// Writes the feed-forward torques (N m, joint order, `effort.len()` = dof) of the planned load
-    /// at the configuration of `fk` (whose CoM Jacobian is `com_jacobian`, 3×nv), for a robot of
-    /// mass `mass` supported by the feet of `targets` that support, with the CoM reference `com` of
-    /// this tick and the MPC's cart-table model `cart_table` (its gravity and the guards of its
-    /// $K$, so that the ZMP is the plan's). `base_nv` is the number of base
-    /// velocity coordinates (the joints' columns follow them). With no supporting foot, or with
-    /// anything non-finite, every torque is zero (the servos alone hold the posture).
-    #[allow(clippy::too_many_arguments)]
-    pub(crate) fn torques<P: Placements>(
-        &mut self,
-        fk: &P,
-        com_jacobian: &DMatrix<f64>,
-        description: &ResolvedDescription,
-        targets: &IkTargets,
-        com: &ComState,
-        cart_table: &CartTable,
-        mass: f64,
-        base_nv: usize,
-        effort: &mut [f64],
-    ) {
+    /// (the fields of `inputs`) at the configuration of `fk` (whose CoM Jacobian is
+    /// `com_jacobian`, 3×nv), for a robot of mass `mass` supported by the feet of `targets` that
+    /// support, with the CoM reference `com` of this tick and the MPC's cart-table model
+    /// `cart_table` (its gravity and the guards of its $K$, so that the ZMP is the plan's).
+    /// `base_nv` is the number of base velocity coordinates (the joints' columns follow them).
+    /// With no supporting foot, or with anything non-finite, every torque is zero (the servos
+    /// alone hold the posture).
+    pub(crate) fn torques<P: Placements>(&mut self, inputs: LoadInputs<'_, P>, effort: &mut [f64]) {
+        let LoadInputs {
+            fk,
+            com_jacobian,
+            description,
+            targets,
+            com,
+            cart_table,
+            mass,
+            base_nv,
+        } = inputs;
         effort.fill(0.0);
         let r = description.wheel_radius;
         let mut ground = 0.0;

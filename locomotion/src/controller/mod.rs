@@ -33,6 +33,7 @@ mod fall;
 mod load;
 mod report;
 mod settings;
+mod stages;
 mod touchdown;
 
 use balance::LineBalance;
@@ -49,11 +50,10 @@ use hylo_dynamics::{ContactPlan, Terrain};
 use hylo_robot::{Kinematics, Placements};
 use nalgebra::{DMatrix, UnitQuaternion, Vector2, Vector3};
 
-use crate::com_mpc::{ComMpc, ComMpcSetupError, ComState};
+use crate::com_mpc::{ComMpc, ComMpcSetupError};
 use crate::description::ResolvedDescription;
 use crate::footstep::{
-    HybridPlanner, LocomotionCommand, MotionMode, PlannerError, PlannerInit, PlannerModel, Stance,
-    Twist,
+    HybridPlanner, MotionMode, PlannerError, PlannerInit, PlannerModel, Stance, Twist,
 };
 use crate::wbik::{wheel_forward, IkTargets, WholeBodyIk, WholeBodyIkModel};
 
@@ -138,7 +138,16 @@ impl TickStage {
 /// [`Controller::new`] allocates everything; [`Controller::tick`] never allocates.
 pub struct Controller<K: Kinematics> {
     kin: K,
+    /// Kinematics at the IK's configuration, once a tick.
     kin_ws: K::Workspace,
+    /// Everything else: a tick's stages borrow it mutably while the kinematics at the IK's
+    /// configuration (which borrow `kin` and `kin_ws`) are alive.
+    state: ControllerState<K>,
+}
+
+/// The controller's layers, buffers and running state: all of [`Controller`] but its kinematic
+/// model and the workspace of the kinematics at the IK's configuration.
+struct ControllerState<K: Kinematics> {
     /// The line-support balance's state and buffers.
     balance: LineBalance,
     /// The early-touchdown hold.
@@ -248,34 +257,36 @@ impl<K: Kinematics> Controller<K> {
         let home = description.home.clone();
         Ok(Self {
             kin_ws,
-            balance: LineBalance::new(n_legs, nv),
-            touchdown: EarlyTouchdown::new(n_legs),
-            measured_ws: kin.new_workspace(),
-            dt,
-            planner,
-            mpc,
-            plan,
-            targets: IkTargets::new(n_legs),
-            ik_model,
-            ik,
-            q_ref: home.clone(),
-            q_next: vec![0.0; nq],
-            v_ref: vec![0.0; nv],
-            q_safe: home,
-            com_jacobian: DMatrix::zeros(3, nv),
-            load: StaticLoad::new(n_legs, nv),
-            feet_buf: vec![Vector3::zeros(); n_legs],
-            heading_buf: vec![0.0; n_legs],
-            command: JointCommand::new(dof, n_legs),
-            report: TickReport::default(),
-            clock: None,
-            faulted: false,
-            last_stance: Stance::NOMINAL,
-            tick_count: 0,
-            fallen: None,
+            state: ControllerState {
+                balance: LineBalance::new(n_legs, nv),
+                touchdown: EarlyTouchdown::new(n_legs),
+                measured_ws: kin.new_workspace(),
+                dt,
+                planner,
+                mpc,
+                plan,
+                targets: IkTargets::new(n_legs),
+                ik_model,
+                ik,
+                q_ref: home.clone(),
+                q_next: vec![0.0; nq],
+                v_ref: vec![0.0; nv],
+                q_safe: home,
+                com_jacobian: DMatrix::zeros(3, nv),
+                load: StaticLoad::new(n_legs, nv),
+                feet_buf: vec![Vector3::zeros(); n_legs],
+                heading_buf: vec![0.0; n_legs],
+                command: JointCommand::new(dof, n_legs),
+                report: TickReport::default(),
+                clock: None,
+                faulted: false,
+                last_stance: Stance::NOMINAL,
+                tick_count: 0,
+                fallen: None,
+                description,
+                settings,
+            },
             kin,
-            description,
-            settings,
         })
     }
 
@@ -286,75 +297,80 @@ impl<K: Kinematics> Controller<K> {
 
     /// The resolved robot description.
     pub fn description(&self) -> &ResolvedDescription {
-        &self.description
+        &self.state.description
     }
 
     /// The settings.
     pub fn settings(&self) -> &ControllerSettings {
-        &self.settings
+        &self.state.settings
     }
 
     /// The control period (s).
     pub fn dt(&self) -> f64 {
-        self.dt
+        self.state.dt
     }
 
     /// The planner (its last output, gait state).
     pub fn planner(&self) -> &HybridPlanner {
-        &self.planner
+        &self.state.planner
     }
 
     /// The CoM MPC (its last trajectory and report).
     pub fn mpc(&self) -> &ComMpc {
-        &self.mpc
+        &self.state.mpc
     }
 
     /// The whole-body IK (its last QP and solution).
     pub fn ik(&self) -> &WholeBodyIk {
-        &self.ik
+        &self.state.ik
     }
 
     /// The whole-body IK's model (tasks, weights, limits) the ticks build their QPs from.
     pub fn ik_model(&self) -> &WholeBodyIkModel {
-        &self.ik_model
+        &self.state.ik_model
     }
 
     /// The targets the IK tracked in the last tick.
     pub fn ik_targets(&self) -> &IkTargets {
-        &self.targets
+        &self.state.targets
     }
 
     /// The IK's configuration after the last tick (the commanded robot, base included), length nq.
     pub fn commanded_configuration(&self) -> &[f64] {
-        &self.q_ref
+        &self.state.q_ref
     }
 
     /// The IK's generalised velocity of the last tick, length nv.
     pub fn commanded_velocity(&self) -> &[f64] {
-        &self.v_ref
+        &self.state.v_ref
     }
 
     /// Which legs the last tick's plan has supporting (for the state estimator), leg order.
     pub fn contacts(&self) -> impl Iterator<Item = bool> + '_ {
-        self.planner.output().feet.iter().map(|f| f.in_contact)
+        self.state
+            .planner
+            .output()
+            .feet
+            .iter()
+            .map(|f| f.in_contact)
     }
 
     /// The last command.
     pub fn command(&self) -> &JointCommand {
-        &self.command
+        &self.state.command
     }
 
     /// The last report.
     pub fn report(&self) -> &TickReport {
-        &self.report
+        &self.state.report
     }
 
     /// Forgets the running state, a latched fall included: the next tick starts again from the
     /// measured state.
     pub fn reset(&mut self) {
-        self.clock = None;
-        self.faulted = false;
-        self.fallen = None;
+        self.state.clock = None;
+        self.state.faulted = false;
+        self.state.fallen = None;
     }
 
     /// One control tick (paper Fig. 1): planner → MPC → IK.
@@ -392,332 +408,52 @@ impl<K: Kinematics> Controller<K> {
         terrain: &Terrain,
         mut observer: impl FnMut(TickStage),
     ) -> TickOutput<'_> {
-        self.tick_count += 1;
-        self.report.tick = self.tick_count;
-        self.report.mode = command.mode;
-        self.report.fault = None;
-        self.report.initialised = false;
-        self.report.planner = None;
-        self.report.mpc = None;
-        self.report.ik = None;
+        self.state.tick_count += 1;
+        self.state.report.tick = self.state.tick_count;
+        self.state.report.mode = command.mode;
+        self.state.report.fault = None;
+        self.state.report.initialised = false;
+        self.state.report.planner = None;
+        self.state.report.mpc = None;
+        self.state.report.ik = None;
         match self.run(measured, command, terrain, &mut observer) {
             Ok(()) if self.command_is_finite() => {
-                self.faulted = false;
-                self.q_safe.copy_from_slice(&self.q_ref);
-                self.command.safe = false;
+                self.state.faulted = false;
+                self.state.q_safe.copy_from_slice(&self.state.q_ref);
+                self.state.command.safe = false;
             }
             Ok(()) => self.fault(ControllerFault::NonFiniteOutput),
             Err(fault) => self.fault(fault),
         }
         TickOutput {
-            command: &self.command,
-            report: &self.report,
+            command: &self.state.command,
+            report: &self.state.report,
         }
     }
 
     fn command_is_finite(&self) -> bool {
-        self.command.is_finite() && self.q_ref.iter().all(|v| v.is_finite())
+        self.state.command.is_finite() && self.state.q_ref.iter().all(|v| v.is_finite())
     }
 
     /// The safe command: hold the last safe posture, brake the wheels; after a fall also without
     /// the torque feed-forward (the planned load no longer holds).
     fn fault(&mut self, fault: ControllerFault) {
         if matches!(fault, ControllerFault::Fall { .. }) {
-            self.command.effort.fill(0.0);
-            self.fallen = Some(fault.clone());
+            self.state.command.effort.fill(0.0);
+            self.state.fallen = Some(fault.clone());
         }
-        self.report.fault = Some(fault);
-        self.faulted = true;
-        self.q_ref.copy_from_slice(&self.q_safe);
-        self.v_ref.fill(0.0);
+        self.state.report.fault = Some(fault);
+        self.state.faulted = true;
+        self.state.q_ref.copy_from_slice(&self.state.q_safe);
+        self.state.v_ref.fill(0.0);
         let base = self.kin.base().nq();
-        self.command
-            .position
-            .copy_from_slice(&self.q_safe[base..base + self.kin.dof()]);
-        self.command.velocity.fill(0.0);
-        self.command.wheel_velocity.fill(0.0);
-        self.command.safe = true;
-    }
-
-    fn run(
-        &mut self,
-        measured: &MeasuredState<'_>,
-        command: &ControlCommand,
-        terrain: &Terrain,
-        observer: &mut impl FnMut(TickStage),
-    ) -> Result<(), ControllerFault> {
-        if let Some(fall) = &self.fallen {
-            return Err(fall.clone());
-        }
-        self.check_measured(measured)?;
-        self.check_fall(measured)?;
-        if !(command.velocity.is_finite()
-            && command.stance.length_scale.is_finite()
-            && command.stance.width_scale.is_finite())
-        {
-            return Err(ControllerFault::NonFiniteCommand);
-        }
-        // The clock: started by the first good state, then 1/rate per tick.
-        let time = match self.clock {
-            Some(c) if !self.faulted => c + self.dt,
-            _ => measured.time,
-        };
-        let age = time - measured.time;
-        if !(age.is_finite() && age <= self.settings.max_state_age) {
-            return Err(ControllerFault::StaleState { age });
-        }
-        if self.clock.is_none() || self.faulted {
-            self.start(time, measured, terrain)?;
-        } else {
-            self.clock = Some(time);
-        }
-        self.apply_base_feedback(measured);
-        observer(TickStage::Input);
-
-        // --- Planner (paper Sec. II-A)
-        let (mode, twist, stance) = match command.mode {
-            ControlMode::Stop => (MotionMode::Stop, Twist::ZERO, self.last_stance),
-            ControlMode::Home => (MotionMode::Stop, Twist::ZERO, Stance::NOMINAL),
-            ControlMode::Drive => (MotionMode::Drive, command.velocity, command.stance),
-            ControlMode::Walk => (MotionMode::Walk, command.velocity, command.stance),
-            ControlMode::Moonwalk => (MotionMode::Moonwalk, command.velocity, command.stance),
-            ControlMode::HybridCrossing => {
-                (MotionMode::HybridCrossing, command.velocity, command.stance)
-            }
-        };
-        if command.mode != ControlMode::Stop {
-            self.last_stance = stance;
-        }
-        let loco = LocomotionCommand {
-            mode,
-            twist,
-            stance,
-        };
-        let out = self
-            .planner
-            .tick(time, &loco, terrain)
-            .map_err(ControllerFault::Planner)?;
-        self.report.planner = Some(out.status);
-        self.planner
-            .fill_contact_plan(&mut self.plan)
-            .map_err(ControllerFault::Planner)?;
-        observer(TickStage::Planner);
-
-        // --- Kinematics at the IK's configuration
-        let fk = self
-            .kin
-            .forward_kinematics(&mut self.kin_ws, &self.q_ref)
-            .map_err(ControllerFault::Kinematics)?;
-
-        // --- CoM MPC (paper Sec. II-B), from the CoM the IK realises
-        fk.com_jacobian(self.com_jacobian.as_view_mut());
-        // ċ = J_c v, without a temporary
-        let mut com_velocity = Vector3::zeros();
-        for (c, vc) in self.v_ref.iter().enumerate() {
-            for r in 0..3 {
-                com_velocity[r] += self.com_jacobian[(r, c)] * vc;
-            }
-        }
-        observer(TickStage::Kinematics);
-        let com_state = ComState {
-            position: fk.com(),
-            velocity: com_velocity,
-            acceleration: self
-                .mpc
-                .workspace()
-                .trajectory()
-                .sample(time)
-                .state
-                .acceleration,
-        };
-        let gait = matches!(self.planner.mode(), MotionMode::Walk | MotionMode::Moonwalk);
-        self.mpc
-            .set_zmp_reference(gait.then_some(self.settings.gait_zmp_reference));
-        let mpc_out = self
-            .mpc
-            .step(time, &com_state, &self.plan)
-            .map_err(ControllerFault::Mpc)?;
-        let com_ref = mpc_out.trajectory.sample(time);
-        self.report.mpc = Some(MpcSummary {
-            status: mpc_out.report.status,
-            hard_constraints: mpc_out.report.hard_constraints,
-            source: mpc_out.report.source,
-            min_margin: mpc_out.report.min_margin(),
-            iterations: mpc_out.report.iterations,
-        });
-        observer(TickStage::Mpc);
-
-        // --- IK targets (paper Table I)
-        let out = self.planner.output();
-        let r = self.description.wheel_radius;
-        self.targets.com_position = com_ref.state.position;
-        self.targets.com_velocity = com_ref.state.velocity;
-        self.targets.pelvis_orientation =
-            UnitQuaternion::from_axis_angle(&Vector3::z_axis(), out.centre.yaw);
-        self.targets.pelvis_angular_velocity = Vector3::new(0.0, 0.0, out.centre.yaw_rate);
-        for ((t, f), leg) in self
-            .targets
-            .feet
-            .iter_mut()
-            .zip(&out.feet)
-            .zip(&self.description.legs)
-        {
-            let n = Vector3::z();
-            t.position = f.position + r * n;
-            t.velocity = f.velocity;
-            t.support = f.in_contact;
-            t.heading = f.steering_yaw;
-            t.heading_rate = f.steering_rate;
-            // Lateral path following: a rolling supporting wheel steers back onto its path.
-            let ik = &self.settings.ik;
-            if f.in_contact
-                && ik.lateral_gain > 0.0
-                && f.rolling_speed.abs() >= ik.lateral_min_speed
-            {
-                let hub = fk.frame_pose(leg.hub).translation.vector;
-                let e = t.position - hub;
-                let (sh, ch) = f.steering_yaw.sin_cos();
-                let lateral = -e.x * sh + e.y * ch;
-                let s = (ik.lateral_gain * lateral / f.rolling_speed).clamp(-1.0, 1.0);
-                let max = ik.max_lateral_correction;
-                // Faded in between the minimum speed and twice it: no jump of the target.
-                let fade = (f.rolling_speed.abs() / ik.lateral_min_speed - 1.0).clamp(0.0, 1.0);
-                t.heading += fade * s.asin().clamp(-max, max);
-            }
-            t.rolling_speed = f.rolling_speed;
-            t.ground_normal = n;
-        }
-
-        // --- Kinematics at the measured configuration, on the ticks that look at the wheels
-        let feet_in_contact = self
-            .planner
-            .output()
-            .feet
-            .iter()
-            .filter(|f| f.in_contact)
-            .count();
-        let balance_looks = self.balance.looks(
-            &self.description,
-            &self.settings.balance,
-            feet_in_contact,
-            measured,
-            &self.v_ref,
-        );
-        let td = &self.settings.touchdown;
-        let touchdown_looks = (0..self.targets.feet.len()).any(|i| {
-            self.touchdown
-                .needs_measurement(td, i, &self.targets.feet[i])
-        });
-        let fk_m = if balance_looks || touchdown_looks {
-            Some(
-                self.kin
-                    .forward_kinematics(&mut self.measured_ws, measured.q)
-                    .map_err(ControllerFault::Kinematics)?,
-            )
-        } else {
-            None
-        };
-
-        // --- Early touchdown: a wheel down before its plan stops pressing the body up
-        for (i, (t, leg)) in self
-            .targets
-            .feet
-            .iter_mut()
-            .zip(&self.description.legs)
-            .enumerate()
-        {
-            let clearance = fk_m.as_ref().map(|fk| {
-                let hub = fk.frame_pose(leg.hub).translation.vector;
-                hub.z - r - terrain.height_at(hub.x, hub.y)
-            });
-            self.touchdown.apply(td, i, t, clearance, self.dt);
-        }
-
-        // --- Balance on a line support: the robot rolls off the plan under its capture point
-        self.report.balance = self.balance.tick(
-            fk_m.as_ref().filter(|_| balance_looks),
-            &self.description,
-            &self.settings.balance,
-            measured,
-            &com_ref.state,
-            &self.v_ref,
-            terrain,
-            &self.targets,
-        );
-        // --- Whole-body IK (paper Sec. III, Eq. 14)
-        self.ik
-            .assemble(&self.ik_model, &fk, &self.targets, self.dt)
-            .map_err(ControllerFault::Ik)?;
-        observer(TickStage::IkBuild);
-        let ik_report = *self
-            .ik
-            .solve_assembled(&self.ik_model)
-            .map_err(ControllerFault::Ik)?;
-        self.report.ik = Some(ik_report);
-        self.v_ref.copy_from_slice(self.ik.velocity());
-        observer(TickStage::IkSolve);
-
-        // --- Torque feed-forward of the planned load, at the configuration the IK linearised at
-        let (bv, mass) = (self.kin.base().nv(), self.kin.total_mass());
-        if self.settings.load_feed_forward {
-            // (the CoM Jacobian at this configuration is the MPC's, above)
-            self.load.torques(
-                &fk,
-                &self.com_jacobian,
-                &self.description,
-                &self.targets,
-                &com_ref.state,
-                &self.mpc.model().settings().cart_table,
-                mass,
-                bv,
-                &mut self.command.effort,
-            );
-        } else {
-            self.command.effort.fill(0.0);
-        }
-
-        // --- Integrate and command
-        hylo_robot::integrate(
-            &self.kin,
-            &self.q_ref,
-            &self.v_ref,
-            self.dt,
-            &mut self.q_next,
-        )
-        .map_err(ControllerFault::Kinematics)?;
-        std::mem::swap(&mut self.q_ref, &mut self.q_next);
-        // the balance's rolling: the wheels turn further than the IK's plan
-        for (leg, rate) in self.description.legs.iter().zip(self.balance.wheel_rates()) {
-            self.q_ref[leg.wheel_q] += rate * self.dt;
-        }
-        let (bq, bv, dof) = (self.kin.base().nq(), self.kin.base().nv(), self.kin.dof());
-        self.command
-            .position
-            .copy_from_slice(&self.q_ref[bq..bq + dof]);
-        self.command
-            .velocity
-            .copy_from_slice(&self.v_ref[bv..bv + dof]);
-        for (w, leg) in self
+        self.state
             .command
-            .wheel_velocity
-            .iter_mut()
-            .zip(&self.description.legs)
-        {
-            *w = self.v_ref[leg.wheel_v];
-        }
-        for (i, (leg, rate)) in self
-            .description
-            .legs
-            .iter()
-            .zip(self.balance.wheel_rates())
-            .enumerate()
-        {
-            self.command.wheel_velocity[i] += rate;
-            self.command.velocity[leg.wheel_v - bv] += rate;
-        }
-        self.report.time = time;
-        observer(TickStage::Output);
-        Ok(())
+            .position
+            .copy_from_slice(&self.state.q_safe[base..base + self.kin.dof()]);
+        self.state.command.velocity.fill(0.0);
+        self.state.command.wheel_velocity.fill(0.0);
+        self.state.command.safe = true;
     }
 
     /// Refuses a measured state that cannot be trusted.
@@ -748,7 +484,7 @@ impl<K: Kinematics> Controller<K> {
                 hylo_robot::StateError::QuaternionNorm { norm },
             ));
         }
-        let tol = self.settings.joint_limit_tolerance;
+        let tol = self.state.settings.joint_limit_tolerance;
         let bq = self.kin.base().nq();
         for j in 0..self.kin.dof() {
             let lim = self.kin.joint_limits(hylo_robot::JointId::new(j));
@@ -772,7 +508,7 @@ impl<K: Kinematics> Controller<K> {
         }
         let (tilt, tilt_rate) =
             tilt_and_rate([m.q[3], m.q[4], m.q[5], m.q[6]], [m.v[3], m.v[4], m.v[5]]);
-        if self.settings.fall.is_falling(tilt, tilt_rate) {
+        if self.state.settings.fall.is_falling(tilt, tilt_rate) {
             return Err(ControllerFault::Fall { tilt, tilt_rate });
         }
         Ok(())
@@ -785,53 +521,54 @@ impl<K: Kinematics> Controller<K> {
         m: &MeasuredState<'_>,
         terrain: &Terrain,
     ) -> Result<(), ControllerFault> {
-        self.q_ref.copy_from_slice(m.q);
+        self.state.q_ref.copy_from_slice(m.q);
         // Joints into their limits (the IK's bounds assume it).
         let bq = self.kin.base().nq();
         for j in 0..self.kin.dof() {
             let lim = self.kin.joint_limits(hylo_robot::JointId::new(j));
-            let x = &mut self.q_ref[bq + j];
+            let x = &mut self.state.q_ref[bq + j];
             *x = x.clamp(lim.lower, lim.upper);
         }
-        self.v_ref.fill(0.0);
-        let r = self.description.wheel_radius;
+        self.state.v_ref.fill(0.0);
+        let r = self.state.description.wheel_radius;
         let fk = self
             .kin
-            .forward_kinematics(&mut self.kin_ws, &self.q_ref)
+            .forward_kinematics(&mut self.kin_ws, &self.state.q_ref)
             .map_err(ControllerFault::Kinematics)?;
-        for (i, leg) in self.description.legs.iter().enumerate() {
+        for (i, leg) in self.state.description.legs.iter().enumerate() {
             let hub = fk.frame_pose(leg.hub).translation.vector;
-            self.feet_buf[i] = hub - r * Vector3::z();
+            self.state.feet_buf[i] = hub - r * Vector3::z();
             let spin = fk.joint_axis(leg.wheel).into_inner();
-            self.heading_buf[i] =
+            self.state.heading_buf[i] =
                 wheel_forward(&spin, &Vector3::z()).map_or(0.0, |f| f.y.atan2(f.x));
         }
-        let pelvis = fk.frame_pose(self.description.pelvis);
+        let pelvis = fk.frame_pose(self.state.description.pelvis);
         let yaw = {
             let x = pelvis.rotation * Vector3::x();
             x.y.atan2(x.x)
         };
         let base_xy = pelvis.translation.vector.xy();
-        self.planner
+        self.state
+            .planner
             .reset(
                 &PlannerInit {
-                    time: time - self.dt,
+                    time: time - self.state.dt,
                     base_xy,
                     base_yaw: yaw,
-                    feet: &self.feet_buf,
-                    wheel_headings: Some(&self.heading_buf),
+                    feet: &self.state.feet_buf,
+                    wheel_headings: Some(&self.state.heading_buf),
                     twist: Twist::ZERO,
                 },
                 terrain,
             )
             .map_err(ControllerFault::Planner)?;
-        self.mpc.reset();
-        self.ik.reset();
-        self.balance.reset();
-        self.touchdown.reset();
-        self.clock = Some(time);
-        self.faulted = false;
-        self.report.initialised = true;
+        self.state.mpc.reset();
+        self.state.ik.reset();
+        self.state.balance.reset();
+        self.state.touchdown.reset();
+        self.state.clock = Some(time);
+        self.state.faulted = false;
+        self.state.report.initialised = true;
         Ok(())
     }
 
@@ -846,39 +583,39 @@ impl<K: Kinematics> Controller<K> {
     /// from there (without it the walk scenario veered 6° off in 12 s). Standing still (stop,
     /// home) nothing moves.
     fn apply_base_feedback(&mut self, m: &MeasuredState<'_>) {
-        let BaseFeedback::Estimated { time_constant } = self.settings.base_feedback else {
+        let BaseFeedback::Estimated { time_constant } = self.state.settings.base_feedback else {
             return;
         };
-        let whole_plan = match self.planner.mode() {
+        let whole_plan = match self.state.planner.mode() {
             MotionMode::Drive | MotionMode::HybridCrossing => false,
             MotionMode::Walk | MotionMode::Moonwalk => true,
             _ => return,
         };
-        let a = (self.dt / time_constant).min(1.0);
-        let pivot = Vector2::new(self.q_ref[0], self.q_ref[1]);
+        let a = (self.state.dt / time_constant).min(1.0);
+        let pivot = Vector2::new(self.state.q_ref[0], self.state.q_ref[1]);
         // the gaits take the heading only: the IMU's yaw does not drift with the steps, the leg
         // odometry's position does (it cannot see stance wheels creeping), and re-registering to it
         // made the moonwalk's tracking 2.4 times worse (8 -> 19 mm RMS) for a 15 % gain in the walk
         // on a line support the balance rolls the wheels under the robot, and registering the IK's
         // base to the robot there would roll them back (the base feedback resumes once more
         // wheels are down)
-        let balancing = self.report.balance.is_some();
+        let balancing = self.state.report.balance.is_some();
         let delta = if whole_plan || balancing {
             Vector2::zeros()
         } else {
             a * (Vector2::new(m.q[0], m.q[1]) - pivot)
         };
-        self.q_ref[0] += delta.x;
-        self.q_ref[1] += delta.y;
-        let qr = quat(&self.q_ref);
+        self.state.q_ref[0] += delta.x;
+        self.state.q_ref[1] += delta.y;
+        let qr = quat(&self.state.q_ref);
         let qm = quat(m.q);
         let dpsi = a * crate::wbik::wrap_angle(yaw_of(&qm) - yaw_of(&qr));
         let corrected = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), dpsi) * qr;
         let c = corrected.coords;
-        self.q_ref[3..7].copy_from_slice(&[c.x, c.y, c.z, c.w]);
+        self.state.q_ref[3..7].copy_from_slice(&[c.x, c.y, c.z, c.w]);
         if whole_plan {
-            self.planner.move_world(pivot, delta, dpsi);
-            self.mpc.move_world(pivot, delta, dpsi);
+            self.state.planner.move_world(pivot, delta, dpsi);
+            self.state.mpc.move_world(pivot, delta, dpsi);
         }
     }
 }
