@@ -15,6 +15,7 @@ use nalgebra::{DMatrix, DVector, Rotation3, Unit, UnitQuaternion, Vector3};
 
 use super::model::{WholeBodyIkModel, COM_ROWS, PELVIS_ROWS, ROLLING_ROWS, ROWS_PER_LEG};
 use super::targets::IkTargets;
+use crate::description::ResolvedLeg;
 
 /// The QP data of one tick, and the scratch to build it. Sized once.
 #[derive(Clone, Debug)]
@@ -149,12 +150,40 @@ pub fn build_ik_problem<P: Placements>(
     let nv = model.nv;
     let s = &model.settings;
     let q = fk.q();
-    let r = model.wheel_radius;
     // Task-space weights in the residual unit of `task_space_unit` (see its docs).
     let ts = 1.0 / (s.task_space_unit * s.task_space_unit);
     p.task_a.fill(0.0);
     p.cost_offset = 0.0;
 
+    com_and_pelvis_tasks(model, p, fk, targets, ts);
+
+    // --- Per leg: foot tracking, steering, upright; rolling constraints for supporting wheels
+    p.a_eq.as_mut_slice().fill(0.0);
+    p.b_eq.as_mut_slice().fill(0.0);
+    p.eq_active.fill(false);
+    for (i, leg) in model.legs.iter().enumerate() {
+        leg_tasks(model, p, fk, targets, ts, i, leg);
+    }
+
+    diagonal_tasks(model, p, q, targets);
+
+    // --- H = Σ w aᵀa + D, g = −Σ w a b − D t (lower triangle, mirrored at the end).
+    accumulate_normal_equations(p, nv, model.legs.len());
+
+    velocity_bounds(model, p, q, dt);
+}
+
+/// The CoM and pelvis rows of the task matrix (Table I, weight 1 each), at `fk`, with the
+/// task-space weight scale `ts`.
+fn com_and_pelvis_tasks<P: Placements>(
+    model: &WholeBodyIkModel,
+    p: &mut IkProblem,
+    fk: &P,
+    targets: &IkTargets,
+    ts: f64,
+) {
+    let nv = model.nv;
+    let s = &model.settings;
     // --- CoM tracking (Table I, weight 1): J_c v = ċ_ref + K_c (c_ref − c)
     fk.com_jacobian(p.jac3.as_view_mut());
     let com = fk.com();
@@ -179,85 +208,114 @@ pub fn build_ik_problem<P: Placements>(
         p.task_b[row0 + k] = targets.pelvis_angular_velocity[k] + s.pelvis_gain * err[k];
         p.task_w[row0 + k] = ts * s.pelvis_weight;
     }
+}
 
-    // --- Per leg: foot tracking, steering, upright; rolling constraints for supporting wheels
-    p.a_eq.as_mut_slice().fill(0.0);
-    p.b_eq.as_mut_slice().fill(0.0);
-    p.eq_active.fill(false);
-    for (i, leg) in model.legs.iter().enumerate() {
-        let t = &targets.feet[i];
-        let base = COM_ROWS + PELVIS_ROWS + ROWS_PER_LEG * i;
-        fk.frame_jacobian(leg.hub, p.jac6.as_view_mut());
-        let hub = fk.frame_pose(leg.hub);
-        let p_hub = hub.translation.vector;
-        // foot tracking: J_lin v = ṗ_ref + K_f (p_ref − p)
-        for k in 0..3 {
-            copy_row(
-                &p.jac6,
-                k,
-                &mut p.task_a[(base + k) * nv..(base + k + 1) * nv],
-            );
-            p.task_b[base + k] = t.velocity[k] + s.foot_gain * (t.position[k] - p_hub[k]);
-            p.task_w[base + k] = ts * s.foot_weight;
+/// Leg `i`'s rows of the task matrix (foot tracking, steering, upright) and, for a supporting
+/// wheel, its rolling constraints, at `fk`, with the task-space weight scale `ts`.
+fn leg_tasks<P: Placements>(
+    model: &WholeBodyIkModel,
+    p: &mut IkProblem,
+    fk: &P,
+    targets: &IkTargets,
+    ts: f64,
+    i: usize,
+    leg: &ResolvedLeg,
+) {
+    let nv = model.nv;
+    let s = &model.settings;
+    let t = &targets.feet[i];
+    let base = COM_ROWS + PELVIS_ROWS + ROWS_PER_LEG * i;
+    fk.frame_jacobian(leg.hub, p.jac6.as_view_mut());
+    let hub = fk.frame_pose(leg.hub);
+    let p_hub = hub.translation.vector;
+    // foot tracking: J_lin v = ṗ_ref + K_f (p_ref − p)
+    for k in 0..3 {
+        copy_row(
+            &p.jac6,
+            k,
+            &mut p.task_a[(base + k) * nv..(base + k + 1) * nv],
+        );
+        p.task_b[base + k] = t.velocity[k] + s.foot_gain * (t.position[k] - p_hub[k]);
+        p.task_w[base + k] = ts * s.foot_weight;
+    }
+    let n = t.ground_normal;
+    let spin: Unit<Vector3<f64>> = fk.joint_axis(leg.wheel);
+    let spin = spin.into_inner();
+    // steering: nᵀ J_ω v = ψ̇_ref + K_s (ψ_ref − ψ); heading measured in the plane ⟂ n
+    let steer_row = base + 3;
+    let upright_row = base + 4;
+    match wheel_forward(&spin, &n) {
+        Some(f) => {
+            let psi = heading_about(&f, &n);
+            let e = wrap_angle(t.heading - psi);
+            angular_combination(&p.jac6, &n, row_mut(&mut p.task_a, nv, steer_row));
+            p.task_b[steer_row] = t.heading_rate + s.steering_gain * e;
+            p.task_w[steer_row] = ts * s.steering_weight;
         }
-        let n = t.ground_normal;
-        let spin: Unit<Vector3<f64>> = fk.joint_axis(leg.wheel);
-        let spin = spin.into_inner();
-        // steering: nᵀ J_ω v = ψ̇_ref + K_s (ψ_ref − ψ); heading measured in the plane ⟂ n
-        let steer_row = base + 3;
-        let upright_row = base + 4;
-        match wheel_forward(&spin, &n) {
-            Some(f) => {
-                let psi = heading_about(&f, &n);
-                let e = wrap_angle(t.heading - psi);
-                angular_combination(&p.jac6, &n, row_mut(&mut p.task_a, nv, steer_row));
-                p.task_b[steer_row] = t.heading_rate + s.steering_gain * e;
-                p.task_w[steer_row] = ts * s.steering_weight;
-            }
-            None => {
-                p.task_w[steer_row] = 0.0;
-                p.task_b[steer_row] = 0.0;
-            }
-        }
-        // Wheel upright: the steering axis a along the ground normal n. It keeps the spin axis
-        // parallel to the ground (no camber) and makes steering a pure change of heading; it also
-        // fixes the one redundant direction of a leg whose three pitch joints would otherwise
-        // drift. The tilt a × n is removed by the tangential angular velocity of the hub:
-        //   t_kᵀ J_ω v = K_u t_kᵀ (a × n),  k = 1, 2, t_k ⟂ n.
-        let a = fk.joint_axis(leg.steering).into_inner();
-        let tilt = a.cross(&n);
-        let (t1, t2) = tangent_basis(&n);
-        for (k, tk) in [t1, t2].iter().enumerate() {
-            let row = upright_row + k;
-            angular_combination(&p.jac6, tk, row_mut(&mut p.task_a, nv, row));
-            p.task_b[row] = s.upright_gain * tk.dot(&tilt);
-            p.task_w[row] = ts * s.upright_weight;
-        }
-
-        if t.support {
-            // Rolling without slip at the contact point c = p_hub − r n of the wheel (spin rate θ̇):
-            //   v_c = v_hub + (ω_hub + θ̇ s) × (−r n) = 0 along f and l, with f = s×n/|s×n|, l = n×f:
-            //   fᵀ J_lin − r lᵀ J_ω − r |s×n| e_θ = 0      (forward speed = spin × radius)
-            //   lᵀ J_lin + r fᵀ J_ω              = 0      (no lateral slip)
-            if let Some(f) = wheel_forward(&spin, &n) {
-                let l = n.cross(&f);
-                let e0 = ROLLING_ROWS * i;
-                let sxn_norm = spin.cross(&n).norm();
-                let m_eq = p.a_eq.nrows();
-                let cols = p.a_eq.as_mut_slice().chunks_exact_mut(m_eq);
-                for (out, j) in cols.zip(p.jac6.as_slice().chunks_exact(6)) {
-                    let lin = Vector3::new(j[0], j[1], j[2]);
-                    let ang = Vector3::new(j[3], j[4], j[5]);
-                    out[e0] = f.dot(&lin) - r * l.dot(&ang);
-                    out[e0 + 1] = l.dot(&lin) + r * f.dot(&ang);
-                }
-                p.a_eq[(e0, leg.wheel_v)] -= r * sxn_norm;
-                p.eq_active[e0] = true;
-                p.eq_active[e0 + 1] = true;
-            }
+        None => {
+            p.task_w[steer_row] = 0.0;
+            p.task_b[steer_row] = 0.0;
         }
     }
+    // Wheel upright: the steering axis a along the ground normal n. It keeps the spin axis
+    // parallel to the ground (no camber) and makes steering a pure change of heading; it also
+    // fixes the one redundant direction of a leg whose three pitch joints would otherwise
+    // drift. The tilt a × n is removed by the tangential angular velocity of the hub:
+    //   t_kᵀ J_ω v = K_u t_kᵀ (a × n),  k = 1, 2, t_k ⟂ n.
+    let a = fk.joint_axis(leg.steering).into_inner();
+    let tilt = a.cross(&n);
+    let (t1, t2) = tangent_basis(&n);
+    for (k, tk) in [t1, t2].iter().enumerate() {
+        let row = upright_row + k;
+        angular_combination(&p.jac6, tk, row_mut(&mut p.task_a, nv, row));
+        p.task_b[row] = s.upright_gain * tk.dot(&tilt);
+        p.task_w[row] = ts * s.upright_weight;
+    }
 
+    if t.support {
+        rolling_constraints(model, p, i, leg, &spin, &n);
+    }
+}
+
+/// The rolling constraints of supporting wheel `i` (spin axis `spin`, ground normal `n`) from
+/// the hub Jacobian in `p.jac6`.
+fn rolling_constraints(
+    model: &WholeBodyIkModel,
+    p: &mut IkProblem,
+    i: usize,
+    leg: &ResolvedLeg,
+    spin: &Vector3<f64>,
+    n: &Vector3<f64>,
+) {
+    let r = model.wheel_radius;
+    // Rolling without slip at the contact point c = p_hub − r n of the wheel (spin rate θ̇):
+    //   v_c = v_hub + (ω_hub + θ̇ s) × (−r n) = 0 along f and l, with f = s×n/|s×n|, l = n×f:
+    //   fᵀ J_lin − r lᵀ J_ω − r |s×n| e_θ = 0      (forward speed = spin × radius)
+    //   lᵀ J_lin + r fᵀ J_ω              = 0      (no lateral slip)
+    if let Some(f) = wheel_forward(spin, n) {
+        let l = n.cross(&f);
+        let e0 = ROLLING_ROWS * i;
+        let sxn_norm = spin.cross(n).norm();
+        let m_eq = p.a_eq.nrows();
+        let cols = p.a_eq.as_mut_slice().chunks_exact_mut(m_eq);
+        for (out, j) in cols.zip(p.jac6.as_slice().chunks_exact(6)) {
+            let lin = Vector3::new(j[0], j[1], j[2]);
+            let ang = Vector3::new(j[3], j[4], j[5]);
+            out[e0] = f.dot(&lin) - r * l.dot(&ang);
+            out[e0 + 1] = l.dot(&lin) + r * f.dot(&ang);
+        }
+        p.a_eq[(e0, leg.wheel_v)] -= r * sxn_norm;
+        p.eq_active[e0] = true;
+        p.eq_active[e0 + 1] = true;
+    }
+}
+
+/// The diagonal tasks' weights and weighted targets (and their part of the cost offset) at the
+/// configuration `q`.
+fn diagonal_tasks(model: &WholeBodyIkModel, p: &mut IkProblem, q: &[f64], targets: &IkTargets) {
+    let nv = model.nv;
+    let s = &model.settings;
+    let r = model.wheel_radius;
     // --- Diagonal tasks: joint velocity (0.1), upper-body posture (0.1), regularisation,
     //     swinging wheels spun up to their rolling speed.
     for i in 0..nv {
@@ -295,10 +353,13 @@ pub fn build_ik_problem<P: Placements>(
         p.diag_wt[leg.wheel_v] += s.wheel_spin_weight * target;
         p.cost_offset += 0.5 * s.wheel_spin_weight * target * target;
     }
+}
 
-    // --- H = Σ w aᵀa + D, g = −Σ w a b − D t (lower triangle, mirrored at the end).
-    accumulate_normal_equations(p, nv, model.legs.len());
-
+/// The velocity bounds at the configuration `q`: joint position limits over one tick `dt`, joint
+/// velocity limits (Table I).
+fn velocity_bounds(model: &WholeBodyIkModel, p: &mut IkProblem, q: &[f64], dt: f64) {
+    let nv = model.nv;
+    let s = &model.settings;
     // --- Bounds: joint position limits over one tick, joint velocity limits (Table I).
     for i in 0..nv {
         let vmax = model.velocity_limit(i);
