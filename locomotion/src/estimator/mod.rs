@@ -348,60 +348,49 @@ impl<K: Kinematics> StateEstimator<K> {
         let fk = kinematics
             .forward_kinematics(&mut self.ws, &self.q_fk)
             .map_err(EstimatorError::Kinematics)?;
-        let base_from_imu = fk.frame_pose(self.model.imu_frame);
-        let world_from_base: Rotation3<f64> = world_from_imu * base_from_imu.rotation.inverse();
-        // omega_b^B = R_bi omega^I - omega_rel^B (the IMU's rotation due to the joints between it
-        // and the base).
-        fk.frame_jacobian(self.model.imu_frame, self.jac.as_view_mut());
-        self.twist.gemv(1.0, &self.jac, &self.v_fk, 0.0);
-        let omega_rel = Vector3::new(self.twist[3], self.twist[4], self.twist[5]);
-        let omega_b = base_from_imu.rotation * input.imu.angular_velocity - omega_rel;
-        for k in 0..3 {
-            self.v_fk[3 + k] = omega_b[k];
-        }
-        // Base acceleration: a = R_wi f + g, minus the centripetal acceleration of the IMU's lever
-        // arm r (omega x (omega x r)); the angular-acceleration term is neglected.
-        let lever = world_from_base * base_from_imu.translation.vector;
-        let omega_w = world_from_base * omega_b;
-        let accel = world_from_imu * input.imu.linear_acceleration
-            - Vector3::new(0.0, 0.0, GRAVITY)
-            - omega_w.cross(&omega_w.cross(&lever));
+        let mut pass = FramePass {
+            fk: &fk,
+            jac: &mut self.jac,
+            twist: &mut self.twist,
+            v_fk: &mut self.v_fk,
+        };
+        let motion = pass.base_motion(self.model.imu_frame, world_from_imu, input.imu);
 
         let previous = self.filter.clone();
         let was_initialised = self.initialised;
         if self.initialised {
-            self.filter.predict(&accel, input.dt, s.acceleration_noise);
+            self.filter
+                .predict(&motion.accel, input.dt, s.acceleration_noise);
         }
 
         // Leg measurements of this update.
-        for (i, leg) in self.model.legs.iter().enumerate() {
-            self.measurements[i] = None;
-            if !input.support[i] {
-                continue;
-            }
-            fk.frame_jacobian(leg.hub_frame, self.jac.as_view_mut());
-            self.twist.gemv(1.0, &self.jac, &self.v_fk, 0.0);
-            let kin = LegKinematics {
-                hub_position: fk.frame_pose(leg.hub_frame).translation.vector,
-                hub_velocity: Vector3::new(self.twist[0], self.twist[1], self.twist[2]),
-                hub_angular_velocity: Vector3::new(self.twist[3], self.twist[4], self.twist[5]),
-                spin_axis: fk.joint_axis(leg.wheel_joint).into_inner(),
-                spin_rate: input.joint_velocity[leg.wheel_joint.index()],
-            };
-            self.measurements[i] = Some(leg_measurement(
-                &kin,
-                leg.wheel_radius,
-                &world_from_base,
-                input.ground_height[i],
-            ));
+        pass.leg_measurements(
+            &self.model.legs,
+            input,
+            &motion.world_from_base,
+            &mut self.measurements,
+        );
+        let consensus = self.consensus();
+        let (fused, rejected) = self.fuse_legs(consensus);
+        if !self.filter.is_finite() {
+            self.filter = previous;
+            self.initialised = was_initialised;
+            return Err(EstimatorError::Numerical);
         }
+        self.write_state(input, &motion, fused, rejected);
+        Ok(&self.state)
+    }
+
+    /// Consensus of the supporting legs of this update's measurements: the component-wise median
+    /// of their base velocities, `None` with fewer than two.
+    fn consensus(&mut self) -> Option<Vector3<f64>> {
         // Consensus of the supporting legs: the component-wise median of their base velocities.
         // With two or more legs, a leg is an outlier (a slipping wheel, or one the plan still
         // calls supporting while it lifts) when it is far from the others, whatever the filter
         // predicts: after a bad step the prediction may be the one that is wrong, and gating the
         // legs against it would leave the filter on the IMU alone, drifting away.
         let n_support = self.measurements.iter().filter(|m| m.is_some()).count();
-        let consensus = if n_support >= 2 {
+        if n_support >= 2 {
             let mut c = Vector3::zeros();
             for k in 0..3 {
                 self.scratch.clear();
@@ -416,8 +405,14 @@ impl<K: Kinematics> StateEstimator<K> {
             Some(c)
         } else {
             None
-        };
+        }
+    }
 
+    /// Fuses this update's leg measurements into the filter, one leg at a time, the outliers of
+    /// the `consensus` left out (or, not yet initialised, initialises the filter from their
+    /// average). Returns the numbers of legs fused and rejected.
+    fn fuse_legs(&mut self, consensus: Option<Vector3<f64>>) -> (usize, usize) {
+        let s = self.model.settings;
         // Fuse, one leg at a time (or average to initialise).
         let mut fused = 0;
         let mut rejected = 0;
@@ -473,16 +468,22 @@ impl<K: Kinematics> StateEstimator<K> {
             fused = init_n;
             self.initialised = true;
         }
-        if !self.filter.is_finite() {
-            self.filter = previous;
-            self.initialised = was_initialised;
-            return Err(EstimatorError::Numerical);
-        }
+        (fused, rejected)
+    }
 
+    /// Writes the estimate of this update in hylo's conventions: the filter's position and
+    /// velocity, the base's orientation and angular velocity of `motion`, the joints of `input`.
+    fn write_state(
+        &mut self,
+        input: &EstimatorInput<'_>,
+        motion: &BaseMotion,
+        fused: usize,
+        rejected: usize,
+    ) {
         // Output in hylo's conventions.
         let p = self.filter.position();
         let v = self.filter.velocity();
-        let quat = UnitQuaternion::from_rotation_matrix(&world_from_base);
+        let quat = UnitQuaternion::from_rotation_matrix(&motion.world_from_base);
         let st = &mut self.state;
         st.q[0..3].copy_from_slice(p.as_slice());
         st.q[3] = quat.i;
@@ -491,7 +492,7 @@ impl<K: Kinematics> StateEstimator<K> {
         st.q[6] = quat.w;
         st.q[7..].copy_from_slice(input.joint_position);
         st.v[0..3].copy_from_slice(v.as_slice());
-        st.v[3..6].copy_from_slice(omega_w.as_slice());
+        st.v[3..6].copy_from_slice(motion.omega_w.as_slice());
         st.v[6..].copy_from_slice(input.joint_velocity);
         let cov = &self.filter.P;
         st.position_std = Vector3::new(cov[(0, 0)].sqrt(), cov[(1, 1)].sqrt(), cov[(2, 2)].sqrt());
@@ -503,7 +504,6 @@ impl<K: Kinematics> StateEstimator<K> {
         } else {
             EstimatorStatus::ImuOnly
         };
-        Ok(&self.state)
     }
 
     fn check(&self, input: &EstimatorInput<'_>) -> Result<(), EstimatorError> {
@@ -557,6 +557,94 @@ fn check_finite(what: &'static str, x: &[f64]) -> Result<(), EstimatorError> {
     match x.iter().position(|v| !v.is_finite()) {
         Some(index) => Err(EstimatorError::NonFinite { what, index }),
         None => Ok(()),
+    }
+}
+
+/// How the base moves in one update, from the IMU and the kinematics.
+struct BaseMotion {
+    /// The base's orientation in the world.
+    world_from_base: Rotation3<f64>,
+    /// The base's angular velocity, world frame (rad/s).
+    omega_w: Vector3<f64>,
+    /// The base's acceleration, world frame, gravity removed (m/s²).
+    accel: Vector3<f64>,
+}
+
+/// The kinematics of one update (base at the origin, identity orientation) and the buffers the
+/// frames' velocities are computed in, for the generalised velocity `v_fk`.
+struct FramePass<'a, P> {
+    fk: &'a P,
+    jac: &'a mut DMatrix<f64>,
+    twist: &'a mut DVector<f64>,
+    v_fk: &'a mut DVector<f64>,
+}
+
+impl<P: Placements> FramePass<'_, P> {
+    /// The base's orientation, angular velocity (also written into `v_fk`) and acceleration from
+    /// the IMU sample `imu` (orientation `world_from_imu`) at frame `imu_frame`.
+    fn base_motion(
+        &mut self,
+        imu_frame: FrameId,
+        world_from_imu: Rotation3<f64>,
+        imu: &ImuMeasurement,
+    ) -> BaseMotion {
+        let fk = self.fk;
+        let base_from_imu = fk.frame_pose(imu_frame);
+        let world_from_base: Rotation3<f64> = world_from_imu * base_from_imu.rotation.inverse();
+        // omega_b^B = R_bi omega^I - omega_rel^B (the IMU's rotation due to the joints between it
+        // and the base).
+        fk.frame_jacobian(imu_frame, self.jac.as_view_mut());
+        self.twist.gemv(1.0, self.jac, self.v_fk, 0.0);
+        let omega_rel = Vector3::new(self.twist[3], self.twist[4], self.twist[5]);
+        let omega_b = base_from_imu.rotation * imu.angular_velocity - omega_rel;
+        for k in 0..3 {
+            self.v_fk[3 + k] = omega_b[k];
+        }
+        // Base acceleration: a = R_wi f + g, minus the centripetal acceleration of the IMU's lever
+        // arm r (omega x (omega x r)); the angular-acceleration term is neglected.
+        let lever = world_from_base * base_from_imu.translation.vector;
+        let omega_w = world_from_base * omega_b;
+        let accel = world_from_imu * imu.linear_acceleration
+            - Vector3::new(0.0, 0.0, GRAVITY)
+            - omega_w.cross(&omega_w.cross(&lever));
+        BaseMotion {
+            world_from_base,
+            omega_w,
+            accel,
+        }
+    }
+
+    /// Each leg's measurement into `measurements` (`None` for a leg `input` has not supporting),
+    /// with the base's orientation `world_from_base`.
+    fn leg_measurements(
+        &mut self,
+        legs: &[OdometryLeg],
+        input: &EstimatorInput<'_>,
+        world_from_base: &Rotation3<f64>,
+        measurements: &mut [Option<odometry::LegMeasurement>],
+    ) {
+        let fk = self.fk;
+        for (i, leg) in legs.iter().enumerate() {
+            measurements[i] = None;
+            if !input.support[i] {
+                continue;
+            }
+            fk.frame_jacobian(leg.hub_frame, self.jac.as_view_mut());
+            self.twist.gemv(1.0, self.jac, self.v_fk, 0.0);
+            let kin = LegKinematics {
+                hub_position: fk.frame_pose(leg.hub_frame).translation.vector,
+                hub_velocity: Vector3::new(self.twist[0], self.twist[1], self.twist[2]),
+                hub_angular_velocity: Vector3::new(self.twist[3], self.twist[4], self.twist[5]),
+                spin_axis: fk.joint_axis(leg.wheel_joint).into_inner(),
+                spin_rate: input.joint_velocity[leg.wheel_joint.index()],
+            };
+            measurements[i] = Some(leg_measurement(
+                &kin,
+                leg.wheel_radius,
+                world_from_base,
+                input.ground_height[i],
+            ));
+        }
     }
 }
 
