@@ -82,6 +82,18 @@ fn unrotate(frame: Vector2<f64>, v: Vector2<f64>) -> Vector2<f64> {
 /// of ZMP offset, far below anything the MPC resolves.
 const FRAME_NORMAL_TOLERANCE: f64 = 1e-9;
 
+/// What the solves of one tick did.
+struct SolveOutcome {
+    iterations: usize,
+    /// Whether the hard problem's constraint matrix was updated.
+    matrix_updated: bool,
+    hard_outcome: HardConstraints,
+    /// Whether a solve gave usable jerks (then in `jerks`, world axes).
+    solved: bool,
+    status: SolveStatus,
+    capture: CapturePoint,
+}
+
 /// One tick's result, borrowed from the workspace.
 #[derive(Copy, Clone, Debug)]
 pub struct MpcOutput<'w> {
@@ -270,14 +282,22 @@ impl ComMpcWorkspace {
             report: MpcReport::new(n + 1),
             last_time: None,
         };
-        // Matrices of the nominal K profile, so that the solvers start from a valid Hessian.
-        ws.rebuild_zmp_prediction(model);
-        ws.build_hessian(model);
-        ws.soft_solver = QpSolver::setup(&ws.problem(0), s.solver)?;
-        if hard {
-            ws.hard_solver = Some(QpSolver::setup(&ws.problem(m), s.solver)?);
-        }
+        ws.setup_solvers(model)?;
         Ok(ws)
+    }
+
+    /// Sets the solvers up on the matrices of the nominal K profile (at construction).
+    fn setup_solvers(&mut self, model: &ComMpcModel) -> Result<(), ComMpcSetupError> {
+        let s = &model.settings;
+        let m = model.n_constraints();
+        // Matrices of the nominal K profile, so that the solvers start from a valid Hessian.
+        self.rebuild_zmp_prediction(model);
+        self.build_hessian(model);
+        self.soft_solver = QpSolver::setup(&self.problem(0), s.solver)?;
+        if self.hard {
+            self.hard_solver = Some(QpSolver::setup(&self.problem(m), s.solver)?);
+        }
+        Ok(())
     }
 
     fn problem(&self, m: usize) -> QpProblem<'_> {
@@ -444,6 +464,14 @@ impl ComMpcWorkspace {
     /// segment joining the knots' ZMPs, so both ends must lie in every support that holds during
     /// the interval, also when a foot lifts or lands between knots.
     fn update_geometry(&mut self, model: &ComMpcModel, plan: &ContactPlan) {
+        self.update_polygons(model, plan);
+        self.update_capture_rows(model);
+        self.update_zmp_reference(model, plan);
+    }
+
+    /// The support and constraint polygons of every knot and, with hard constraints, the hard
+    /// rows of knots 1..=N (see [`Self::update_geometry`]).
+    fn update_polygons(&mut self, model: &ComMpcModel, plan: &ContactPlan) {
         let s = &model.settings;
         let n = self.n;
         for k in 0..=n {
@@ -495,7 +523,12 @@ impl ComMpcWorkspace {
                 }
             }
         }
-        self.update_capture_rows(model);
+    }
+
+    /// The ZMP reference of every knot, from the constraint polygons.
+    fn update_zmp_reference(&mut self, model: &ComMpcModel, plan: &ContactPlan) {
+        let s = &model.settings;
+        let n = self.n;
         // ZMP reference: the centroid (or the inset point), held over knots without support
         // (they carry no weight).
         let mut last = None;
@@ -711,21 +744,7 @@ impl ComMpcWorkspace {
     /// Gradient, constraint rows and bounds for the start state, in the QP's frame.
     fn build_linear_terms(&mut self, x0: &ComState) {
         let n = self.n;
-        let nv = 2 * n;
-        for axis in 0..2 {
-            let xa = x0.axis(axis);
-            // free ZMP response P_zs X⁰
-            self.free_zmp[axis].gemv(1.0, &self.zmp_from_state, &xa, 0.0);
-            for i in 0..n {
-                // W (P_zs X⁰ − Z_ref)
-                self.residual[i] =
-                    self.weight_used[i] * (self.free_zmp[axis][i] - self.zmp_ref[i + 1][axis]);
-            }
-            // g = 2 P_zuᵀ W (P_zs X⁰ − Z_ref)
-            self.grad_axis
-                .gemv_tr(2.0, &self.zmp_from_jerk, &self.residual, 0.0);
-            self.gradient[axis * n..(axis + 1) * n].copy_from_slice(self.grad_axis.as_slice());
-        }
+        self.build_world_gradient(x0);
         if !self.hard {
             return;
         }
@@ -745,6 +764,33 @@ impl ComMpcWorkspace {
             self.gradient[j] = g.x;
             self.gradient[n + j] = g.y;
         }
+        self.build_constraint_rows();
+    }
+
+    /// The gradient for the start state `x0`, in world axes (paper Eq. 13).
+    fn build_world_gradient(&mut self, x0: &ComState) {
+        let n = self.n;
+        for axis in 0..2 {
+            let xa = x0.axis(axis);
+            // free ZMP response P_zs X⁰
+            self.free_zmp[axis].gemv(1.0, &self.zmp_from_state, &xa, 0.0);
+            for i in 0..n {
+                // W (P_zs X⁰ − Z_ref)
+                self.residual[i] =
+                    self.weight_used[i] * (self.free_zmp[axis][i] - self.zmp_ref[i + 1][axis]);
+            }
+            // g = 2 P_zuᵀ W (P_zs X⁰ − Z_ref)
+            self.grad_axis
+                .gemv_tr(2.0, &self.zmp_from_jerk, &self.residual, 0.0);
+            self.gradient[axis * n..(axis + 1) * n].copy_from_slice(self.grad_axis.as_slice());
+        }
+    }
+
+    /// The hard rows' coefficients in the QP's frame (rewritten only where a row's normal moved)
+    /// and their bounds less the free response.
+    fn build_constraint_rows(&mut self) {
+        let n = self.n;
+        let nv = 2 * n;
         let m = self.lower.len();
         let rpk = self.rpk;
         for k in 1..=n {
@@ -822,121 +868,34 @@ impl ComMpcWorkspace {
     ) -> Result<MpcOutput<'_>, ComMpcError> {
         debug_assert!(self.fits(model), "workspace built for another model");
         self.check_input(model, time, measured, plan)?;
-        let s = &model.settings;
-        let n = self.n;
         let (x0, feedback) = self.start_state(model, time, measured);
 
         self.update_geometry(model, plan);
         self.update_height(model, plan, &x0.axis(2));
-
-        // Keep K (and the matrices) unless some knot's K moved beyond the tolerance.
-        let k_moved = self
-            .k_new
-            .iter()
-            .zip(&self.k_used)
-            .any(|(a, b)| (a - b).abs() > s.k_tolerance);
-        let w_moved = self.weight_new != self.weight_used;
-        let matrices_changed = k_moved || w_moved;
-        if k_moved {
-            self.k_used.copy_from_slice(&self.k_new);
-            self.rebuild_zmp_prediction(model);
-            // every row's coefficients are stale now, also those of rows switched off this tick
-            self.normal_in_c
-                .iter_mut()
-                .for_each(|v| *v = Vector2::new(f64::NAN, f64::NAN));
-        }
-        if matrices_changed {
-            self.weight_used.copy_from_slice(&self.weight_new);
-            self.build_hessian(model);
-            self.hard_hessian_stale = true;
-            self.soft_hessian_stale = true;
-        }
+        let matrices_changed = self.update_matrices(model);
         self.build_linear_terms(&x0);
 
         // ---- solve: hard problem first (if requested and formable), else / then the soft one
-        let mut iterations = 0;
-        let mut matrix_updated = false;
-        let mut hard_outcome = HardConstraints::Disabled;
-        let mut solved = false;
-        let mut status = SolveStatus::Unsolved;
-        let mut capture = CapturePoint::None;
-        if let Some(solver) = self.hard_solver.as_mut() {
-            if let Some(knot) = (1..=n).find(|&k| self.collapsed[k]) {
-                hard_outcome = HardConstraints::Dropped(DropReason::CollapsedSupport { knot });
-            } else {
-                let mut ok = true;
-                matrix_updated = self.hard_matrix_stale;
-                if self.hard_hessian_stale {
-                    ok &= solver.update_hessian(&self.hessian).is_ok();
-                }
-                if self.hard_matrix_stale {
-                    ok &= solver.update_ineq_matrix(&self.ineq).is_ok();
-                }
-                ok &= solver.update_linear_cost(&self.gradient).is_ok();
-                ok &= solver.update_ineq_bounds(&self.lower, &self.upper).is_ok();
-                self.hard_hessian_stale = false;
-                self.hard_matrix_stale = false;
-                status = if ok {
-                    solver.solve()
-                } else {
-                    SolveStatus::NumericalError
-                };
-                iterations += solver.solution().iterations;
-                let any_capture = self.capture_at.iter().any(|&c| c);
-                capture = if any_capture {
-                    CapturePoint::Held
-                } else {
-                    CapturePoint::None
-                };
-                if ok && any_capture && !status.is_usable() {
-                    // the line's capture point out of reach: the ZMP rows alone
-                    for k in 1..=n {
-                        if std::mem::take(&mut self.capture_at[k]) {
-                            let r = (k - 1) * self.rpk + self.row_count[k];
-                            self.lower[r] = f64::NEG_INFINITY;
-                            self.upper[r] = f64::INFINITY;
-                        }
-                    }
-                    capture = CapturePoint::Dropped;
-                    status = if solver.update_ineq_bounds(&self.lower, &self.upper).is_ok() {
-                        solver.solve()
-                    } else {
-                        SolveStatus::NumericalError
-                    };
-                    iterations += solver.solution().iterations;
-                }
-                let sol = solver.solution();
-                if status.is_usable() && sol.x.iter().all(|v| v.is_finite()) {
-                    self.jerks.copy_from_slice(sol.x);
-                    self.jerks_to_world();
-                    hard_outcome = HardConstraints::Enforced;
-                    solved = true;
-                } else {
-                    hard_outcome = HardConstraints::Dropped(DropReason::Solver(status));
-                }
-            }
+        let mut o = SolveOutcome {
+            iterations: 0,
+            matrix_updated: false,
+            hard_outcome: HardConstraints::Disabled,
+            solved: false,
+            status: SolveStatus::Unsolved,
+            capture: CapturePoint::None,
+        };
+        self.solve_hard(&mut o);
+        if !o.solved {
+            self.solve_soft(&mut o);
         }
-        if !solved {
-            let solver = &mut self.soft_solver;
-            let mut ok = true;
-            if self.soft_hessian_stale {
-                ok &= solver.update_hessian(&self.hessian).is_ok();
-                self.soft_hessian_stale = false;
-            }
-            ok &= solver.update_linear_cost(&self.gradient).is_ok();
-            status = if ok {
-                solver.solve()
-            } else {
-                SolveStatus::NumericalError
-            };
-            let sol = solver.solution();
-            iterations += sol.iterations;
-            if status.is_usable() && sol.x.iter().all(|v| v.is_finite()) {
-                self.jerks.copy_from_slice(sol.x);
-                self.jerks_to_world();
-                solved = true;
-            }
-        }
+        let SolveOutcome {
+            iterations,
+            matrix_updated,
+            hard_outcome,
+            solved,
+            mut status,
+            capture,
+        } = o;
 
         // ---- trajectory
         let source = if solved {
@@ -970,6 +929,121 @@ impl ComMpcWorkspace {
             trajectory: &self.trajectory,
             report: &self.report,
         })
+    }
+
+    /// Keeps K (and the matrices) unless some knot's K moved beyond the tolerance; rebuilds the
+    /// ZMP prediction and the Hessian when K or the weights moved. Returns whether the matrices
+    /// changed.
+    fn update_matrices(&mut self, model: &ComMpcModel) -> bool {
+        let s = &model.settings;
+        // Keep K (and the matrices) unless some knot's K moved beyond the tolerance.
+        let k_moved = self
+            .k_new
+            .iter()
+            .zip(&self.k_used)
+            .any(|(a, b)| (a - b).abs() > s.k_tolerance);
+        let w_moved = self.weight_new != self.weight_used;
+        let matrices_changed = k_moved || w_moved;
+        if k_moved {
+            self.k_used.copy_from_slice(&self.k_new);
+            self.rebuild_zmp_prediction(model);
+            // every row's coefficients are stale now, also those of rows switched off this tick
+            self.normal_in_c
+                .iter_mut()
+                .for_each(|v| *v = Vector2::new(f64::NAN, f64::NAN));
+        }
+        if matrices_changed {
+            self.weight_used.copy_from_slice(&self.weight_new);
+            self.build_hessian(model);
+            self.hard_hessian_stale = true;
+            self.soft_hessian_stale = true;
+        }
+        matrices_changed
+    }
+
+    /// The hard problem's solve, when requested and formable (the capture-point rows dropped
+    /// when they leave it infeasible), into `o`.
+    fn solve_hard(&mut self, o: &mut SolveOutcome) {
+        let n = self.n;
+        if let Some(solver) = self.hard_solver.as_mut() {
+            if let Some(knot) = (1..=n).find(|&k| self.collapsed[k]) {
+                o.hard_outcome = HardConstraints::Dropped(DropReason::CollapsedSupport { knot });
+            } else {
+                let mut ok = true;
+                o.matrix_updated = self.hard_matrix_stale;
+                if self.hard_hessian_stale {
+                    ok &= solver.update_hessian(&self.hessian).is_ok();
+                }
+                if self.hard_matrix_stale {
+                    ok &= solver.update_ineq_matrix(&self.ineq).is_ok();
+                }
+                ok &= solver.update_linear_cost(&self.gradient).is_ok();
+                ok &= solver.update_ineq_bounds(&self.lower, &self.upper).is_ok();
+                self.hard_hessian_stale = false;
+                self.hard_matrix_stale = false;
+                o.status = if ok {
+                    solver.solve()
+                } else {
+                    SolveStatus::NumericalError
+                };
+                o.iterations += solver.solution().iterations;
+                let any_capture = self.capture_at.iter().any(|&c| c);
+                o.capture = if any_capture {
+                    CapturePoint::Held
+                } else {
+                    CapturePoint::None
+                };
+                if ok && any_capture && !o.status.is_usable() {
+                    // the line's capture point out of reach: the ZMP rows alone
+                    for k in 1..=n {
+                        if std::mem::take(&mut self.capture_at[k]) {
+                            let r = (k - 1) * self.rpk + self.row_count[k];
+                            self.lower[r] = f64::NEG_INFINITY;
+                            self.upper[r] = f64::INFINITY;
+                        }
+                    }
+                    o.capture = CapturePoint::Dropped;
+                    o.status = if solver.update_ineq_bounds(&self.lower, &self.upper).is_ok() {
+                        solver.solve()
+                    } else {
+                        SolveStatus::NumericalError
+                    };
+                    o.iterations += solver.solution().iterations;
+                }
+                let sol = solver.solution();
+                if o.status.is_usable() && sol.x.iter().all(|v| v.is_finite()) {
+                    self.jerks.copy_from_slice(sol.x);
+                    self.jerks_to_world();
+                    o.hard_outcome = HardConstraints::Enforced;
+                    o.solved = true;
+                } else {
+                    o.hard_outcome = HardConstraints::Dropped(DropReason::Solver(o.status));
+                }
+            }
+        }
+    }
+
+    /// The soft problem's solve (no rows), into `o`.
+    fn solve_soft(&mut self, o: &mut SolveOutcome) {
+        let solver = &mut self.soft_solver;
+        let mut ok = true;
+        if self.soft_hessian_stale {
+            ok &= solver.update_hessian(&self.hessian).is_ok();
+            self.soft_hessian_stale = false;
+        }
+        ok &= solver.update_linear_cost(&self.gradient).is_ok();
+        o.status = if ok {
+            solver.solve()
+        } else {
+            SolveStatus::NumericalError
+        };
+        let sol = solver.solution();
+        o.iterations += sol.iterations;
+        if o.status.is_usable() && sol.x.iter().all(|v| v.is_finite()) {
+            self.jerks.copy_from_slice(sol.x);
+            self.jerks_to_world();
+            o.solved = true;
+        }
     }
 
     /// The solution's jerks, in the QP's frame, turned to world axes.
