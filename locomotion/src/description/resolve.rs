@@ -3,7 +3,7 @@
 use hylo_robot::{BaseKind, FrameId, JointId, JointKind, Kinematics};
 use nalgebra::Vector2;
 
-use super::RobotDescription;
+use super::{LegDescription, LocomotionLimits, RobotDescription};
 
 /// Why a description does not fit its model.
 ///
@@ -171,79 +171,19 @@ impl RobotDescription {
             return Err(bad("wheel.width", "must be a positive number of metres"));
         }
         let pelvis = frame(model, "pelvis_frame", &self.pelvis_frame)?;
-        let mut roles: Vec<(JointId, String)> = Vec::new();
-        let mut claim = |joint: JointId, role: String| -> Result<(), DescriptionError> {
-            if let Some((_, first)) = roles.iter().find(|(j, _)| *j == joint) {
-                return Err(DescriptionError::DuplicateJoint {
-                    name: model.joint_name(joint).to_owned(),
-                    first: first.clone(),
-                    second: role,
-                });
-            }
-            roles.push((joint, role));
-            Ok(())
-        };
+        let mut roles = JointRoles::default();
 
         let mut legs = Vec::with_capacity(self.legs.len());
         for (i, leg) in self.legs.iter().enumerate() {
-            let field = |f: &str| format!("legs[{i}].{f}");
-            let hub = frame(model, &field("hub_frame"), &leg.hub_frame)?;
-            let steering = joint(model, &field("steering_joint"), &leg.steering_joint)?;
-            let spin = joint(model, &field("wheel_joint"), &leg.wheel_joint)?;
-            let kind = model.joint_kind(spin);
-            if kind != JointKind::Continuous {
-                return Err(DescriptionError::WrongJointKind {
-                    field: field("wheel_joint"),
-                    name: leg.wheel_joint.clone(),
-                    kind: kind.urdf_name(),
-                    expected: "continuous",
-                });
-            }
-            let kind = model.joint_kind(steering);
-            if !kind.is_rotational() {
-                return Err(DescriptionError::WrongJointKind {
-                    field: field("steering_joint"),
-                    name: leg.steering_joint.clone(),
-                    kind: kind.urdf_name(),
-                    expected: "revolute",
-                });
-            }
-            claim(steering, field("steering_joint"))?;
-            claim(spin, field("wheel_joint"))?;
-            let [x, y] = leg.nominal_foot;
-            if !(x.is_finite() && y.is_finite()) {
-                return Err(bad(&field("nominal_foot"), "must be finite"));
-            }
-            legs.push(ResolvedLeg {
-                name: leg.name.clone(),
-                hub,
-                steering,
-                wheel: spin,
-                steering_v: model.joint_idx_v(steering),
-                wheel_v: model.joint_idx_v(spin),
-                wheel_q: model.joint_idx_q(spin),
-                nominal_foot: Vector2::new(x, y),
-            });
+            legs.push(resolve_leg(model, i, leg, &mut roles)?);
         }
-        for (i, a) in legs.iter().enumerate() {
-            for b in &legs[i + 1..] {
-                if (a.nominal_foot - b.nominal_foot).norm() < wheel.width {
-                    return Err(bad(
-                        "legs.nominal_foot",
-                        &format!(
-                            "legs `{}` and `{}` are closer than a wheel width",
-                            a.name, b.name
-                        ),
-                    ));
-                }
-            }
-        }
+        check_leg_spacing(&legs, wheel.width)?;
 
         let mut upper_body = Vec::with_capacity(self.upper_body.len());
         for (i, p) in self.upper_body.iter().enumerate() {
             let field = format!("upper_body[{i}]");
             let j = joint(model, &field, &p.joint)?;
-            claim(j, field.clone())?;
+            roles.claim(model, j, field.clone())?;
             check_position(model, &field, j, p.position)?;
             upper_body.push(ResolvedPostureJoint {
                 joint: j,
@@ -253,9 +193,34 @@ impl RobotDescription {
             });
         }
 
+        let home = self.home_configuration(model, &upper_body)?;
+        let lift_sequence = self.resolve_lift_sequence(&legs)?;
+        let lim = self.limits;
+        check_limits(&lim)?;
+
+        Ok(ResolvedDescription {
+            lift_sequence,
+            limits: lim,
+            name: self.name.clone(),
+            pelvis,
+            wheel_radius: wheel.radius,
+            wheel_width: wheel.width,
+            legs,
+            upper_body,
+            home,
+        })
+    }
+
+    /// The home configuration (nq): identity base at the origin, the upper body's posture, then
+    /// the joints `home` names.
+    fn home_configuration<K: Kinematics + ?Sized>(
+        &self,
+        model: &K,
+        upper_body: &[ResolvedPostureJoint],
+    ) -> Result<Vec<f64>, DescriptionError> {
         let mut home = vec![0.0; model.nq()];
         home[6] = 1.0;
-        for p in &upper_body {
+        for p in upper_body {
             home[p.q_index] = p.position;
         }
         for (i, p) in self.home.iter().enumerate() {
@@ -264,8 +229,13 @@ impl RobotDescription {
             check_position(model, &field, j, p.position)?;
             home[model.joint_idx_q(j)] = p.position;
         }
+        Ok(home)
+    }
 
-        let lift_sequence = if self.lift_sequence.is_empty() {
+    /// The lift sequence as leg indices (leg order when the description gives none), every leg
+    /// once.
+    fn resolve_lift_sequence(&self, legs: &[ResolvedLeg]) -> Result<Vec<usize>, DescriptionError> {
+        Ok(if self.lift_sequence.is_empty() {
             (0..legs.len()).collect()
         } else {
             let mut seq = Vec::with_capacity(self.lift_sequence.len());
@@ -288,43 +258,128 @@ impl RobotDescription {
                 return Err(bad("lift_sequence", "must name every leg once"));
             }
             seq
-        };
-        let lim = self.limits;
-        for (name, v) in [
-            ("limits.min_foot_distance", lim.min_foot_distance),
-            ("limits.max_foot_distance", lim.max_foot_distance),
-            (
-                "limits.max_vertical_foot_speed",
-                lim.max_vertical_foot_speed,
-            ),
-            ("limits.max_lift_height", lim.max_lift_height),
-            ("limits.max_linear_speed", lim.max_linear_speed),
-            ("limits.max_angular_speed", lim.max_angular_speed),
-            ("limits.max_steering_rate", lim.max_steering_rate),
-        ] {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(bad(name, "must be a positive number"));
-            }
-        }
-        if lim.min_foot_distance >= lim.max_foot_distance {
-            return Err(bad(
-                "limits.min_foot_distance",
-                "must be less than limits.max_foot_distance",
-            ));
-        }
-
-        Ok(ResolvedDescription {
-            lift_sequence,
-            limits: lim,
-            name: self.name.clone(),
-            pelvis,
-            wheel_radius: wheel.radius,
-            wheel_width: wheel.width,
-            legs,
-            upper_body,
-            home,
         })
     }
+}
+
+/// The joints claimed so far, each with its role (the field that names it): a joint has one role.
+#[derive(Default)]
+struct JointRoles {
+    roles: Vec<(JointId, String)>,
+}
+
+impl JointRoles {
+    /// Claims `joint` for `role`; [`DescriptionError::DuplicateJoint`] if it has a role already.
+    fn claim<K: Kinematics + ?Sized>(
+        &mut self,
+        model: &K,
+        joint: JointId,
+        role: String,
+    ) -> Result<(), DescriptionError> {
+        if let Some((_, first)) = self.roles.iter().find(|(j, _)| *j == joint) {
+            return Err(DescriptionError::DuplicateJoint {
+                name: model.joint_name(joint).to_owned(),
+                first: first.clone(),
+                second: role,
+            });
+        }
+        self.roles.push((joint, role));
+        Ok(())
+    }
+}
+
+/// Leg `i` of the description resolved against `model`, its steering and wheel joints claimed in
+/// `roles`.
+fn resolve_leg<K: Kinematics + ?Sized>(
+    model: &K,
+    i: usize,
+    leg: &LegDescription,
+    roles: &mut JointRoles,
+) -> Result<ResolvedLeg, DescriptionError> {
+    let field = |f: &str| format!("legs[{i}].{f}");
+    let hub = frame(model, &field("hub_frame"), &leg.hub_frame)?;
+    let steering = joint(model, &field("steering_joint"), &leg.steering_joint)?;
+    let spin = joint(model, &field("wheel_joint"), &leg.wheel_joint)?;
+    let kind = model.joint_kind(spin);
+    if kind != JointKind::Continuous {
+        return Err(DescriptionError::WrongJointKind {
+            field: field("wheel_joint"),
+            name: leg.wheel_joint.clone(),
+            kind: kind.urdf_name(),
+            expected: "continuous",
+        });
+    }
+    let kind = model.joint_kind(steering);
+    if !kind.is_rotational() {
+        return Err(DescriptionError::WrongJointKind {
+            field: field("steering_joint"),
+            name: leg.steering_joint.clone(),
+            kind: kind.urdf_name(),
+            expected: "revolute",
+        });
+    }
+    roles.claim(model, steering, field("steering_joint"))?;
+    roles.claim(model, spin, field("wheel_joint"))?;
+    let [x, y] = leg.nominal_foot;
+    if !(x.is_finite() && y.is_finite()) {
+        return Err(bad(&field("nominal_foot"), "must be finite"));
+    }
+    Ok(ResolvedLeg {
+        name: leg.name.clone(),
+        hub,
+        steering,
+        wheel: spin,
+        steering_v: model.joint_idx_v(steering),
+        wheel_v: model.joint_idx_v(spin),
+        wheel_q: model.joint_idx_q(spin),
+        nominal_foot: Vector2::new(x, y),
+    })
+}
+
+/// Refuses two legs whose nominal feet are closer than a wheel width `width`.
+fn check_leg_spacing(legs: &[ResolvedLeg], width: f64) -> Result<(), DescriptionError> {
+    for (i, a) in legs.iter().enumerate() {
+        for b in &legs[i + 1..] {
+            if (a.nominal_foot - b.nominal_foot).norm() < width {
+                return Err(bad(
+                    "legs.nominal_foot",
+                    &format!(
+                        "legs `{}` and `{}` are closer than a wheel width",
+                        a.name, b.name
+                    ),
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Refuses limits that are not positive numbers, or a minimum foot distance not below the
+/// maximum.
+fn check_limits(lim: &LocomotionLimits) -> Result<(), DescriptionError> {
+    for (name, v) in [
+        ("limits.min_foot_distance", lim.min_foot_distance),
+        ("limits.max_foot_distance", lim.max_foot_distance),
+        (
+            "limits.max_vertical_foot_speed",
+            lim.max_vertical_foot_speed,
+        ),
+        ("limits.max_lift_height", lim.max_lift_height),
+        ("limits.max_linear_speed", lim.max_linear_speed),
+        ("limits.max_angular_speed", lim.max_angular_speed),
+        ("limits.max_steering_rate", lim.max_steering_rate),
+    ] {
+        if !(v.is_finite() && v > 0.0) {
+            return Err(bad(name, "must be a positive number"));
+        }
+    }
+    if lim.min_foot_distance >= lim.max_foot_distance {
+        return Err(bad(
+            "limits.min_foot_distance",
+            "must be less than limits.max_foot_distance",
+        ));
+    }
+    Ok(())
 }
 
 fn bad(field: &str, reason: &str) -> DescriptionError {
