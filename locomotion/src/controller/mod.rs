@@ -203,45 +203,9 @@ impl<K: Kinematics> Controller<K> {
         let dt = settings.dt();
         let n_legs = description.n_legs();
         let mut kin_ws = kin.new_workspace();
-        let r = description.wheel_radius;
 
-        // Nominal CoM height above the feet at the home posture.
-        let nominal_height = match settings.nominal_com_height {
-            Some(h) => h,
-            None => {
-                let fk = kin.forward_kinematics(&mut kin_ws, &description.home)?;
-                let ground = description
-                    .legs
-                    .iter()
-                    .map(|l| fk.frame_pose(l.hub).translation.vector.z - r)
-                    .sum::<f64>()
-                    / n_legs as f64;
-                fk.com().z - ground
-            }
-        };
-
-        let names: Vec<&str> = description.legs.iter().map(|l| l.name.as_str()).collect();
-        let feet: Vec<Vector2<f64>> = description.legs.iter().map(|l| l.nominal_foot).collect();
-        let mut pm = PlannerModel::new(
-            &names,
-            &feet,
-            &description.lift_sequence,
-            r,
-            description.wheel_width,
-        )
-        .map_err(PlannerError::from)?;
-        let lim = description.limits;
-        pm.min_foot_distance.fill(lim.min_foot_distance);
-        pm.max_foot_distance.fill(lim.max_foot_distance);
-        pm.max_vertical_speed = lim.max_vertical_foot_speed;
-        pm.max_lift_height = lim.max_lift_height;
-        pm.max_linear_speed = lim.max_linear_speed;
-        pm.max_angular_speed = lim.max_angular_speed;
-        pm.max_steering_rate = lim.max_steering_rate;
-        pm.max_linear_acceleration = settings.max_linear_acceleration;
-        pm.max_angular_acceleration = settings.max_angular_acceleration;
-        pm.max_braking_deceleration = settings.max_braking_deceleration;
-        pm.validate().map_err(PlannerError::from)?;
+        let nominal_height = nominal_com_height(&kin, &mut kin_ws, &description, &settings)?;
+        let pm = planner_model(&description, &settings)?;
         let planner = HybridPlanner::with_capacity(&pm, &settings.planner, settings.max_obstacles)?;
 
         let mut mpc_settings = settings.mpc.clone();
@@ -618,6 +582,64 @@ impl<K: Kinematics> Controller<K> {
             self.state.mpc.move_world(pivot, delta, dpsi);
         }
     }
+}
+
+/// The nominal CoM height above the feet: the settings', or the one at the home posture (forward
+/// kinematics in `kin_ws`).
+fn nominal_com_height<K: Kinematics>(
+    kin: &K,
+    kin_ws: &mut K::Workspace,
+    description: &ResolvedDescription,
+    settings: &ControllerSettings,
+) -> Result<f64, hylo_robot::StateError> {
+    let n_legs = description.n_legs();
+    let r = description.wheel_radius;
+    // Nominal CoM height above the feet at the home posture.
+    Ok(match settings.nominal_com_height {
+        Some(h) => h,
+        None => {
+            let fk = kin.forward_kinematics(kin_ws, &description.home)?;
+            let ground = description
+                .legs
+                .iter()
+                .map(|l| fk.frame_pose(l.hub).translation.vector.z - r)
+                .sum::<f64>()
+                / n_legs as f64;
+            fk.com().z - ground
+        }
+    })
+}
+
+/// The planner's model of the robot: legs, lift sequence and wheels of `description`, its limits
+/// and the settings' accelerations.
+fn planner_model(
+    description: &ResolvedDescription,
+    settings: &ControllerSettings,
+) -> Result<PlannerModel, PlannerError> {
+    let r = description.wheel_radius;
+    let names: Vec<&str> = description.legs.iter().map(|l| l.name.as_str()).collect();
+    let feet: Vec<Vector2<f64>> = description.legs.iter().map(|l| l.nominal_foot).collect();
+    let mut pm = PlannerModel::new(
+        &names,
+        &feet,
+        &description.lift_sequence,
+        r,
+        description.wheel_width,
+    )
+    .map_err(PlannerError::from)?;
+    let lim = description.limits;
+    pm.min_foot_distance.fill(lim.min_foot_distance);
+    pm.max_foot_distance.fill(lim.max_foot_distance);
+    pm.max_vertical_speed = lim.max_vertical_foot_speed;
+    pm.max_lift_height = lim.max_lift_height;
+    pm.max_linear_speed = lim.max_linear_speed;
+    pm.max_angular_speed = lim.max_angular_speed;
+    pm.max_steering_rate = lim.max_steering_rate;
+    pm.max_linear_acceleration = settings.max_linear_acceleration;
+    pm.max_angular_acceleration = settings.max_angular_acceleration;
+    pm.max_braking_deceleration = settings.max_braking_deceleration;
+    pm.validate().map_err(PlannerError::from)?;
+    Ok(pm)
 }
 
 fn quat(q: &[f64]) -> UnitQuaternion<f64> {
