@@ -13,4 +13,6 @@ pub mod footstep;
 
 pub mod controller;
 pub mod description;
+pub mod onboard;
+pub mod perception;
 pub mod wbik;

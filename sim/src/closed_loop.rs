@@ -14,9 +14,10 @@ use hylo_locomotion::controller::{
 };
 use hylo_locomotion::description::ResolvedDescription;
 use hylo_locomotion::estimator::{
-    EstimatedState, EstimatorError, EstimatorInput, EstimatorSettings, EstimatorSetupError,
-    ImuMeasurement, OdometryLeg, StateEstimator, StateEstimatorModel,
+    EstimatedState, EstimatorError, EstimatorSettings, EstimatorSetupError, ImuMeasurement,
 };
+use hylo_locomotion::onboard::{OnboardController, OnboardSensors, OnboardSetupError};
+use hylo_locomotion::perception::ObstacleTracker;
 use hylo_robot::Kinematics;
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 use rand::SeedableRng;
@@ -51,7 +52,7 @@ pub struct PerceptionSettings {
     /// Time constant (s; default 0, the raw detections) of the perception module's tracker: each
     /// obstacle's reported pose follows its noisy detections through a first-order filter,
     /// $x \leftarrow x + \alpha (z - x)$, $\alpha = 1 - e^{-1/(\text{rate}\,\tau)}$, from its first
-    /// detection after it came into range. With `position_noise`, set it: raw detections with
+    /// detection after it came into range ([`ObstacleTracker`]). With `position_noise`, set it: raw detections with
     /// 1 cm of noise made the bound's front landing jump back and forth and it fell; tracked at
     /// 0.25 s it passes. Without noise it only adds lag (the estimated frame's drift).
     pub smoothing: f64,
@@ -114,6 +115,9 @@ pub enum ClosedLoopError {
     /// The IMU frame is not one of the kinematic model's frames.
     #[error("the kinematic model has no frame `{0}` for the IMU")]
     NoImuFrame(String),
+    /// The perception's tracker refused its settings.
+    #[error("perception: {0}")]
+    Tracker(#[from] hylo_locomotion::perception::TrackerError),
     /// The physics time step does not divide the control period.
     #[error(
         "the control period {control} s is not a multiple of the physics time step {physics} s"
@@ -135,21 +139,17 @@ pub enum ClosedLoopError {
 /// Physics, estimator, perception and controller, stepped together.
 pub struct ClosedLoop<K: Kinematics> {
     sim: Sim,
-    controller: Controller<K>,
-    estimator: StateEstimator<K>,
-    kin: K,
+    /// The controller fed by the state estimator, as on the robot.
+    onboard: OnboardController<K>,
     settings: ClosedLoopSettings,
     /// The true obstacles.
     world: Vec<Obstacle>,
     /// The perceived ones, in the estimated world frame.
     perceived: Terrain,
-    report_buf: Vec<Obstacle>,
-    /// The tracker's pose of each true obstacle (`None` while out of range), world order.
-    tracked: Vec<Option<Isometry3<f64>>>,
+    /// The perception module's tracker, one track per true obstacle (world order).
+    tracker: ObstacleTracker,
     q: Vec<f64>,
     v: Vec<f64>,
-    support: Vec<bool>,
-    ground: Vec<f64>,
     substeps: usize,
     control_dt: f64,
     next_perception: f64,
@@ -212,42 +212,33 @@ impl<K: Kinematics + Clone> ClosedLoop<K> {
         q[2] = sim.standing_height(&q)?;
         sim.reset(&q)?;
 
-        let imu_name = settings.sim.imu_link.clone();
-        let imu = kin
-            .frame_id(&imu_name)
-            .ok_or(ClosedLoopError::NoImuFrame(imu_name))?;
-        let legs: Vec<OdometryLeg> = description
-            .legs
-            .iter()
-            .map(|l| OdometryLeg {
-                hub_frame: l.hub,
-                wheel_joint: l.wheel,
-                wheel_radius: description.wheel_radius,
-            })
-            .collect();
-        let em = StateEstimatorModel::new(&kin, &legs, imu, settings.estimator)?;
-        let mut estimator = StateEstimator::new(&kin, em);
-        // The robot knows where it starts (a map's origin).
-        estimator.reset_state(Vector3::new(q[0], q[1], q[2]), Vector3::zeros())?;
-
-        let n_legs = description.n_legs();
         let capacity = controller_settings.max_obstacles;
-        let controller = Controller::new(kin.clone(), description, controller_settings)?;
         let (nq, nv) = (kin.nq(), kin.nv());
+        let mut onboard = OnboardController::new(
+            kin,
+            description,
+            controller_settings,
+            settings.estimator,
+            &settings.sim.imu_link,
+        )
+        .map_err(|e| match e {
+            OnboardSetupError::Controller(e) => ClosedLoopError::Controller(e),
+            OnboardSetupError::Estimator(e) => ClosedLoopError::EstimatorSetup(e),
+            OnboardSetupError::NoImuFrame(name) => ClosedLoopError::NoImuFrame(name),
+        })?;
+        // The robot knows where it starts (a map's origin).
+        onboard.reset_position(Vector3::new(q[0], q[1], q[2]))?;
+        let tracker =
+            ObstacleTracker::new(terrain.obstacles().len(), capacity, p.rate, p.smoothing)?;
         let rng = ChaCha8Rng::seed_from_u64(settings.seed);
         Ok(Self {
             sim,
-            controller,
-            estimator,
-            kin,
+            onboard,
             world: terrain.obstacles().to_vec(),
             perceived: Terrain::new(terrain.ground_height(), capacity),
-            report_buf: Vec::with_capacity(capacity),
-            tracked: vec![None; terrain.obstacles().len()],
+            tracker,
             q: vec![0.0; nq],
             v: vec![0.0; nv],
-            support: vec![true; n_legs],
-            ground: vec![terrain.ground_height(); n_legs],
             substeps,
             control_dt,
             next_perception: 0.0,
@@ -274,7 +265,7 @@ impl<K: Kinematics> ClosedLoop<K> {
             self.next_perception += 1.0 / self.settings.perception.rate;
         }
         self.measure()?;
-        let out = self.controller.tick(
+        let out = self.onboard.tick(
             &MeasuredState {
                 time,
                 q: &self.q,
@@ -288,17 +279,14 @@ impl<K: Kinematics> ClosedLoop<K> {
             &out.command.velocity,
             &out.command.effort,
         )?;
-        for (s, c) in self.support.iter_mut().zip(self.controller.contacts()) {
-            *s = c;
-        }
         self.sim.step_n(self.substeps);
         self.ticks += 1;
-        Ok(self.controller.report())
+        Ok(self.onboard.controller().report())
     }
 
     /// The state estimate (or ground truth) of this instant into `q`, `v`.
     fn measure(&mut self) -> Result<(), ClosedLoopError> {
-        let dof = self.kin.dof();
+        let dof = self.onboard.kinematics().dof();
         match self.settings.state_source {
             StateSource::GroundTruth => {
                 let gt = self.sim.ground_truth();
@@ -306,28 +294,20 @@ impl<K: Kinematics> ClosedLoop<K> {
                 self.v.copy_from_slice(&gt.v);
             }
             StateSource::Estimator => {
-                // Terrain height under each wheel, from the perceived terrain.
-                for (i, g) in self.ground.iter_mut().enumerate() {
-                    let f = self.controller.planner().output().feet.get(i);
-                    *g = f.map_or(self.perceived.ground_height(), |f| {
-                        self.perceived.height_at(f.position.x, f.position.y)
-                    });
-                }
                 let s = self.sim.sensors();
                 let imu = ImuMeasurement {
                     orientation: s.imu.orientation,
                     angular_velocity: s.imu.angular_velocity,
                     linear_acceleration: s.imu.linear_acceleration,
                 };
-                let input = EstimatorInput {
-                    dt: self.control_dt,
+                let sensors = OnboardSensors {
                     imu: &imu,
                     joint_position: &s.joint_position[..dof],
                     joint_velocity: &s.joint_velocity[..dof],
-                    support: &self.support,
-                    ground_height: &self.ground,
                 };
-                let est = self.estimator.update(&self.kin, &input)?;
+                let est = self
+                    .onboard
+                    .estimate(self.control_dt, &sensors, &self.perceived)?;
                 self.q.copy_from_slice(&est.q);
                 self.v.copy_from_slice(&est.v);
             }
@@ -343,7 +323,7 @@ impl<K: Kinematics> ClosedLoop<K> {
         let est_base = match self.settings.state_source {
             StateSource::GroundTruth => true_base,
             StateSource::Estimator => {
-                let s = self.estimator.state();
+                let s = self.onboard.estimated();
                 if s.q.len() >= 7 {
                     let quat = UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(
                         s.q[6], s.q[3], s.q[4], s.q[5],
@@ -367,17 +347,12 @@ impl<K: Kinematics> ClosedLoop<K> {
         }
         let base_xy = gt.base.translation.vector.xy();
         let p = self.settings.perception;
-        let alpha = if p.smoothing > 0.0 {
-            1.0 - (-1.0 / (p.rate * p.smoothing)).exp()
-        } else {
-            1.0
-        };
-        self.report_buf.clear();
-        for (o, tracked) in self.world.iter().zip(self.tracked.iter_mut()) {
+        self.tracker.begin_report();
+        for (id, o) in self.world.iter().enumerate() {
             let centre = o.world_from_box.translation.vector.xy();
             let reach = 0.5 * o.size.xy().norm();
             if (centre - base_xy).norm() - reach > p.range {
-                *tracked = None;
+                self.tracker.lost(id);
                 continue;
             }
             // Seen relative to the robot, reported in the estimated world frame.
@@ -393,32 +368,10 @@ impl<K: Kinematics> ClosedLoop<K> {
                 ) * world_from_box
                     * Isometry3::rotation(Vector3::z() * dyaw);
             }
-            // The tracker: the first detection as it is, then a first-order filter of position
-            // and heading.
-            let world_from_box = match *tracked {
-                Some(prev) => {
-                    let dp = world_from_box.translation.vector - prev.translation.vector;
-                    let rotation = prev
-                        .rotation
-                        .try_slerp(&world_from_box.rotation, alpha, 1e-9)
-                        .unwrap_or(world_from_box.rotation);
-                    Isometry3::from_parts(
-                        Translation3::from(prev.translation.vector + dp * alpha),
-                        rotation,
-                    )
-                }
-                None => world_from_box,
-            };
-            *tracked = Some(world_from_box);
-            if self.report_buf.len() < self.report_buf.capacity() {
-                self.report_buf.push(Obstacle {
-                    world_from_box,
-                    size: o.size,
-                });
-            }
+            self.tracker.detected(id, world_from_box, o.size);
         }
         // A refused report (cannot happen: the boxes are the world's) keeps the previous one.
-        let _ = self.perceived.set_obstacles(&self.report_buf);
+        let _ = self.tracker.publish(&mut self.perceived);
     }
 
     /// The simulator (ground truth, contacts, wheel slip).
@@ -428,12 +381,12 @@ impl<K: Kinematics> ClosedLoop<K> {
 
     /// The controller (planner, MPC, IK and their last outputs).
     pub fn controller(&self) -> &Controller<K> {
-        &self.controller
+        self.onboard.controller()
     }
 
     /// The last state estimate.
     pub fn estimate(&self) -> &EstimatedState {
-        self.estimator.state()
+        self.onboard.estimated()
     }
 
     /// The measured state handed to the controller in the last step (nq, nv).
@@ -473,7 +426,7 @@ impl<K: Kinematics> ClosedLoop<K> {
 
     /// The kinematic model.
     pub fn kinematics(&self) -> &K {
-        &self.kin
+        self.onboard.kinematics()
     }
 }
 

@@ -36,5 +36,7 @@ mod controller_no_alloc;
 mod controller_open_loop;
 mod controller_rate;
 
+mod onboard;
+
 #[global_allocator]
 static ALLOCATOR: hylo_testkit::CountingAllocator = hylo_testkit::CountingAllocator;
