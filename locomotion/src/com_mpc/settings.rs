@@ -99,7 +99,7 @@ pub struct ComMpcSettings {
     /// Half-width of the band around the line that holds the capture point of
     /// [`Self::line_capture_point`] (m). Default 0.01 m.
     pub capture_point_band: f64,
-    /// Distance (m, default 0) by which that band's centre leads the line toward the centroid of
+    /// Distance (m, default 0.03) by which that band's centre leads the line toward the centroid of
     /// the support that follows the line phase (no lead at the horizon's end, and never past that
     /// centroid). The CoM then leaves the line already moving on to the next support: met with the
     /// CoM on the line, a polygon shrunk by [`Self::shrink_margin`] holds the ZMP ahead of the CoM
@@ -152,7 +152,7 @@ impl Default for ComMpcSettings {
             preview_line_support: true,
             line_capture_point: true,
             capture_point_band: 0.01,
-            capture_point_lead: 0.0,
+            capture_point_lead: 0.03,
             band_tolerance: 0.01,
             nominal_height: 0.9,
             height_jerk_weight: 1e-4,

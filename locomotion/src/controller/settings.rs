@@ -65,8 +65,7 @@ pub struct ControllerSettings {
     /// The foot placement planner's settings (paper Sec. II-A).
     pub planner: PlannerSettings,
     /// The CoM MPC's settings (paper Sec. II-B). `n_legs` and `nominal_height` are set by the
-    /// controller from the description and the model; `capture_point_lead` defaults to 0.03 m here
-    /// (0 in [`ComMpcSettings::default`]). *Setup-only.* Its `zmp_reference` (default
+    /// controller from the description and the model. *Setup-only.* Its `zmp_reference` (default
     /// the support's centroid, paper Eq. 13) holds in the rolling modes.
     pub mpc: ComMpcSettings,
     /// The MPC's ZMP reference in walking and the moonwalk. Default [`ZmpReference::Inset`] 5 cm
@@ -108,14 +107,7 @@ impl Default for ControllerSettings {
             max_obstacles: 16,
             base_feedback: BaseFeedback::default(),
             planner: PlannerSettings::default(),
-            // the capture point at the end of a line phase 3 cm toward the next support: met with
-            // the CoM on the line, a four-wheel polygon shrunk by its 2 cm margin would hold the
-            // ZMP ahead of the CoM and push it back off the line (the bound fell back so once its
-            // front pair had landed)
-            mpc: ComMpcSettings {
-                capture_point_lead: 0.03,
-                ..ComMpcSettings::default()
-            },
+            mpc: ComMpcSettings::default(),
             gait_zmp_reference: ZmpReference::Inset { margin: 0.05 },
             ik: WholeBodyIkSettings::default(),
             balance: BalanceSettings::default(),

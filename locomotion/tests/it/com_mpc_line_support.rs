@@ -77,11 +77,13 @@ fn the_com_is_over_the_axle_when_the_front_pair_lifts() {
 
 /// Over the line phase (the front pair in the air): the largest distance of the CoM from the hind
 /// axle, the CoM's and the capture point's (ξ = C + Ċ/ω) distances when the front pair lands,
-/// and how many ticks held the hard constraints.
+/// and how many ticks held the hard constraints. No capture-point lead: the band is centred on
+/// the axle.
 fn through_the_line(capture: bool) -> (f64, f64, f64, usize, usize) {
     let log = drive_through(
         ComMpcSettings {
             line_capture_point: capture,
+            capture_point_lead: 0.0,
             ..Default::default()
         },
         LAND + 0.5,
