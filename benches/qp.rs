@@ -146,7 +146,7 @@ fn mpc_sequence() -> Vec<DenseQp> {
     let nk = 16;
     let n = 2 * nk;
     let dt = 0.1;
-    let height_over_g = 0.8 / 9.81;
+    let height_over_g = 0.8 / hylo_dynamics::STANDARD_GRAVITY;
     let (alpha, beta) = (1e-4, 1.0);
     // ZMP rows: Z_k = Px_k X0 + Σ_{i<=k} Pu_{k,i} u_i
     let mut pu = vec![0.0; nk * nk];

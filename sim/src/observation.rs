@@ -10,7 +10,7 @@ pub struct ImuReading {
     pub orientation: UnitQuaternion<f64>,
     /// Angular velocity of the IMU, IMU frame, rad/s (gyroscope).
     pub angular_velocity: Vector3<f64>,
-    /// Specific force, IMU frame, m/s² (accelerometer): $R^T(\ddot p - g)$, about (0, 0, 9.81) at
+    /// Specific force, IMU frame, m/s² (accelerometer): $R^T(\ddot p - g)$, about (0, 0, 9.80665) at
     /// rest; its mean over the physics steps since the previous reading (see
     /// [`Sim::sensors`](crate::Sim::sensors)).
     pub linear_acceleration: Vector3<f64>,

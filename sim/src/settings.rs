@@ -145,7 +145,7 @@ pub struct SimSettings {
     pub timestep: f64,
     /// Integrator. Default [`Integrator::ImplicitFast`].
     pub integrator: Integrator,
-    /// Gravity, world frame, m/s². Default (0, 0, −9.81).
+    /// Gravity, world frame, m/s². Default (0, 0, −9.80665), standard gravity.
     pub gravity: [f64; 3],
     /// Servo of every non-wheel joint unless overridden. Default [`JointServo::default`].
     pub joint_servo: JointServo,
@@ -186,7 +186,7 @@ impl Default for SimSettings {
         Self {
             timestep: 0.001,
             integrator: Integrator::ImplicitFast,
-            gravity: [0.0, 0.0, -9.81],
+            gravity: [0.0, 0.0, -hylo_dynamics::STANDARD_GRAVITY],
             joint_servo: JointServo::default(),
             joint_servo_overrides: Vec::new(),
             wheel_servo: WheelServo::default(),

@@ -181,7 +181,7 @@ fn bound_four_wheel_phase(r: &ScenarioResult) -> (f64, f64, Option<(f64, f64)>, 
             (axle(i + 2) - axle(i - 2)) / dt,
         );
         // ω of the cart-table model over the flat floor (paper Eq. 11)
-        let omega = (9.81 / x[i].com[2].z).sqrt();
+        let omega = (hylo_dynamics::STANDARD_GRAVITY / x[i].com[2].z).sqrt();
         let speed = (x[i + 2].hubs[2][0].x - x[i - 2].hubs[2][0].x) / dt;
         ((c - p) + (dc - dp) / omega, speed)
     });

@@ -38,7 +38,7 @@ use crate::description::ResolvedDescription;
 use crate::wbik::IkTargets;
 
 /// Gravity (m/s²) of the pendulum's ω = √(g/h).
-const GRAVITY: f64 = 9.81;
+const GRAVITY: f64 = hylo_dynamics::STANDARD_GRAVITY;
 
 /// Tilt rate (rad/s) of the measured base against the IK's above which the wheels' heights are
 /// looked at although the plan has every wheel down (a robot tipping off two of its wheels).

@@ -153,7 +153,7 @@ pub struct ImuMeasurement {
     pub orientation: UnitQuaternion<f64>,
     /// Angular velocity, IMU frame, rad/s.
     pub angular_velocity: Vector3<f64>,
-    /// Specific force (accelerometer), IMU frame, m/s²: about (0, 0, 9.81) at rest and level.
+    /// Specific force (accelerometer), IMU frame, m/s²: about (0, 0, 9.80665) at rest and level.
     pub linear_acceleration: Vector3<f64>,
 }
 
@@ -169,7 +169,7 @@ impl ImuMeasurement {
 }
 
 /// Standard gravity, m/s².
-const GRAVITY: f64 = 9.81;
+const GRAVITY: f64 = hylo_dynamics::STANDARD_GRAVITY;
 
 /// One update's measurements.
 #[derive(Copy, Clone, Debug)]

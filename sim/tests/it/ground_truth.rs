@@ -179,7 +179,7 @@ fn noiseless_sensors_match_the_ground_truth() {
     sim.step_n(100);
     let rot = sim.ground_truth().base.rotation;
     let acc = sim.sensors().imu.linear_acceleration;
-    let expected = rot.inverse() * Vector3::new(0.0, 0.0, 9.81);
+    let expected = rot.inverse() * Vector3::new(0.0, 0.0, hylo_dynamics::STANDARD_GRAVITY);
     assert!(
         (acc - expected).norm() < 0.05,
         "accelerometer {acc} at rest, expected {expected}"
@@ -240,7 +240,8 @@ fn the_accelerometer_reports_the_mean_over_the_interval_since_the_last_reading()
         sim.step_n(5);
         let v1 = Vector3::from_column_slice(&sim.ground_truth().v[..3]);
         let imu = sim.sensors().imu.clone();
-        let a = imu.orientation * imu.linear_acceleration - Vector3::new(0.0, 0.0, 9.81);
+        let a = imu.orientation * imu.linear_acceleration
+            - Vector3::new(0.0, 0.0, hylo_dynamics::STANDARD_GRAVITY);
         let dv = (v1 - v0) / (5.0 * h);
         v0 = v1;
         // (the first 0.15 s after the step of the wheel command: the implicit integration of the
