@@ -5,6 +5,7 @@
 //! together by the allocation-free control tick.
 #![warn(missing_docs)]
 
+mod checks;
 pub mod com_mpc;
 
 pub mod estimator;

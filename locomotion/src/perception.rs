@@ -1,6 +1,7 @@
 //! The perception module's obstacle tracker: smooths noisy obstacle detections into the terrain
 //! the controller plans on.
 
+use crate::checks::{is_non_negative, is_positive};
 use hylo_dynamics::terrain::Obstacle;
 use hylo_dynamics::Terrain;
 use nalgebra::{Isometry3, Translation3, Vector3};
@@ -56,14 +57,14 @@ impl ObstacleTracker {
         rate: f64,
         time_constant: f64,
     ) -> Result<Self, TrackerError> {
-        if !(rate.is_finite() && rate > 0.0) {
+        if !is_positive(rate) {
             return Err(TrackerError::Setting {
                 name: "rate",
                 value: rate,
                 expected: "finite and positive",
             });
         }
-        if !(time_constant.is_finite() && time_constant >= 0.0) {
+        if !is_non_negative(time_constant) {
             return Err(TrackerError::Setting {
                 name: "time_constant",
                 value: time_constant,

@@ -1,5 +1,6 @@
 //! Settings of the CoM MPC.
 
+use crate::checks::{is_non_negative, is_positive};
 use hylo_dynamics::CartTable;
 
 /// Which CoM state the MPC starts its horizon from.
@@ -184,7 +185,7 @@ impl ComMpcSettings {
     /// [`SettingsError`] naming the first bad field.
     pub fn validate(&self) -> Result<(), SettingsError> {
         let positive = |name, v: f64| {
-            if v.is_finite() && v > 0.0 {
+            if is_positive(v) {
                 Ok(())
             } else {
                 Err(SettingsError {
@@ -194,7 +195,7 @@ impl ComMpcSettings {
             }
         };
         let non_negative = |name, v: f64| {
-            if v.is_finite() && v >= 0.0 {
+            if is_non_negative(v) {
                 Ok(())
             } else {
                 Err(SettingsError {

@@ -4,6 +4,8 @@
 //! safe command (hold the last safe posture, wheels braking, no torque feed-forward) and plans
 //! nothing more, since no plan of this controller brings a tipped robot back onto its wheels.
 
+use crate::checks::first_not_positive;
+
 /// Thresholds of the fall detection. The robot is falling when its tilt (angle of the base's z
 /// axis from the world's vertical) exceeds `max_tilt`, or when the tilt exceeds `rate_min_tilt`
 /// and grows faster than `max_tilt_rate`.
@@ -69,14 +71,12 @@ impl FallSettings {
 
     /// The first field out of its domain, with what is wrong.
     pub(crate) fn check(&self) -> Result<(), (&'static str, &'static str)> {
-        for (name, v) in [
+        if let Some((name, _)) = first_not_positive(&[
             ("fall.max_tilt", self.max_tilt),
             ("fall.max_tilt_rate", self.max_tilt_rate),
             ("fall.rate_min_tilt", self.rate_min_tilt),
-        ] {
-            if !(v.is_finite() && v > 0.0) {
-                return Err((name, "must be a finite positive number"));
-            }
+        ]) {
+            return Err((name, "must be a finite positive number"));
         }
         if self.rate_min_tilt > self.max_tilt {
             return Err(("fall.rate_min_tilt", "must not exceed fall.max_tilt"));

@@ -18,6 +18,7 @@
 //! equal on a square support with the ZMP at its centre; on two wheels the ZMP projected on
 //! their segment). Wheels get no torque: they are velocity servos.
 
+use crate::checks::is_positive;
 use hylo_dynamics::zmp::zmp;
 use hylo_dynamics::CartTable;
 use hylo_robot::Placements;
@@ -102,7 +103,7 @@ impl StaticLoad {
                 n += 1;
             }
         }
-        if n == 0 || !(mass.is_finite() && mass > 0.0) {
+        if n == 0 || !is_positive(mass) {
             return;
         }
         ground /= n as f64;

@@ -1,5 +1,6 @@
 //! Settings of the controller: its rate, the input checks, and the settings of its three layers.
 
+use crate::checks::{first_not_positive, is_non_negative, is_positive};
 use hylo_solver::QpSettings;
 
 use super::{BalanceSettings, FallSettings, TouchdownSettings};
@@ -148,7 +149,7 @@ impl ControllerSettings {
     /// The first field out of range.
     pub fn validate(&self) -> Result<(), ControllerSettingsError> {
         if let ZmpReference::Inset { margin } = self.gait_zmp_reference {
-            if !(margin.is_finite() && margin >= 0.0) {
+            if !is_non_negative(margin) {
                 return Err(ControllerSettingsError::OutOfRange {
                     name: "gait_zmp_reference.margin",
                     reason: "must be a finite non-negative number",
@@ -162,13 +163,11 @@ impl ControllerSettings {
             ("max_angular_acceleration", self.max_angular_acceleration),
             ("max_braking_deceleration", self.max_braking_deceleration),
         ];
-        for (name, v) in positive {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(ControllerSettingsError::OutOfRange {
-                    name,
-                    reason: "must be a finite positive number",
-                });
-            }
+        if let Some((name, _)) = first_not_positive(&positive) {
+            return Err(ControllerSettingsError::OutOfRange {
+                name,
+                reason: "must be a finite positive number",
+            });
         }
         if !(self.rate >= 20.0 && self.rate <= 10_000.0) {
             return Err(ControllerSettingsError::OutOfRange {
@@ -176,14 +175,14 @@ impl ControllerSettings {
                 reason: "must lie between 20 Hz and 10 kHz",
             });
         }
-        if !(self.joint_limit_tolerance.is_finite() && self.joint_limit_tolerance >= 0.0) {
+        if !is_non_negative(self.joint_limit_tolerance) {
             return Err(ControllerSettingsError::OutOfRange {
                 name: "joint_limit_tolerance",
                 reason: "must be a finite non-negative number",
             });
         }
         if let Some(h) = self.nominal_com_height {
-            if !(h.is_finite() && h > 0.0) {
+            if !is_positive(h) {
                 return Err(ControllerSettingsError::OutOfRange {
                     name: "nominal_com_height",
                     reason: "must be a finite positive number",
@@ -191,7 +190,7 @@ impl ControllerSettings {
             }
         }
         if let BaseFeedback::Estimated { time_constant } = self.base_feedback {
-            if !(time_constant.is_finite() && time_constant > 0.0) {
+            if !is_positive(time_constant) {
                 return Err(ControllerSettingsError::OutOfRange {
                     name: "base_feedback.time_constant",
                     reason: "must be a finite positive number",
@@ -207,14 +206,14 @@ impl ControllerSettings {
             ("touchdown.clearance", t.clearance),
         ];
         for (name, v) in non_negative {
-            if !(v.is_finite() && v >= 0.0) {
+            if !is_non_negative(v) {
                 return Err(ControllerSettingsError::OutOfRange {
                     name,
                     reason: "must be a finite non-negative number",
                 });
             }
         }
-        if !(b.max_speed.is_finite() && b.max_speed > 0.0) {
+        if !is_positive(b.max_speed) {
             return Err(ControllerSettingsError::OutOfRange {
                 name: "balance.max_speed",
                 reason: "must be a finite positive number",

@@ -1,5 +1,6 @@
 //! Checking a [`RobotDescription`] against a kinematic model, once, at set-up.
 
+use crate::checks::{first_not_positive, is_positive};
 use hylo_robot::{BaseKind, FrameId, JointId, JointKind, Kinematics};
 use nalgebra::Vector2;
 
@@ -164,10 +165,10 @@ impl RobotDescription {
             return Err(DescriptionError::NoLegs);
         }
         let wheel = self.wheel;
-        if !(wheel.radius.is_finite() && wheel.radius > 0.0) {
+        if !is_positive(wheel.radius) {
             return Err(bad("wheel.radius", "must be a positive number of metres"));
         }
-        if !(wheel.width.is_finite() && wheel.width > 0.0) {
+        if !is_positive(wheel.width) {
             return Err(bad("wheel.width", "must be a positive number of metres"));
         }
         let pelvis = frame(model, "pelvis_frame", &self.pelvis_frame)?;
@@ -357,7 +358,7 @@ fn check_leg_spacing(legs: &[ResolvedLeg], width: f64) -> Result<(), Description
 /// Refuses limits that are not positive numbers, or a minimum foot distance not below the
 /// maximum.
 fn check_limits(lim: &LocomotionLimits) -> Result<(), DescriptionError> {
-    for (name, v) in [
+    if let Some((name, _)) = first_not_positive(&[
         ("limits.min_foot_distance", lim.min_foot_distance),
         ("limits.max_foot_distance", lim.max_foot_distance),
         (
@@ -368,10 +369,8 @@ fn check_limits(lim: &LocomotionLimits) -> Result<(), DescriptionError> {
         ("limits.max_linear_speed", lim.max_linear_speed),
         ("limits.max_angular_speed", lim.max_angular_speed),
         ("limits.max_steering_rate", lim.max_steering_rate),
-    ] {
-        if !(v.is_finite() && v > 0.0) {
-            return Err(bad(name, "must be a positive number"));
-        }
+    ]) {
+        return Err(bad(name, "must be a positive number"));
     }
     if lim.min_foot_distance >= lim.max_foot_distance {
         return Err(bad(

@@ -55,6 +55,7 @@ mod settings;
 pub use error::{EstimatorError, EstimatorSetupError};
 pub use settings::EstimatorSettings;
 
+use crate::checks::is_positive;
 use filter::BaseFilter;
 use hylo_robot::{BaseKind, FrameId, JointId, Kinematics, Placements};
 use nalgebra::{DMatrix, DVector, Quaternion, Rotation3, UnitQuaternion, Vector3};
@@ -115,7 +116,7 @@ impl StateEstimatorModel {
                     problem: "wheel joint is not one of the model's",
                 });
             }
-            if !(l.wheel_radius.is_finite() && l.wheel_radius > 0.0) {
+            if !is_positive(l.wheel_radius) {
                 return Err(EstimatorSetupError::BadLeg {
                     leg,
                     problem: "wheel radius must be finite and > 0",
@@ -508,7 +509,7 @@ impl<K: Kinematics> StateEstimator<K> {
 
     fn check(&self, input: &EstimatorInput<'_>) -> Result<(), EstimatorError> {
         let m = &self.model;
-        if !(input.dt.is_finite() && input.dt > 0.0 && input.dt <= m.settings.max_dt) {
+        if !(is_positive(input.dt) && input.dt <= m.settings.max_dt) {
             return Err(EstimatorError::TimeStep { dt: input.dt });
         }
         check_len("joint_position", input.joint_position.len(), m.dof)?;

@@ -1,6 +1,7 @@
 //! Settings of the state estimator.
 
 use super::error::EstimatorSetupError;
+use crate::checks::first_not_positive;
 
 /// Noise model and gating of the [`StateEstimator`](super::StateEstimator). All fields are set-up
 /// only; standard deviations in SI units.
@@ -68,10 +69,8 @@ impl EstimatorSettings {
             ("initial_velocity_std", self.initial_velocity_std),
             ("max_dt", self.max_dt),
         ];
-        for (field, value) in fields {
-            if !(value.is_finite() && value > 0.0) {
-                return Err(EstimatorSetupError::Setting { field });
-            }
+        if let Some((field, _)) = first_not_positive(&fields) {
+            return Err(EstimatorSetupError::Setting { field });
         }
         Ok(())
     }

@@ -1,6 +1,7 @@
 //! The planner's robot model: legs, nominal foot configuration $\mathbf L_i$, wheels, Eq. 2
 //! distances and the hardware limits. Built once; never changes.
 
+use crate::checks::first_not_positive;
 use nalgebra::Vector2;
 
 /// Bad model data.
@@ -227,10 +228,8 @@ impl PlannerModel {
             ("max_stance_speed", self.max_stance_speed),
             ("max_stance_acceleration", self.max_stance_acceleration),
         ];
-        for (name, v) in positive {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(ModelError::Parameter(name));
-            }
+        if let Some((name, _)) = first_not_positive(&positive) {
+            return Err(ModelError::Parameter(name));
         }
         Ok(())
     }

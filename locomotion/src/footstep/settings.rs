@@ -1,5 +1,7 @@
 //! Settings of the hybrid foot placement planner: plain data with documented defaults.
 
+use crate::checks::{first_not_non_negative, first_not_positive};
+
 /// Bad settings.
 #[derive(Copy, Clone, Debug, PartialEq, thiserror::Error)]
 pub enum SettingsError {
@@ -181,14 +183,12 @@ impl PlannerSettings {
             ("max_time_gap", self.max_time_gap),
             ("surface_tolerance", self.surface_tolerance),
         ];
-        for (name, value) in pos {
-            if !(value.is_finite() && value > 0.0) {
-                return Err(SettingsError::OutOfRange {
-                    name,
-                    value,
-                    expected: "finite and positive",
-                });
-            }
+        if let Some((name, value)) = first_not_positive(&pos) {
+            return Err(SettingsError::OutOfRange {
+                name,
+                value,
+                expected: "finite and positive",
+            });
         }
         let nonneg = [
             ("gait_start_delay", self.gait_start_delay),
@@ -198,14 +198,12 @@ impl PlannerSettings {
             ("line_support_gap", self.line_support_gap),
             ("lift_notice", self.lift_notice),
         ];
-        for (name, value) in nonneg {
-            if !(value.is_finite() && value >= 0.0) {
-                return Err(SettingsError::OutOfRange {
-                    name,
-                    value,
-                    expected: "finite and ≥ 0",
-                });
-            }
+        if let Some((name, value)) = first_not_non_negative(&nonneg) {
+            return Err(SettingsError::OutOfRange {
+                name,
+                value,
+                expected: "finite and ≥ 0",
+            });
         }
         if !(self.swing_xy_fraction > 0.0 && self.swing_xy_fraction <= 1.0) {
             return Err(SettingsError::OutOfRange {

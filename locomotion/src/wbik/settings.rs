@@ -1,5 +1,7 @@
 //! Settings of the whole-body IK: the task weights of paper Table I, feedback gains, limits.
 
+use crate::checks::{first_not_non_negative, first_not_positive};
+
 /// Weights, gains and limits of the whole-body IK (paper Eq. 14, Table I).
 ///
 /// Weights are the $\omega_i$ of Eq. 14 (dimensionless, relative); gains are the feedback gains of
@@ -161,13 +163,11 @@ impl WholeBodyIkSettings {
             ("lateral_gain", self.lateral_gain),
             ("max_lateral_correction", self.max_lateral_correction),
         ];
-        for (name, v) in non_negative {
-            if !(v.is_finite() && v >= 0.0) {
-                return Err(WholeBodyIkSettingsError {
-                    name,
-                    reason: "must be a finite non-negative number",
-                });
-            }
+        if let Some((name, _)) = first_not_non_negative(&non_negative) {
+            return Err(WholeBodyIkSettingsError {
+                name,
+                reason: "must be a finite non-negative number",
+            });
         }
         let positive = [
             ("regularisation", self.regularisation),
@@ -177,13 +177,11 @@ impl WholeBodyIkSettings {
             ("upper_body_velocity_limit", self.upper_body_velocity_limit),
             ("lateral_min_speed", self.lateral_min_speed),
         ];
-        for (name, v) in positive {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(WholeBodyIkSettingsError {
-                    name,
-                    reason: "must be a finite positive number",
-                });
-            }
+        if let Some((name, _)) = first_not_positive(&positive) {
+            return Err(WholeBodyIkSettingsError {
+                name,
+                reason: "must be a finite positive number",
+            });
         }
         Ok(())
     }

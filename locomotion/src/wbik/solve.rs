@@ -1,6 +1,7 @@
 //! The whole-body IK at one tick: assemble the QP, solve it with `hylo-solver` (warm-started from
 //! the previous tick), and check the answer.
 
+use crate::checks::is_positive;
 use hylo_robot::Placements;
 use hylo_solver::{QpProblem, QpSettings, QpSolver, SetupError, SolveStatus};
 
@@ -176,7 +177,7 @@ impl WholeBodyIk {
         targets: &IkTargets,
         dt: f64,
     ) -> Result<(), IkError> {
-        if !(dt.is_finite() && dt > 0.0) {
+        if !is_positive(dt) {
             return Err(IkError::TimeStep { dt });
         }
         if targets.feet.len() != model.n_legs() || !targets.is_valid() {
