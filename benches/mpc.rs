@@ -9,12 +9,17 @@
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use hylo_dynamics::ContactPlan;
-use hylo_locomotion::com_mpc::{ComMpc, ComMpcSettings, ComState, StateFeedback};
+use hylo_locomotion::com_mpc::{ComMpc, ComMpcRobot, ComMpcSettings, ComState, StateFeedback};
 use nalgebra::Vector3;
 use std::hint::black_box;
 
 const TICK: f64 = 0.005;
 const FEET: [(f64, f64); 4] = [(0.25, 0.22), (0.25, -0.22), (-0.25, 0.22), (-0.25, -0.22)];
+/// Four legs, the CoM 0.9 m above the feet.
+const ROBOT: ComMpcRobot = ComMpcRobot {
+    n_legs: 4,
+    nominal_height: 0.9,
+};
 
 /// Contact point and status of `leg` at time `t`.
 type Gait = fn(usize, f64) -> (Vector3<f64>, bool);
@@ -76,7 +81,7 @@ fn fixture(gait: Gait, hard: bool, ticks: usize) -> Fixture {
         feedback: StateFeedback::Measured,
         ..Default::default()
     };
-    let mut mpc = ComMpc::new(settings.clone()).unwrap();
+    let mut mpc = ComMpc::new(ROBOT, settings.clone()).unwrap();
     let mut plan = mpc.model().contact_plan_template();
     let mut state = ComState::at_rest(Vector3::new(0.0, 0.0, 0.9));
     let (mut plans, mut states) = (Vec::new(), Vec::new());
@@ -98,7 +103,7 @@ fn fixture(gait: Gait, hard: bool, ticks: usize) -> Fixture {
             .state;
     }
     let mut f = Fixture {
-        mpc: ComMpc::new(settings).unwrap(),
+        mpc: ComMpc::new(ROBOT, settings).unwrap(),
         plans,
         states,
         next: 0,

@@ -44,10 +44,11 @@
 //!
 //! # Examples
 //! ```
-//! use hylo_locomotion::com_mpc::{ComMpc, ComMpcSettings, ComState};
+//! use hylo_locomotion::com_mpc::{ComMpc, ComMpcRobot, ComMpcSettings, ComState};
 //! use nalgebra::Vector3;
 //!
-//! let mut mpc = ComMpc::new(ComMpcSettings::default()).unwrap();
+//! let robot = ComMpcRobot { n_legs: 4, nominal_height: 0.9 };
+//! let mut mpc = ComMpc::new(robot, ComMpcSettings::default()).unwrap();
 //! let mut plan = mpc.model().contact_plan_template();
 //! let feet = [(0.25, 0.22), (0.25, -0.22), (-0.25, 0.22), (-0.25, -0.22)];
 //! for k in 0..plan.n_knots() {
@@ -71,7 +72,7 @@ mod workspace;
 
 pub use error::{ComMpcError, ComMpcSetupError};
 pub use hylo_solver::{QpSettings, SolveStatus};
-pub use model::ComMpcModel;
+pub use model::{ComMpcModel, ComMpcRobot};
 pub use report::{
     CapturePoint, DropReason, FeedbackUsed, HardConstraints, MpcReport, TrajectorySource,
 };
@@ -116,12 +117,13 @@ pub struct ComMpc {
 }
 
 impl ComMpc {
-    /// Builds the model and allocates the workspace.
+    /// Builds the model for `robot` with `settings` and allocates the workspace.
     ///
     /// # Errors
-    /// [`ComMpcSetupError`] if the settings do not validate or the solver refuses the problem.
-    pub fn new(settings: ComMpcSettings) -> Result<Self, ComMpcSetupError> {
-        let model = ComMpcModel::new(settings)?;
+    /// [`ComMpcSetupError`] if the robot's facts or the settings do not validate, or the solver
+    /// refuses the problem.
+    pub fn new(robot: ComMpcRobot, settings: ComMpcSettings) -> Result<Self, ComMpcSetupError> {
+        let model = ComMpcModel::new(robot, settings)?;
         let workspace = ComMpcWorkspace::new(&model)?;
         Ok(Self { model, workspace })
     }

@@ -6,7 +6,41 @@ use nalgebra::DMatrix;
 
 use super::settings::{ComMpcSettings, SettingsError};
 
-/// The CoM MPC's model: built once from [`ComMpcSettings`], never changed (`Clone + Send + Sync`).
+/// The robot facts the CoM MPC is built for. They come from the robot (its description and
+/// kinematic model), never from the settings: the controller fills them in.
+#[derive(Copy, Clone, Debug, PartialEq)]
+pub struct ComMpcRobot {
+    /// Number of legs $n$ (paper Eq. 1), the largest number of contacts of a support polygon.
+    pub n_legs: usize,
+    /// Nominal CoM height above the mean height of the supporting contacts (m): the robot's at
+    /// its home posture (paper Eq. 10's terrain-decided height is this over the support).
+    pub nominal_height: f64,
+}
+
+impl ComMpcRobot {
+    /// Refuses no legs, or a nominal height that is not a finite positive number.
+    ///
+    /// # Errors
+    /// [`SettingsError`] naming the field.
+    pub fn validate(&self) -> Result<(), SettingsError> {
+        if self.n_legs == 0 {
+            return Err(SettingsError {
+                name: "n_legs",
+                reason: "must be at least 1",
+            });
+        }
+        if !crate::checks::is_positive(self.nominal_height) {
+            return Err(SettingsError {
+                name: "nominal_height",
+                reason: "must be finite and positive",
+            });
+        }
+        Ok(())
+    }
+}
+
+/// The CoM MPC's model: built once from the robot's [`ComMpcRobot`] facts and
+/// [`ComMpcSettings`], never changed (`Clone + Send + Sync`).
 ///
 /// The horizon has $N$ knot intervals of $dt$ and $N + 1$ knots `0..=N`; knot 0 is the tick's time.
 /// The QP has $2N$ variables, the jerks $\dddot C_x^{0..N-1}$ then $\dddot C_y^{0..N-1}$, and, with
@@ -14,6 +48,7 @@ use super::settings::{ComMpcSettings, SettingsError};
 /// `1..=N`.
 #[derive(Clone, Debug)]
 pub struct ComMpcModel {
+    pub(crate) robot: ComMpcRobot,
     pub(crate) settings: ComMpcSettings,
     pub(crate) n: usize,
     pub(crate) rows_per_knot: usize,
@@ -23,20 +58,22 @@ pub struct ComMpcModel {
 }
 
 impl ComMpcModel {
-    /// Builds the model.
+    /// Builds the model for `robot` with `settings`.
     ///
     /// # Errors
-    /// [`SettingsError`] if the settings do not validate.
+    /// [`SettingsError`] if the robot's facts or the settings do not validate.
     ///
     /// # Examples
     /// ```
-    /// use hylo_locomotion::com_mpc::{ComMpcModel, ComMpcSettings};
-    /// let model = ComMpcModel::new(ComMpcSettings::default()).unwrap();
+    /// use hylo_locomotion::com_mpc::{ComMpcModel, ComMpcRobot, ComMpcSettings};
+    /// let robot = ComMpcRobot { n_legs: 4, nominal_height: 0.9 };
+    /// let model = ComMpcModel::new(robot, ComMpcSettings::default()).unwrap();
     /// assert_eq!(model.n_knots(), 17);
     /// let plan = model.contact_plan_template();
     /// assert_eq!((plan.n_legs(), plan.n_knots()), (4, 17));
     /// ```
-    pub fn new(settings: ComMpcSettings) -> Result<Self, SettingsError> {
+    pub fn new(robot: ComMpcRobot, settings: ComMpcSettings) -> Result<Self, SettingsError> {
+        robot.validate()?;
         settings.validate()?;
         let n = settings.n_intervals();
         let jerk = JerkModel::new(settings.dt).map_err(|_| SettingsError {
@@ -62,12 +99,18 @@ impl ComMpcModel {
         };
         Ok(Self {
             // a segment's two rows plus its capture-point row fit in max(n, 3)
-            rows_per_knot: settings.n_legs.max(3),
+            rows_per_knot: robot.n_legs.max(3),
+            robot,
             settings,
             n,
             prediction,
             height_gain,
         })
+    }
+
+    /// The robot facts the model was built for.
+    pub fn robot(&self) -> &ComMpcRobot {
+        &self.robot
     }
 
     /// The settings the model was built from.
@@ -92,7 +135,7 @@ impl ComMpcModel {
 
     /// Number of legs $n$.
     pub fn n_legs(&self) -> usize {
-        self.settings.n_legs
+        self.robot.n_legs
     }
 
     /// Number of QP variables $2N$.

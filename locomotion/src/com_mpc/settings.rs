@@ -55,9 +55,6 @@ pub struct ComMpcSettings {
     pub dt: f64,
     /// Horizon length (s); the number of knot intervals is $N$ = `round(horizon / dt)`. Default 1.6 s.
     pub horizon: f64,
-    /// Number of legs $n$ (paper Eq. 1), the largest number of contacts of a support polygon.
-    /// Default 4.
-    pub n_legs: usize,
     /// Jerk weight $\alpha$ of paper Eq. 13 (per (m/s³)²). Default 1e-4 (with $\beta$ = 1: a
     /// time constant of about 0.4 s to settle onto a new polygon centre).
     pub jerk_weight: f64,
@@ -109,9 +106,6 @@ pub struct ComMpcSettings {
     /// Half-width of the band the hard constraint allows around a two-contact segment or a
     /// one-contact point (m). Default 0.01 m.
     pub band_tolerance: f64,
-    /// Nominal CoM height above the mean height of the supporting contacts (m). Default 0.9 m
-    /// (Pholus at its neutral pose; take the figure from the robot model).
-    pub nominal_height: f64,
     /// Jerk weight of the CoM height smoother (per (m/s³)²). Default 1e-4.
     pub height_jerk_weight: f64,
     /// Tracking weight of the CoM height smoother (per m²). Default 1.
@@ -143,7 +137,6 @@ impl Default for ComMpcSettings {
         Self {
             dt: 0.1,
             horizon: 1.6,
-            n_legs: 4,
             jerk_weight: 1e-4,
             zmp_weight: 1.0,
             hard_constraints: true,
@@ -155,7 +148,6 @@ impl Default for ComMpcSettings {
             capture_point_band: 0.01,
             capture_point_lead: 0.03,
             band_tolerance: 0.01,
-            nominal_height: 0.9,
             height_jerk_weight: 1e-4,
             height_weight: 1.0,
             cart_table: CartTable::default(),
@@ -219,12 +211,6 @@ impl ComMpcSettings {
                 reason: "must span at most 200 knot intervals",
             });
         }
-        if self.n_legs == 0 {
-            return Err(SettingsError {
-                name: "n_legs",
-                reason: "must be at least 1",
-            });
-        }
         positive("jerk_weight", self.jerk_weight)?;
         positive("zmp_weight", self.zmp_weight)?;
         non_negative("shrink_margin", self.shrink_margin)?;
@@ -234,7 +220,6 @@ impl ComMpcSettings {
         non_negative("band_tolerance", self.band_tolerance)?;
         non_negative("capture_point_band", self.capture_point_band)?;
         non_negative("capture_point_lead", self.capture_point_lead)?;
-        positive("nominal_height", self.nominal_height)?;
         positive("height_jerk_weight", self.height_jerk_weight)?;
         positive("height_weight", self.height_weight)?;
         if self.cart_table.validate().is_err() {
@@ -274,7 +259,5 @@ mod tests {
             ..s.clone()
         };
         assert_eq!(bad.validate().unwrap_err().name, "horizon");
-        let bad = ComMpcSettings { n_legs: 0, ..s };
-        assert_eq!(bad.validate().unwrap_err().name, "n_legs");
     }
 }

@@ -210,12 +210,12 @@ impl ComMpcWorkspace {
     pub fn new(model: &ComMpcModel) -> Result<Self, ComMpcSetupError> {
         let n = model.n;
         let s = &model.settings;
-        let n_legs = s.n_legs;
+        let n_legs = model.robot.n_legs;
         let rpk = model.rows_per_knot;
         let hard = s.hard_constraints;
         let m = model.n_constraints();
         let nv = 2 * n;
-        let k_static = s.cart_table.static_k(s.nominal_height);
+        let k_static = s.cart_table.static_k(model.robot.nominal_height);
         let mut ws = Self {
             n,
             n_legs,
@@ -314,7 +314,7 @@ impl ComMpcWorkspace {
     /// Whether this workspace was sized for `model`.
     pub fn fits(&self, model: &ComMpcModel) -> bool {
         self.n == model.n
-            && self.n_legs == model.settings.n_legs
+            && self.n_legs == model.robot.n_legs
             && self.hard == model.settings.hard_constraints
     }
 
@@ -660,7 +660,8 @@ impl ComMpcWorkspace {
         let pps = model.prediction.pos_from_state();
         for i in 0..n {
             let free = pps[(i, 0)] * x0z[0] + pps[(i, 1)] * x0z[1] + pps[(i, 2)] * x0z[2];
-            self.height_residual[i] = self.support_height[i + 1] + s.nominal_height - free;
+            self.height_residual[i] =
+                self.support_height[i + 1] + model.robot.nominal_height - free;
         }
         // U_z = G (r − P_ps X⁰_z)
         self.z_jerk

@@ -50,7 +50,7 @@ use hylo_dynamics::{ContactPlan, Terrain};
 use hylo_robot::{Kinematics, Placements};
 use nalgebra::{DMatrix, UnitQuaternion, Vector2, Vector3};
 
-use crate::com_mpc::{ComMpc, ComMpcSetupError};
+use crate::com_mpc::{ComMpc, ComMpcRobot, ComMpcSetupError};
 use crate::description::ResolvedDescription;
 use crate::footstep::{
     HybridPlanner, MotionMode, PlannerError, PlannerInit, PlannerModel, Stance, Twist,
@@ -208,10 +208,11 @@ impl<K: Kinematics> Controller<K> {
         let pm = planner_model(&description, &settings)?;
         let planner = HybridPlanner::with_capacity(&pm, &settings.planner, settings.max_obstacles)?;
 
-        let mut mpc_settings = settings.mpc.clone();
-        mpc_settings.n_legs = n_legs;
-        mpc_settings.nominal_height = nominal_height;
-        let mpc = ComMpc::new(mpc_settings)?;
+        let robot = ComMpcRobot {
+            n_legs,
+            nominal_height,
+        };
+        let mpc = ComMpc::new(robot, settings.mpc.clone())?;
         let plan = mpc.model().contact_plan_template();
 
         let ik_model = WholeBodyIkModel::new(&kin, &description, settings.ik.clone())

@@ -65,8 +65,8 @@ pub struct ControllerSettings {
     pub base_feedback: BaseFeedback,
     /// The foot placement planner's settings (paper Sec. II-A).
     pub planner: PlannerSettings,
-    /// The CoM MPC's settings (paper Sec. II-B). `n_legs` and `nominal_height` are set by the
-    /// controller from the description and the model. *Setup-only.* Its `zmp_reference` (default
+    /// The CoM MPC's settings (paper Sec. II-B; the robot's leg count and nominal CoM height come
+    /// from the description and the model). *Setup-only.* Its `zmp_reference` (default
     /// the support's centroid, paper Eq. 13) holds in the rolling modes.
     pub mpc: ComMpcSettings,
     /// The MPC's ZMP reference in walking and the moonwalk. Default [`ZmpReference::Inset`] 5 cm

@@ -8,7 +8,7 @@
 
 use hylo_dynamics::Terrain;
 use hylo_robot::{Kinematics, Placements};
-use nalgebra::{UnitQuaternion, Vector3};
+use nalgebra::Vector3;
 
 use super::balance::BalanceInputs;
 use super::load::LoadInputs;
@@ -196,7 +196,13 @@ impl<K: Kinematics> ControllerState<K> {
         terrain: &Terrain,
         com_ref: &ComReference,
     ) -> Result<(), ControllerFault> {
-        self.set_ik_targets(fk, com_ref);
+        self.targets.update(
+            self.planner.output(),
+            com_ref,
+            &self.description,
+            &self.settings.ik,
+            fk,
+        );
         let r = self.description.wheel_radius;
 
         // --- Kinematics at the measured configuration, on the ticks that look at the wheels
@@ -256,51 +262,6 @@ impl<K: Kinematics> ControllerState<K> {
             .assemble(&self.ik_model, fk, &self.targets, self.dt)
             .map_err(ControllerFault::Ik)?;
         Ok(())
-    }
-
-    /// The IK targets (paper Table I) of the planner's output and the MPC's reference `com_ref`,
-    /// with the lateral path following of the rolling supporting wheels (hubs from `fk`).
-    fn set_ik_targets(&mut self, fk: &impl Placements, com_ref: &ComReference) {
-        // --- IK targets (paper Table I)
-        let out = self.planner.output();
-        let r = self.description.wheel_radius;
-        self.targets.com_position = com_ref.state.position;
-        self.targets.com_velocity = com_ref.state.velocity;
-        self.targets.pelvis_orientation =
-            UnitQuaternion::from_axis_angle(&Vector3::z_axis(), out.centre.yaw);
-        self.targets.pelvis_angular_velocity = Vector3::new(0.0, 0.0, out.centre.yaw_rate);
-        for ((t, f), leg) in self
-            .targets
-            .feet
-            .iter_mut()
-            .zip(&out.feet)
-            .zip(&self.description.legs)
-        {
-            let n = Vector3::z();
-            t.position = f.position + r * n;
-            t.velocity = f.velocity;
-            t.support = f.in_contact;
-            t.heading = f.steering_yaw;
-            t.heading_rate = f.steering_rate;
-            // Lateral path following: a rolling supporting wheel steers back onto its path.
-            let ik = &self.settings.ik;
-            if f.in_contact
-                && ik.lateral_gain > 0.0
-                && f.rolling_speed.abs() >= ik.lateral_min_speed
-            {
-                let hub = fk.frame_pose(leg.hub).translation.vector;
-                let e = t.position - hub;
-                let (sh, ch) = f.steering_yaw.sin_cos();
-                let lateral = -e.x * sh + e.y * ch;
-                let s = (ik.lateral_gain * lateral / f.rolling_speed).clamp(-1.0, 1.0);
-                let max = ik.max_lateral_correction;
-                // Faded in between the minimum speed and twice it: no jump of the target.
-                let fade = (f.rolling_speed.abs() / ik.lateral_min_speed - 1.0).clamp(0.0, 1.0);
-                t.heading += fade * s.asin().clamp(-max, max);
-            }
-            t.rolling_speed = f.rolling_speed;
-            t.ground_normal = n;
-        }
     }
 
     /// [`TickStage::IkSolve`]: the assembled IK QP's warm-started solve; the IK's velocity.

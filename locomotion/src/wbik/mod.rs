@@ -30,6 +30,6 @@ pub use assembly::{build_ik_problem, IkProblem};
 pub use model::WholeBodyIkModel;
 pub use settings::{WholeBodyIkSettings, WholeBodyIkSettingsError};
 pub use solve::{IkError, IkReport, WholeBodyIk};
-pub use targets::{FootTarget, IkTargets};
+pub use targets::{lateral_correction, FootTarget, IkTargets};
 
 pub(crate) use assembly::{wheel_forward, wrap_angle};

@@ -3,7 +3,7 @@
 #![allow(dead_code)]
 
 use hylo_dynamics::{ContactPlan, SupportPolygon};
-use hylo_locomotion::com_mpc::{ComMpc, ComMpcSettings, ComState, MpcReport};
+use hylo_locomotion::com_mpc::{ComMpc, ComMpcRobot, ComMpcSettings, ComState, MpcReport};
 use nalgebra::{Vector2, Vector3};
 
 /// Nominal foot contact points of Pholus (LF, RF, LH, RH) about the pelvis (m).
@@ -143,9 +143,15 @@ impl Gait for Walk {
     }
 }
 
+/// The robot of these tests: four legs, the CoM 0.9 m above the feet.
+pub const QUADRUPED: ComMpcRobot = ComMpcRobot {
+    n_legs: 4,
+    nominal_height: 0.9,
+};
+
 /// Builds an MPC for `settings` and its plan.
 pub fn mpc(settings: ComMpcSettings) -> (ComMpc, ContactPlan) {
-    let mpc = ComMpc::new(settings).expect("valid settings");
+    let mpc = ComMpc::new(QUADRUPED, settings).expect("valid settings");
     let plan = mpc.model().contact_plan_template();
     (mpc, plan)
 }

@@ -108,14 +108,39 @@ fn bad_input_is_refused_and_changes_nothing() {
 
 #[test]
 fn settings_are_validated_at_construction() {
-    use hylo_locomotion::com_mpc::{ComMpc, ComMpcSetupError};
-    let err = ComMpc::new(ComMpcSettings {
-        shrink_margin: -0.01,
-        ..Default::default()
-    })
+    use hylo_locomotion::com_mpc::{ComMpc, ComMpcRobot, ComMpcSetupError};
+    let err = ComMpc::new(
+        crate::com_mpc_common::QUADRUPED,
+        ComMpcSettings {
+            shrink_margin: -0.01,
+            ..Default::default()
+        },
+    )
     .err()
     .unwrap();
     assert!(matches!(err, ComMpcSetupError::Settings(e) if e.name == "shrink_margin"));
+    for (robot, name) in [
+        (
+            ComMpcRobot {
+                n_legs: 0,
+                nominal_height: 0.9,
+            },
+            "n_legs",
+        ),
+        (
+            ComMpcRobot {
+                n_legs: 4,
+                nominal_height: f64::NAN,
+            },
+            "nominal_height",
+        ),
+    ] {
+        let err = ComMpc::new(robot, ComMpcSettings::default()).err().unwrap();
+        assert!(
+            matches!(err, ComMpcSetupError::Settings(e) if e.name == name),
+            "{name}"
+        );
+    }
 }
 
 #[test]

@@ -10,6 +10,16 @@ use nalgebra::Vector2;
 /// obstacle heights re-reported by perception jitter by fractions of a millimetre, which must not
 /// queue a new move each time.
 pub(super) const APEX_RAISE_MIN: f64 = 2e-3;
+
+/// A supporting leg whose surface differs from the terrain's level under it by less than this
+/// (m) takes that level (perceived heights jitter); a larger step is an obstacle, not a level.
+const SUPPORT_LEVEL_SNAP: f64 = 0.01;
+
+/// A swing with no conflict it lifted for lands once the next gate is farther than this many
+/// seconds of travel at the current speed ...
+const LANDING_CLEAR_TIME: f64 = 2.0;
+/// ... plus this many stop margins: far enough that it need not stay up for that gate.
+const LANDING_CLEAR_MARGINS: f64 = 4.0;
 /// Fraction of the governor's allowed speed a robot must have reached before lifting the legs
 /// that leave it on a line support (two legs): with the ZMP on the line it cannot accelerate the
 /// CoM along with the line.
@@ -187,7 +197,7 @@ impl HybridPlanner {
             && (!self.lift_at_speed[i] || lam_now >= LINE_LIFT_SPEED_FRACTION * speeds.lam_goal);
         let leg = &mut self.legs[i];
         if let StretchKind::Level { z, .. } = view.stretch.kind {
-            if (z - leg.support_z).abs() < 0.01 {
+            if (z - leg.support_z).abs() < SUPPORT_LEVEL_SNAP {
                 leg.support_z = z;
             }
         }
@@ -389,9 +399,9 @@ impl Leg {
         }
         // Land once over a level stretch long enough for the descent.
         if let StretchKind::Level { z, .. } = st.kind {
-            let nothing_ahead = v
-                .gate
-                .is_none_or(|g| g.start - tau > lam_now * 2.0 + 4.0 * v.margin_tau);
+            let nothing_ahead = v.gate.is_none_or(|g| {
+                g.start - tau > lam_now * LANDING_CLEAR_TIME + LANDING_CLEAR_MARGINS * v.margin_tau
+            });
             if (self.roll.cleared || nothing_ahead) && t >= self.swing.moves_end() {
                 let t_down = self.descent_time(z, v.vz);
                 let travel =

@@ -8,6 +8,12 @@ use super::governor::{GovernorSpeeds, SpeedCap};
 use super::*;
 use hylo_dynamics::terrain::Terrain;
 use nalgebra::{Vector2, Vector3};
+/// The robot is over a gate's speed cap, and brakes at the braking limit to respect it, above
+/// the cap times this ratio ...
+const OVER_CAP_RATIO: f64 = 1.001;
+/// ... plus this slack (generalised m/s); below, it follows the cap at the normal deceleration.
+const OVER_CAP_SLACK: f64 = 1e-6;
+
 impl HybridPlanner {
     /// One step of the rolling modes (driving, hybrid crossing, stop): the support shape
     /// (paper Eq. 4's $\dot{\mathbf l}_i$), the look-ahead, the speed governor (its gates, the
@@ -140,7 +146,7 @@ impl HybridPlanner {
         terrain: &Terrain,
     ) {
         let (t, h, lam_now) = (sp.t, sp.h, sp.lam_now);
-        let over_gate = cap.from_gate && lam_now > cap.cap * 1.001 + 1e-6;
+        let over_gate = cap.from_gate && lam_now > cap.cap * OVER_CAP_RATIO + OVER_CAP_SLACK;
         let brake = self.active == MotionMode::Stop || over_gate;
         let (lin, ang) = if brake {
             let r = self.model.max_braking_deceleration / self.model.max_linear_acceleration;

@@ -10,6 +10,10 @@ use super::crossing::{supports_straddle, Gate, APEX_RAISE_MIN, LINE_LIFT_SLACK_S
 use super::leg::Leg;
 use super::HybridPlanner;
 
+/// A robot slower than this fraction of the commanded speed counts as stopped near the start
+/// of a run-up: it runs up from where it is.
+const RUN_UP_NEAR_REST: f64 = 0.2;
+
 /// The speeds and times of a rolling step, as the governor sees them before its update.
 #[derive(Copy, Clone, Debug)]
 pub(super) struct GovernorSpeeds {
@@ -347,8 +351,8 @@ fn run_up_cap(
     // The run-up starts one look-ahead step further back than the ramp needs: `d` is known to a
     // step, and jumps by one as the look-ahead moves on. Still able to stop there (within that
     // step), or stopped near it:
-    let can_stop =
-        lam_now * lam_now <= 2.0 * a_norm * (e - ramp).max(0.0) + 1e-12 || lam_now < 0.2 * v;
+    let can_stop = lam_now * lam_now <= 2.0 * a_norm * (e - ramp).max(0.0) + 1e-12
+        || lam_now < RUN_UP_NEAR_REST * v;
     if v * hold > e && can_stop {
         // it would get there before the hold ends: stop at the run-up's start, and start as
         // late as the ramp allows

@@ -25,6 +25,10 @@ use nalgebra::{Vector2, Vector3};
 /// Speed below which the virtual centre counts as at rest (generalised, m/s).
 const REST_SPEED: f64 = 1e-4;
 
+/// At a reset, a measured foot within this height (m) of the terrain under it stands on the
+/// terrain; one farther off (on an unperceived obstacle, say) stands where it is measured.
+const RESET_ON_SURFACE: f64 = 0.02;
+
 /// How the robot was standing when the planner starts: measured feet and base pose.
 #[derive(Copy, Clone, Debug)]
 pub struct PlannerInit<'a> {
@@ -298,7 +302,7 @@ impl HybridPlanner {
             let f = init.feet[i];
             let surf = terrain.height_at(f.x, f.y);
             *leg = Leg {
-                support_z: if (surf - f.z).abs() <= 0.02 {
+                support_z: if (surf - f.z).abs() <= RESET_ON_SURFACE {
                     surf
                 } else {
                     f.z

@@ -10,6 +10,10 @@ use super::*;
 use hylo_dynamics::terrain::Terrain;
 use nalgebra::{Vector2, Vector3};
 
+/// A scheduled step shorter than this (m) is skipped when the virtual centre is at rest (or in
+/// the moonwalk): there is nothing to step for.
+const MIN_STEP: f64 = 0.01;
+
 /// What every leg's step of a periodic gait shares in one planner step.
 #[derive(Copy, Clone, Debug)]
 struct GaitFrame {
@@ -160,7 +164,7 @@ impl HybridPlanner {
         } else {
             self.walking_foothold(i, f, f.t + s.swing_time)
         };
-        if (to - xy).norm() < 0.01 && (f.moon || f.at_rest) {
+        if (to - xy).norm() < MIN_STEP && (f.moon || f.at_rest) {
             // Nothing to step for.
             return true;
         }
