@@ -27,9 +27,6 @@ pub enum OnboardSetupError {
     /// The estimator.
     #[error("state estimator: {0}")]
     Estimator(#[from] EstimatorSetupError),
-    /// The IMU frame is not one of the kinematic model's frames.
-    #[error("the kinematic model has no frame `{0}` for the IMU")]
-    NoImuFrame(String),
 }
 
 /// One instant's proprioceptive sensors.
@@ -56,21 +53,18 @@ pub struct OnboardController<K: Kinematics> {
 
 impl<K: Kinematics + Clone> OnboardController<K> {
     /// Builds the controller for `kin` and `description` with `settings`, and the estimator
-    /// with `estimator` and the IMU at frame `imu_frame`. The estimator starts uninitialised:
-    /// call [`OnboardController::reset_position`] with where the robot stands.
+    /// with `estimator` and the IMU at the description's IMU frame. The estimator starts
+    /// uninitialised: call [`OnboardController::reset_position`] with where the robot stands.
     ///
     /// # Errors
-    /// [`OnboardSetupError`] when a part refuses its set-up or the IMU frame is unknown.
+    /// [`OnboardSetupError`] when a part refuses its set-up.
     pub fn new(
         kin: K,
         description: ResolvedDescription,
         settings: ControllerSettings,
         estimator: EstimatorSettings,
-        imu_frame: &str,
     ) -> Result<Self, OnboardSetupError> {
-        let imu = kin
-            .frame_id(imu_frame)
-            .ok_or_else(|| OnboardSetupError::NoImuFrame(imu_frame.to_owned()))?;
+        let imu = description.imu;
         let legs: Vec<OdometryLeg> = description
             .legs
             .iter()

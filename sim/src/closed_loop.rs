@@ -112,9 +112,6 @@ pub enum ClosedLoopError {
     /// An estimator update was refused (a sensor gave NaN, ...).
     #[error("state estimator: {0}")]
     Estimator(#[from] EstimatorError),
-    /// The IMU frame is not one of the kinematic model's frames.
-    #[error("the kinematic model has no frame `{0}` for the IMU")]
-    NoImuFrame(String),
     /// The perception's tracker refused its settings.
     #[error("perception: {0}")]
     Tracker(#[from] hylo_locomotion::perception::TrackerError),
@@ -201,7 +198,10 @@ impl<K: Kinematics + Clone> ClosedLoop<K> {
             });
         }
         let scene = Scene::from_terrain(terrain);
-        let mut sim = Sim::for_model(urdf, &kin, &scene, &settings.sim)?;
+        // The IMU is mounted where the robot's description says.
+        let mut sim_settings = settings.sim.clone();
+        sim_settings.imu_link = description.imu_link.clone();
+        let mut sim = Sim::for_model(urdf, &kin, &scene, &sim_settings)?;
 
         // Standing at home, at the start pose.
         let mut q = description.home.clone();
@@ -214,18 +214,12 @@ impl<K: Kinematics + Clone> ClosedLoop<K> {
 
         let capacity = controller_settings.max_obstacles;
         let (nq, nv) = (kin.nq(), kin.nv());
-        let mut onboard = OnboardController::new(
-            kin,
-            description,
-            controller_settings,
-            settings.estimator,
-            &settings.sim.imu_link,
-        )
-        .map_err(|e| match e {
-            OnboardSetupError::Controller(e) => ClosedLoopError::Controller(e),
-            OnboardSetupError::Estimator(e) => ClosedLoopError::EstimatorSetup(e),
-            OnboardSetupError::NoImuFrame(name) => ClosedLoopError::NoImuFrame(name),
-        })?;
+        let mut onboard =
+            OnboardController::new(kin, description, controller_settings, settings.estimator)
+                .map_err(|e| match e {
+                    OnboardSetupError::Controller(e) => ClosedLoopError::Controller(e),
+                    OnboardSetupError::Estimator(e) => ClosedLoopError::EstimatorSetup(e),
+                })?;
         // The robot knows where it starts (a map's origin).
         onboard.reset_position(Vector3::new(q[0], q[1], q[2]))?;
         let tracker =

@@ -170,7 +170,8 @@ pub struct SimSettings {
     /// robot–environment contacts exist, so a leg crossing another is not detected.
     pub self_collision: bool,
     /// Name of the URDF link whose frame is the IMU's. Default `"imu"`; if the URDF has no such
-    /// link, the root link is used.
+    /// link, the root link is used. [`ClosedLoop`](crate::ClosedLoop) sets it from the robot's
+    /// description (`imu_frame`).
     pub imu_link: String,
     /// Sensor noise. Default none.
     pub noise: SensorNoise,

@@ -70,10 +70,9 @@ pub struct ControllerSettings {
     /// the support's centroid, paper Eq. 13) holds in the rolling modes.
     pub mpc: ComMpcSettings,
     /// The MPC's ZMP reference in walking and the moonwalk. Default [`ZmpReference::Inset`] 5 cm
-    /// inside the support edge nearest the feet's centroid: with one leg lifted, the centroid pulls
-    /// the CoM 11 cm diagonally, which Pholus's legs (no hip roll) follow only by letting their
-    /// stance wheels slip (in simulation: moonwalk 51 mm RMS with the centroid, 8 mm inset). While
-    /// rolling, the centroid's larger margin is kept (crossing the long bricks fell with the inset).
+    /// (m) inside the support edge nearest the feet's centroid, which moves the CoM less than the
+    /// centroid does when one leg lifts (why: `docs/scenarios.md`, "Settings and why"). The
+    /// rolling modes keep `mpc.zmp_reference`.
     pub gait_zmp_reference: ZmpReference,
     /// The whole-body IK's weights and gains (paper Sec. III, Table I).
     pub ik: WholeBodyIkSettings,

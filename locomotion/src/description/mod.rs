@@ -24,6 +24,9 @@ pub struct RobotDescription {
     pub urdf: String,
     /// The floating-base frame whose orientation the pelvis task regulates (paper Table I).
     pub pelvis_frame: String,
+    /// The IMU's frame (its URDF link): the state estimator reads the IMU there, and the
+    /// simulator mounts its IMU there.
+    pub imu_frame: String,
     /// Wheel geometry, shared by all legs.
     pub wheel: WheelDescription,
     /// The legs, in the planner's leg order (for Pholus LF, RF, LH, RH as in paper Fig. 1).

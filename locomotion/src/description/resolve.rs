@@ -113,6 +113,10 @@ pub struct ResolvedDescription {
     pub name: String,
     /// The pelvis (floating-base) frame.
     pub pelvis: FrameId,
+    /// The IMU's frame, and its name (the URDF link).
+    pub imu: FrameId,
+    /// The IMU's URDF link.
+    pub imu_link: String,
     /// Wheel radius r (m).
     pub wheel_radius: f64,
     /// Wheel width (m).
@@ -172,6 +176,7 @@ impl RobotDescription {
             return Err(bad("wheel.width", "must be a positive number of metres"));
         }
         let pelvis = frame(model, "pelvis_frame", &self.pelvis_frame)?;
+        let imu = frame(model, "imu_frame", &self.imu_frame)?;
         let mut roles = JointRoles::default();
 
         let mut legs = Vec::with_capacity(self.legs.len());
@@ -204,6 +209,8 @@ impl RobotDescription {
             limits: lim,
             name: self.name.clone(),
             pelvis,
+            imu,
+            imu_link: self.imu_frame.clone(),
             wheel_radius: wheel.radius,
             wheel_width: wheel.width,
             legs,

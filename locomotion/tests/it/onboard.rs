@@ -8,7 +8,7 @@ use hylo_dynamics::terrain::Obstacle;
 use hylo_dynamics::Terrain;
 use hylo_locomotion::controller::{ControlCommand, ControlMode, ControllerSettings, MeasuredState};
 use hylo_locomotion::estimator::{EstimatorError, EstimatorSettings, ImuMeasurement};
-use hylo_locomotion::onboard::{OnboardController, OnboardSensors, OnboardSetupError};
+use hylo_locomotion::onboard::{OnboardController, OnboardSensors};
 use hylo_locomotion::perception::ObstacleTracker;
 use hylo_robot::{Kinematics, PholusModel};
 use hylo_testkit::alloc::{assert_counting, thread_allocations};
@@ -23,7 +23,6 @@ fn onboard() -> (OnboardController<PholusModel>, Vec<f64>) {
         desc,
         ControllerSettings::default(),
         EstimatorSettings::default(),
-        "imu",
     )
     .unwrap();
     ob.reset_position(Vector3::new(q[0], q[1], q[2])).unwrap();
@@ -112,16 +111,11 @@ fn bad_sensors_are_refused_and_the_estimate_kept() {
 
 #[test]
 fn an_unknown_imu_frame_is_refused_by_name() {
-    let kin = PholusModel;
-    let desc = wbik_common::pholus_description().resolve(&kin).unwrap();
-    let err = OnboardController::new(
-        kin,
-        desc,
-        ControllerSettings::default(),
-        EstimatorSettings::default(),
-        "no_such_link",
-    )
-    .err()
-    .unwrap();
-    assert!(matches!(err, OnboardSetupError::NoImuFrame(ref n) if n == "no_such_link"));
+    let mut desc = wbik_common::pholus_description();
+    desc.imu_frame = "no_such_link".into();
+    let err = desc.resolve(&PholusModel).unwrap_err().to_string();
+    assert!(
+        err.contains("imu_frame") && err.contains("no_such_link"),
+        "{err}"
+    );
 }

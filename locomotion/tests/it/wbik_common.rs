@@ -54,6 +54,7 @@ pub fn pholus_description() -> RobotDescription {
         name: "pholus".into(),
         urdf: "pholus.urdf".into(),
         pelvis_frame: "pelvis".into(),
+        imu_frame: "imu".into(),
         wheel: WheelDescription {
             radius: 0.078,
             width: 0.07,
