@@ -74,10 +74,10 @@ impl HybridPlanner {
 
     /// The rest of leg `i`'s [`PlannerSettings::lift_notice`] at time `t` (s), with its gate `d`
     /// ahead (τ) and the robot at `lam_now`: zero once the notice is over, or if the robot can no
-    /// longer stop before the gate at the braking limit (it then lifts by Eq. 7 regardless, the
+    /// longer stop before the gate at the braking limit `a_brake` (it then lifts by Eq. 7 regardless, the
     /// lesser evil than a wheel against the obstacle's side). A robot at rest before its gate
     /// (stopped there in a mode that does not cross, say) always waits out the notice.
-    pub(super) fn notice_left(&self, i: usize, t: f64, d: f64, lam_now: f64) -> f64 {
+    pub(super) fn notice_left(&self, i: usize, t: f64, d: f64, lam_now: f64, a_brake: f64) -> f64 {
         let Some((_, seen)) = self.gate_seen[i] else {
             return 0.0;
         };
@@ -85,7 +85,6 @@ impl HybridPlanner {
         if left <= 0.0 {
             return 0.0;
         }
-        let a_brake = self.accel_lambda(&self.dir, self.model.max_braking_deceleration);
         if lam_now * lam_now / (2.0 * a_brake) <= d {
             left
         } else {
@@ -190,7 +189,7 @@ impl HybridPlanner {
     fn lift_if_due(&mut self, i: usize, view: &SwingView, speeds: &StepSpeeds, crossing: bool) {
         let slack = self.lift_slack(i);
         let braking_for_gate = self.braking_for_gate;
-        let a_brake = self.accel_lambda(&self.dir, self.model.max_braking_deceleration);
+        let a_brake = speeds.a_brake;
         let lam_now = speeds.lam_now;
         let may_lift = self.may_lift(i)
             && self.lift_wait[i] <= 1e-9
@@ -253,6 +252,8 @@ pub(super) struct StepSpeeds {
     pub(super) lam_goal: f64,
     /// Generalised acceleration at the linear acceleration limit.
     pub(super) a_norm: f64,
+    /// Generalised deceleration at the braking limit.
+    pub(super) a_brake: f64,
     /// Step length (s).
     pub(super) h: f64,
 }

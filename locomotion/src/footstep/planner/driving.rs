@@ -39,6 +39,7 @@ impl HybridPlanner {
         }
         let dir = self.dir;
         let a_norm = self.accel_lambda(&dir, self.model.max_linear_acceleration);
+        let a_brake = self.accel_lambda(&dir, self.model.max_braking_deceleration);
         self.update_support_shape(h);
 
         // Look-ahead.
@@ -62,6 +63,7 @@ impl HybridPlanner {
             lam_target,
             lam_now,
             a_norm,
+            a_brake,
         };
         let cap = self.speed_cap(&speeds, need_look, crossing);
         // Wheels turn first (steering alignment).
@@ -74,6 +76,7 @@ impl HybridPlanner {
             lam_now: self.xi.speed(self.rho),
             lam_goal: self.lambda_goal,
             a_norm,
+            a_brake,
             h,
         };
         for i in 0..self.legs.len() {

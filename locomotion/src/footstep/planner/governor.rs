@@ -29,6 +29,8 @@ pub(super) struct GovernorSpeeds {
     pub(super) lam_now: f64,
     /// Generalised acceleration at the linear acceleration limit.
     pub(super) a_norm: f64,
+    /// Generalised deceleration at the braking limit.
+    pub(super) a_brake: f64,
 }
 
 /// The governor's cap on the generalised speed: the least of the caps the legs ask for.
@@ -400,7 +402,7 @@ impl HybridPlanner {
             let notice = if self.legs[i].swinging || g.crossable.is_err() {
                 0.0
             } else {
-                self.notice_left(i, sp.t, (g.start - sp.tau).max(0.0), sp.lam_now)
+                self.notice_left(i, sp.t, (g.start - sp.tau).max(0.0), sp.lam_now, sp.a_brake)
             };
             let inputs = GateCapInputs {
                 legs: &self.legs,
@@ -561,6 +563,7 @@ mod tests {
             lam_target: 0.3,
             lam_now: 0.3,
             a_norm: 0.5,
+            a_brake: 1.0,
         }
     }
 
