@@ -590,6 +590,13 @@ impl QpSolver {
         self.admm.have_warm = false;
     }
 
+    /// Runs the portable kernels from now on, whatever the CPU supports: for comparing them with
+    /// the detected ones (the solver's tests). Not part of the API.
+    #[doc(hidden)]
+    pub fn use_portable_kernels(&mut self) {
+        self.isa = Isa::Portable;
+    }
+
     /// Solves the QP with the current data.
     ///
     /// The active-set method runs first (unless [`QpSettings::method`] is
@@ -1032,71 +1039,6 @@ impl QpSolver {
         }
         for j in 0..d.n {
             o.state[m_eq + m + j] = state(d.bound_kind[j], w.y_b[j]);
-        }
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use rand::{Rng, SeedableRng};
-    use rand_chacha::ChaCha8Rng;
-
-    /// The portable kernels (used on CPUs without AVX2/FMA) give the same solutions as the
-    /// detected ones, on random mixed problems, warm and cold.
-    #[test]
-    fn portable_and_detected_kernels_agree() {
-        let mut r = ChaCha8Rng::seed_from_u64(9);
-        for case in 0..60 {
-            let n = r.gen_range(1..=30);
-            let m = r.gen_range(0..=2 * n);
-            let m_eq = r.gen_range(0..=n / 3);
-            let b: Vec<f64> = (0..n * n).map(|_| r.gen_range(-1.0..1.0)).collect();
-            let mut h = vec![0.0; n * n];
-            for i in 0..n {
-                for j in 0..n {
-                    h[j * n + i] = (0..n).map(|k| b[k * n + i] * b[k * n + j]).sum::<f64>()
-                        + if i == j { 0.1 } else { 0.0 };
-                }
-            }
-            let g: Vec<f64> = (0..n).map(|_| r.gen_range(-5.0..5.0)).collect();
-            let a_eq: Vec<f64> = (0..m_eq * n).map(|_| r.gen_range(-1.0..1.0)).collect();
-            let b_eq = vec![0.0; m_eq];
-            let c: Vec<f64> = (0..m * n).map(|_| r.gen_range(-1.0..1.0)).collect();
-            let lo: Vec<f64> = (0..m).map(|_| -r.gen_range(0.1..1.0)).collect();
-            let hi: Vec<f64> = (0..m).map(|_| r.gen_range(0.1..1.0)).collect();
-            let lb = vec![-1.0; n];
-            let ub = vec![1.0; n];
-            let p = QpProblem {
-                h: &h,
-                g: &g,
-                a_eq: &a_eq,
-                b_eq: &b_eq,
-                c: &c,
-                lo: &lo,
-                hi: &hi,
-                lb: &lb,
-                ub: &ub,
-            };
-            let mut fast = QpSolver::setup(&p, QpSettings::default()).unwrap();
-            let mut portable = QpSolver::setup(&p, QpSettings::default()).unwrap();
-            portable.isa = Isa::Portable;
-            for round in 0..2 {
-                let g2: Vec<f64> = g.iter().map(|v| v * (1.0 + 0.1 * round as f64)).collect();
-                fast.update_linear_cost(&g2).unwrap();
-                portable.update_linear_cost(&g2).unwrap();
-                let (a, b) = (fast.solve(), portable.solve());
-                assert_eq!(a, b, "case {case}");
-                assert_eq!(a, SolveStatus::Solved, "case {case}");
-                let e = fast
-                    .solution()
-                    .x
-                    .iter()
-                    .zip(portable.solution().x)
-                    .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()));
-                assert!(e < 1e-9, "case {case}: {e}");
-                assert_eq!(fast.solution().ineq_state, portable.solution().ineq_state);
-            }
         }
     }
 }

@@ -216,9 +216,11 @@ impl Arch for Fused {
 }
 
 /// AVX2 + FMA with explicit 256-bit vectors. Only constructed by [`dispatch!`] after
-/// [`Isa::detect`] saw both features, inside a function compiled for them.
+/// [`Isa::detect`] saw both features, inside a function compiled for them (not in this crate's
+/// unit tests, see [`dispatch!`]).
 #[cfg(target_arch = "x86_64")]
 #[derive(Clone, Copy, Debug)]
+#[cfg_attr(test, allow(dead_code))]
 pub(crate) struct Avx2 {
     _private: (),
 }
@@ -228,6 +230,7 @@ impl Avx2 {
     /// # Safety
     /// The CPU must support AVX2 and FMA.
     #[inline(always)]
+    #[cfg_attr(test, allow(dead_code))]
     pub(crate) unsafe fn new_unchecked() -> Self {
         Avx2 { _private: () }
     }
@@ -403,21 +406,29 @@ impl Isa {
 /// Runs `$body` with `$arch` bound to the best [`Arch`] for `$isa`, inside a function compiled
 /// for that instruction set. `$body` must only call `#[inline(always)]` kernels for the vector
 /// instructions to reach them. The captured variables are passed as a tuple `$args`.
+///
+/// In this crate's own unit tests (`cfg(test)`) an x86-64 CPU with AVX2 runs the portable
+/// kernels: those tests call the portable kernels by name anyway, and the detected kernels are
+/// compared with the portable ones in `tests/it/kernels.rs`, against the crate as it ships. The
+/// unit-test build then instantiates the whole solve once, not twice (it is the longest compile
+/// of the workspace).
 macro_rules! dispatch {
     ($isa:expr, ($($arg:ident : $ty:ty),* $(,)?) -> $ret:ty, |$arch:ident| $body:block) => {{
         #[inline(always)]
         fn body<A: $crate::linalg::Arch>($arch: A, $($arg: $ty),*) -> $ret $body
-        #[cfg(target_arch = "x86_64")]
+        #[cfg(all(target_arch = "x86_64", not(test)))]
         #[target_feature(enable = "avx2,fma")]
         fn avx2($($arg: $ty),*) -> $ret {
             // SAFETY: this function is compiled for, and only called on, CPUs with AVX2 and FMA.
             body(unsafe { $crate::linalg::Avx2::new_unchecked() }, $($arg),*)
         }
         match $isa {
-            #[cfg(target_arch = "x86_64")]
+            #[cfg(all(target_arch = "x86_64", not(test)))]
             // SAFETY: `Isa::Avx2Fma` is only constructed by `Isa::detect` after the CPU reported
             // both AVX2 and FMA.
             $crate::linalg::Isa::Avx2Fma => unsafe { avx2($($arg),*) },
+            #[cfg(all(target_arch = "x86_64", test))]
+            $crate::linalg::Isa::Avx2Fma => body($crate::linalg::Portable, $($arg),*),
             #[cfg(target_arch = "aarch64")]
             $crate::linalg::Isa::Neon => body($crate::linalg::Fused, $($arg),*),
             $crate::linalg::Isa::Portable => body($crate::linalg::Portable, $($arg),*),

@@ -9,6 +9,7 @@ mod admm;
 mod against_clarabel;
 mod constraints;
 mod dims;
+mod kernels;
 mod no_alloc;
 mod update;
 mod warm_start;
