@@ -610,9 +610,7 @@ impl QpSolver {
     /// # Allocation
     /// None.
     pub fn solve(&mut self) -> SolveStatus {
-        let isa = self.isa;
-        let this = self;
-        dispatch!(isa, (this: &mut QpSolver) -> SolveStatus, |arch| { this.solve_with(arch) })
+        self.solve_phases()
     }
 
     /// The last solve's solution (finite numbers whatever the status).
@@ -637,8 +635,10 @@ impl QpSolver {
         &self.info
     }
 
-    #[inline(always)]
-    fn solve_with<A: Arch>(&mut self, arch: A) -> SolveStatus {
+    /// The solve by its phases, each run with this CPU's kernels ([`dispatch!`] per phase, so
+    /// that each phase is its own function: one function for the whole solve, at AVX2, took
+    /// most of the workspace's compile time).
+    fn solve_phases(&mut self) -> SolveStatus {
         let deadline = self.settings.time_limit.map(|t| Instant::now() + t);
         let mut info = SolveInfo {
             proximal: self.factor.eps > 0.0,
@@ -646,7 +646,7 @@ impl QpSolver {
         };
         let status = match self.settings.method {
             QpMethod::ActiveSet => {
-                self.factor.note_solve(arch);
+                self.note_solve_phase();
                 if self.factor.inverse_valid && !self.data.h_full_valid {
                     self.data.build_full_hessian();
                 }
@@ -655,21 +655,14 @@ impl QpSolver {
                     max: self.settings.max_iter,
                     deadline,
                 };
-                let rep = active_set::solve(
-                    arch,
-                    &self.data,
-                    &self.factor,
-                    &self.settings,
-                    &mut self.asw,
-                    &mut budget,
-                );
+                let rep = self.active_set_phase(&mut budget);
                 info.iterations = budget.iter;
                 info.prox_rounds = rep.prox_rounds;
                 info.warm_started = rep.warm_started;
                 info.factorization_reused = rep.reused;
                 info.method = QpMethod::ActiveSet;
                 let st = if rep.status == SolveStatus::Solved {
-                    self.finish_active_set(arch, rep.max_viol, &mut info)
+                    self.finish_phase(rep.max_viol, &mut info)
                 } else {
                     rep.status
                 };
@@ -681,15 +674,15 @@ impl QpSolver {
                         let o = &self.out;
                         self.admm.set_warm(&o.x, o.y_eq(), o.y_ineq(), o.y_bounds());
                     }
-                    self.run_admm(arch, deadline, &mut info)
+                    self.admm_phase(deadline, &mut info)
                 } else {
                     if !st.is_usable() {
-                        self.write_unusable(arch, &mut info, false);
+                        self.unusable_phase(&mut info, false);
                     }
                     st
                 }
             }
-            QpMethod::Admm => self.run_admm(arch, deadline, &mut info),
+            QpMethod::Admm => self.admm_phase(deadline, &mut info),
         };
         info.status = status;
         self.out.status = status;
@@ -697,6 +690,49 @@ impl QpSolver {
         self.out.objective = info.objective;
         self.info = info;
         status
+    }
+
+    /// [`HessianFactor::note_solve`] with this CPU's kernels.
+    fn note_solve_phase(&mut self) {
+        let isa = self.isa;
+        let f = &mut self.factor;
+        dispatch!(isa, (f: &mut HessianFactor) -> (), |arch| { f.note_solve(arch) })
+    }
+
+    /// The active-set method ([`active_set::solve`]) with this CPU's kernels.
+    fn active_set_phase(&mut self, budget: &mut Budget) -> active_set::Report {
+        let isa = self.isa;
+        let this = self;
+        dispatch!(isa, (this: &mut QpSolver, budget: &mut Budget) -> active_set::Report, |arch| {
+            active_set::solve(arch, &this.data, &this.factor, &this.settings, &mut this.asw, budget)
+        })
+    }
+
+    /// [`Self::finish_active_set`] with this CPU's kernels.
+    fn finish_phase(&mut self, max_viol: f64, info: &mut SolveInfo) -> SolveStatus {
+        let isa = self.isa;
+        let this = self;
+        dispatch!(isa, (this: &mut QpSolver, max_viol: f64, info: &mut SolveInfo) -> SolveStatus, |arch| {
+            this.finish_active_set(arch, max_viol, info)
+        })
+    }
+
+    /// [`Self::run_admm`] with this CPU's kernels.
+    fn admm_phase(&mut self, deadline: Option<Instant>, info: &mut SolveInfo) -> SolveStatus {
+        let isa = self.isa;
+        let this = self;
+        dispatch!(isa, (this: &mut QpSolver, deadline: Option<Instant>, info: &mut SolveInfo) -> SolveStatus, |arch| {
+            this.run_admm(arch, deadline, info)
+        })
+    }
+
+    /// [`Self::write_unusable`] with this CPU's kernels.
+    fn unusable_phase(&mut self, info: &mut SolveInfo, from_admm: bool) {
+        let isa = self.isa;
+        let this = self;
+        dispatch!(isa, (this: &mut QpSolver, info: &mut SolveInfo, from_admm: bool) -> (), |arch| {
+            this.write_unusable(arch, info, from_admm)
+        })
     }
 
     /// Writes the working set's solution to the output, refines it once if the stationarity
@@ -933,17 +969,10 @@ impl QpSolver {
                 max: self.settings.max_iter,
                 deadline,
             };
-            let polish = active_set::solve(
-                arch,
-                &self.data,
-                &self.factor,
-                &self.settings,
-                &mut self.asw,
-                &mut budget,
-            );
+            let polish = self.active_set_phase(&mut budget);
             info.iterations += budget.iter;
             if polish.status == SolveStatus::Solved {
-                let st = self.finish_active_set(arch, polish.max_viol, info);
+                let st = self.finish_phase(polish.max_viol, info);
                 if st == SolveStatus::Solved {
                     info.polished = true;
                     return st;
