@@ -15,7 +15,7 @@ use super::command::Twist;
 use super::geometry::Pose2;
 use super::model::PlannerModel;
 use super::settings::PlannerSettings;
-use hylo_dynamics::terrain::{wheel_footprint_radius, Terrain};
+use hylo_dynamics::terrain::{wheel_footprint_radius, Prism, Terrain};
 use nalgebra::Vector2;
 
 /// Most stretches kept per leg; a path with more is cut short there.
@@ -170,7 +170,10 @@ impl Lookahead {
             .any(|(a, b)| (a - b).norm_squared() > 4e-6)
     }
 
-    /// Rebuilds from the current pose `origin` (odometer `sigma`) along unit direction `dir`.
+    /// Rebuilds from the current pose `origin` (odometer `sigma`) along unit direction `dir`,
+    /// the feet at `offsets`: the path's poses, the obstacles near it, then each leg's samples
+    /// classified (level ground, a level top it stands on, or a conflict) and merged into
+    /// stretches.
     #[allow(clippy::too_many_arguments)]
     pub fn build(
         &mut self,
@@ -189,7 +192,6 @@ impl Lookahead {
         self.offsets.copy_from_slice(offsets);
         self.valid = true;
         self.any_conflict = false;
-        let ground = terrain.ground_height();
         let rf = wheel_footprint_radius(model.wheel_radius, model.wheel_width);
         let reach = rf + settings.horizontal_margin;
 
@@ -205,7 +207,41 @@ impl Lookahead {
         self.horizon = dtau * (n_samples - 1) as f64;
         self.dtau = dtau;
 
-        // Poses along the path by rotation recurrences (no trigonometry per sample).
+        let (lo, hi) = self.sample_poses(origin, dir, dtau);
+        // Obstacles that can matter at all: near the swept region of any foot.
+        let lmax = offsets.iter().map(|l| l.norm()).fold(0.0, f64::max);
+        let pad = lmax + reach + settings.preview_step;
+        self.select_relevant(model, terrain, lo, hi, pad);
+
+        let ground = terrain.ground_height();
+        let prisms = terrain.prisms();
+        for (leg, &l) in self.legs.iter_mut().zip(offsets) {
+            let trace = LegTrace {
+                poses: &self.poses[..n_samples],
+                relevant: &self.relevant,
+                prisms,
+                ground,
+                offset: l,
+                reach: reach + 0.5 * leg.foot_rate * dtau,
+                dtau,
+            };
+            trace.run(leg);
+            widen_conflicts(leg, dtau);
+            demote_short_tops(leg, settings.step_on_min_length);
+            if leg.as_slice().iter().any(|s| s.is_conflict()) {
+                self.any_conflict = true;
+            }
+        }
+    }
+
+    /// The path's poses at every sample (by rotation recurrences, no trigonometry per sample),
+    /// and the corners of their bounding box.
+    fn sample_poses(
+        &mut self,
+        origin: Pose2,
+        dir: Twist,
+        dtau: f64,
+    ) -> (Vector2<f64>, Vector2<f64>) {
         let dth = dir.omega * dtau;
         let step = Pose2::default().moved(&dir, dtau);
         let (sd, cd) = dth.sin_cos();
@@ -221,10 +257,20 @@ impl Lookahead {
             c = c2;
             s = s2;
         }
+        (lo, hi)
+    }
 
-        // Obstacles that can matter at all: near the swept region of any foot.
-        let lmax = offsets.iter().map(|l| l.norm()).fold(0.0, f64::max);
-        let pad = lmax + reach + settings.preview_step;
+    /// The obstacles (prism indices) a foot may meet: above the ground, not floating out of
+    /// reach, and within `pad` of the path's bounding box `lo`..`hi`.
+    fn select_relevant(
+        &mut self,
+        model: &PlannerModel,
+        terrain: &Terrain,
+        lo: Vector2<f64>,
+        hi: Vector2<f64>,
+        pad: f64,
+    ) {
+        let ground = terrain.ground_height();
         self.relevant.clear();
         for (j, pr) in terrain.prisms().iter().enumerate() {
             if pr.top <= ground + FLAT_TOLERANCE || pr.bottom > ground + model.max_lift_height * 4.0
@@ -243,113 +289,153 @@ impl Lookahead {
                 self.relevant.push(j);
             }
         }
+    }
+}
 
-        let prisms = terrain.prisms();
-        for (i, leg) in self.legs.iter_mut().enumerate() {
-            let l = offsets[i];
-            let infl = 0.5 * leg.foot_rate * dtau;
-            let r_conf = reach + infl;
-            let r_top = reach + infl;
-            leg.len = 0;
-            let mut cur: Option<Stretch> = None;
-            let foot_step = leg.foot_rate * dtau;
-            let mut k = 0;
-            while k < n_samples {
-                let (p, c, s) = self.poses[k];
-                let q = p + Vector2::new(c * l.x - s * l.y, s * l.x + c * l.y);
-                let tau = k as f64 * dtau;
-                // Classify the sample.
-                let mut top_max = f64::NEG_INFINITY;
-                let mut top_idx = usize::MAX;
-                let mut inside: Option<usize> = None;
-                let mut slack = f64::INFINITY;
-                for &j in &self.relevant {
-                    let pr = &prisms[j];
-                    let d = pr.signed_distance(&q);
-                    slack = slack.min(d - r_conf);
-                    if d < r_conf {
-                        if pr.top > top_max {
-                            top_max = pr.top;
-                            top_idx = j;
-                        }
-                        if pr.level && d <= -r_top && inside.is_none_or(|b| prisms[b].top < pr.top)
-                        {
-                            inside = Some(j);
-                        }
-                    }
-                }
-                let kind = if top_idx == usize::MAX {
-                    StretchKind::Level {
-                        z: ground,
-                        obstacle: None,
-                    }
-                } else if inside.is_some_and(|j| prisms[j].top >= top_max - FLAT_TOLERANCE) {
-                    let j = inside.unwrap_or(top_idx);
-                    StretchKind::Level {
-                        z: prisms[j].top,
-                        obstacle: Some(j),
-                    }
-                } else {
-                    StretchKind::Conflict {
-                        top: top_max,
-                        obstacle: top_idx,
-                    }
-                };
-                // Samples stand for [tau - dtau/2, tau + dtau/2]; conflicts grow by half a step on
-                // each side (conservative), levels shrink accordingly.
-                match &mut cur {
-                    Some(st) if same_kind(&st.kind, &kind) => {
-                        if let StretchKind::Conflict { top, obstacle } = &mut st.kind {
-                            if let StretchKind::Conflict {
-                                top: t2,
-                                obstacle: o2,
-                            } = kind
-                            {
-                                if t2 > *top {
-                                    *top = t2;
-                                    *obstacle = o2;
-                                }
-                            }
-                        }
-                        st.end = tau;
-                    }
-                    _ => {
-                        if let Some(st) = cur.take() {
-                            if !push(leg, st) {
-                                break;
-                            }
-                        }
-                        cur = Some(Stretch {
-                            kind,
-                            start: tau,
-                            end: tau,
-                        });
-                    }
-                }
-                // Far from every obstacle: the signed distance is 1-Lipschitz in foot travel, so
-                // the next ⌊slack / step⌋ − 1 samples are ground too and need no test.
-                k += if top_idx == usize::MAX && foot_step > 0.0 && slack.is_finite() {
-                    ((slack / foot_step).floor() as usize).max(1)
-                } else if self.relevant.is_empty() {
-                    n_samples
-                } else {
-                    1
-                };
-                if let Some(st) = &mut cur {
-                    st.end = st.end.max(((k.min(n_samples) - 1) as f64) * dtau);
-                }
+/// One leg's walk along the sampled path: what it needs to classify its samples.
+struct LegTrace<'a> {
+    /// The path's poses (position, cos, sin of the heading) at the samples.
+    poses: &'a [(Vector2<f64>, f64, f64)],
+    /// The obstacles near the path.
+    relevant: &'a [usize],
+    prisms: &'a [Prism],
+    ground: f64,
+    /// The foot's offset from the virtual centre (heading frame).
+    offset: Vector2<f64>,
+    /// Footprint radius with the margin and half a sample's travel (a sample stands for its
+    /// step).
+    reach: f64,
+    dtau: f64,
+}
+
+/// One sample's class, with what the walk needs to skip ahead.
+struct Sample {
+    kind: StretchKind,
+    /// Whether no obstacle is within reach (level ground).
+    clear: bool,
+    /// The least distance to an obstacle beyond the reach (m).
+    slack: f64,
+}
+
+impl LegTrace<'_> {
+    /// Classifies the samples into `leg`'s stretches. Samples stand for
+    /// [τ − dτ/2, τ + dτ/2]; conflicts grow by half a step on each side (conservative), levels
+    /// shrink accordingly. Far from every obstacle the signed distance is 1-Lipschitz in foot
+    /// travel, so the next ⌊slack / step⌋ − 1 samples are ground too and are not tested.
+    fn run(&self, leg: &mut LegPath) {
+        let n_samples = self.poses.len();
+        let dtau = self.dtau;
+        leg.len = 0;
+        let mut cur: Option<Stretch> = None;
+        let foot_step = leg.foot_rate * dtau;
+        let l = self.offset;
+        let mut k = 0;
+        while k < n_samples {
+            let (p, c, s) = self.poses[k];
+            let q = p + Vector2::new(c * l.x - s * l.y, s * l.x + c * l.y);
+            let tau = k as f64 * dtau;
+            let sample = self.classify(&q);
+            if !extend(leg, &mut cur, sample.kind, tau) {
+                break;
             }
-            if let Some(mut st) = cur.take() {
-                st.end = f64::INFINITY;
-                push(leg, st);
-            }
-            widen_conflicts(leg, dtau);
-            demote_short_tops(leg, settings.step_on_min_length);
-            if leg.as_slice().iter().any(|s| s.is_conflict()) {
-                self.any_conflict = true;
+            k += if sample.clear && foot_step > 0.0 && sample.slack.is_finite() {
+                ((sample.slack / foot_step).floor() as usize).max(1)
+            } else if self.relevant.is_empty() {
+                n_samples
+            } else {
+                1
+            };
+            if let Some(st) = &mut cur {
+                st.end = st.end.max(((k.min(n_samples) - 1) as f64) * dtau);
             }
         }
+        if let Some(mut st) = cur.take() {
+            st.end = f64::INFINITY;
+            push(leg, st);
+        }
     }
+
+    /// The class of a foot at `q`: level ground, the level top it stands well inside (the
+    /// highest), or a conflict with the highest obstacle within reach.
+    fn classify(&self, q: &Vector2<f64>) -> Sample {
+        let prisms = self.prisms;
+        let mut top_max = f64::NEG_INFINITY;
+        let mut top_idx = usize::MAX;
+        let mut inside: Option<usize> = None;
+        let mut slack = f64::INFINITY;
+        for &j in self.relevant {
+            let pr = &prisms[j];
+            let d = pr.signed_distance(q);
+            slack = slack.min(d - self.reach);
+            if d < self.reach {
+                if pr.top > top_max {
+                    top_max = pr.top;
+                    top_idx = j;
+                }
+                if pr.level && d <= -self.reach && inside.is_none_or(|b| prisms[b].top < pr.top) {
+                    inside = Some(j);
+                }
+            }
+        }
+        let kind = if top_idx == usize::MAX {
+            StretchKind::Level {
+                z: self.ground,
+                obstacle: None,
+            }
+        } else if inside.is_some_and(|j| prisms[j].top >= top_max - FLAT_TOLERANCE) {
+            let j = inside.unwrap_or(top_idx);
+            StretchKind::Level {
+                z: prisms[j].top,
+                obstacle: Some(j),
+            }
+        } else {
+            StretchKind::Conflict {
+                top: top_max,
+                obstacle: top_idx,
+            }
+        };
+        Sample {
+            kind,
+            clear: top_idx == usize::MAX,
+            slack,
+        }
+    }
+}
+
+/// Extends the stretch in progress `cur` by a sample of `kind` at `tau` (a conflict keeps the
+/// highest top it meets), or closes it into `leg` and starts a new one. `false` once `leg` has
+/// no room for more stretches.
+fn extend(leg: &mut LegPath, cur: &mut Option<Stretch>, kind: StretchKind, tau: f64) -> bool {
+    match cur {
+        Some(st) if same_kind(&st.kind, &kind) => {
+            if let StretchKind::Conflict { top, obstacle } = &mut st.kind {
+                if let StretchKind::Conflict {
+                    top: t2,
+                    obstacle: o2,
+                } = kind
+                {
+                    if t2 > *top {
+                        *top = t2;
+                        *obstacle = o2;
+                    }
+                }
+            }
+            st.end = tau;
+        }
+        _ => {
+            if let Some(st) = cur.take() {
+                if !push(leg, st) {
+                    return false;
+                }
+            }
+            *cur = Some(Stretch {
+                kind,
+                start: tau,
+                end: tau,
+            });
+        }
+    }
+    true
 }
 
 fn same_kind(a: &StretchKind, b: &StretchKind) -> bool {
