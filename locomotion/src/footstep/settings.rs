@@ -166,6 +166,12 @@ impl PlannerSettings {
     /// # Errors
     /// [`SettingsError::OutOfRange`] naming the first faulty field.
     pub fn validate(&self) -> Result<(), SettingsError> {
+        self.check_domains()?;
+        self.check_relations()
+    }
+
+    /// Every field in its own domain: positive, non-negative.
+    fn check_domains(&self) -> Result<(), SettingsError> {
         let pos = [
             ("swing_time", self.swing_time),
             ("stance_time", self.stance_time),
@@ -205,6 +211,11 @@ impl PlannerSettings {
                 expected: "finite and ≥ 0",
             });
         }
+        Ok(())
+    }
+
+    /// The fractions in their intervals, and the fields that bound each other.
+    fn check_relations(&self) -> Result<(), SettingsError> {
         if !(self.swing_xy_fraction > 0.0 && self.swing_xy_fraction <= 1.0) {
             return Err(SettingsError::OutOfRange {
                 name: "swing_xy_fraction",
