@@ -42,10 +42,10 @@ pub struct HyloController {
     poisoned: bool,
 }
 
-/// The controller on either kinematics.
+/// The controller on either kinematics (boxed: a controller is about 20 kB).
 enum Inner {
-    Generated(Controller<PholusModel>),
-    Runtime(Controller<RobotModel>),
+    Generated(Box<Controller<PholusModel>>),
+    Runtime(Box<Controller<RobotModel>>),
 }
 
 /// Calls `$body` with `$c` bound to the `Controller<K>` of either kind.
@@ -92,12 +92,12 @@ impl HyloController {
                 .map_err(|e| (HyloError::Settings, format!("{p}: {e}")))?,
         };
         let inner = if urdf == PHOLUS_URDF {
-            Inner::Generated(controller(
+            Inner::Generated(Box::new(controller(
                 PholusModel,
                 &description,
                 settings,
                 description_path,
-            )?)
+            )?))
         } else {
             let text = String::from_utf8(urdf).map_err(|_| {
                 (
@@ -107,7 +107,12 @@ impl HyloController {
             })?;
             let model = RobotModel::from_urdf_str(&text)
                 .map_err(|e| (HyloError::Urdf, format!("{}: {e}", urdf_path.display())))?;
-            Inner::Runtime(controller(model, &description, settings, description_path)?)
+            Inner::Runtime(Box::new(controller(
+                model,
+                &description,
+                settings,
+                description_path,
+            )?))
         };
         let capacity = with_controller!(&inner, c => c.settings().max_obstacles);
         Ok(Self {
@@ -560,7 +565,7 @@ pub unsafe extern "C" fn hylo_controller_standing_configuration(
             let Ok(q) = output(q, nq) else {
                 return c.refuse(HyloError::NullPointer, format_args!("q is null"));
             };
-            let lowest = with_controller!(&c.inner, k => standing_height(k));
+            let lowest = with_controller!(&c.inner, k => standing_height(&**k));
             match lowest {
                 Some((home, lowest)) => {
                     q.copy_from_slice(&home);
