@@ -22,44 +22,15 @@ use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 
 const TICKS: usize = 2000;
 
-/// `libhylo_capi.a` of this build: `$HYLO_CAPI_STATICLIB` if set, otherwise built by cargo for this
-/// test's target and profile (the target directory and profile read off this test's path:
-/// `target/[TRIPLE/]DIR/deps/`, `debug` being the test profile and `release` the bench profile),
-/// so that the C program runs the code this test compares it with.
+/// `libhylo_capi.a` of this build: `$HYLO_CAPI_STATICLIB` if set, otherwise the one cargo built
+/// next to this test (`target/[TRIPLE/]DIR/deps/`: the library's crate types are compiled
+/// together, so the static library holds the code this test links and compares with).
 fn static_library() -> PathBuf {
     if let Some(lib) = std::env::var_os("HYLO_CAPI_STATICLIB") {
         return PathBuf::from(lib);
     }
     let exe = std::env::current_exe().unwrap();
-    let dir = exe.parent().and_then(Path::parent).unwrap();
-    let profile = match dir.file_name().and_then(|n| n.to_str()) {
-        Some("debug") => "test",
-        Some("release") => "bench",
-        Some(other) => other,
-        None => panic!("no profile directory above {}", exe.display()),
-    };
-    let mut cargo = Command::new(env!("CARGO"));
-    cargo.args([
-        "build",
-        "-q",
-        "-p",
-        "hylo-capi",
-        "--lib",
-        "--profile",
-        profile,
-    ]);
-    let above = dir.parent().unwrap();
-    if let Some(triple) = above.file_name().and_then(|n| n.to_str()) {
-        if triple.contains('-') {
-            cargo.args(["--target", triple]);
-        }
-    }
-    let status = cargo
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .status()
-        .unwrap();
-    assert!(status.success(), "cargo build -p hylo-capi failed");
-    let lib = dir.join("libhylo_capi.a");
+    let lib = exe.parent().unwrap().join("libhylo_capi.a");
     assert!(lib.exists(), "{} not built", lib.display());
     lib
 }
