@@ -155,6 +155,10 @@ enum HyloFault
   HYLO_FAULT_KINEMATICS = 10,
   // The computed command was not finite and was replaced by the safe command.
   HYLO_FAULT_NON_FINITE_OUTPUT = 11,
+  // The base tipped past the fall thresholds (tilt and tilt rate from the measured state):
+  // latched until `hylo_controller_reset`; the safe command then also drops the torque
+  // feed-forward.
+  HYLO_FAULT_FALL = 12,
 };
 #ifndef __cplusplus
 #if __STDC_VERSION__ >= 202311L

@@ -36,6 +36,10 @@ pub enum HyloFault {
     Kinematics = 10,
     /// The computed command was not finite and was replaced by the safe command.
     NonFiniteOutput = 11,
+    /// The base tipped past the fall thresholds (tilt and tilt rate from the measured state):
+    /// latched until `hylo_controller_reset`; the safe command then also drops the torque
+    /// feed-forward.
+    Fall = 12,
 }
 
 impl HyloFault {
@@ -54,6 +58,7 @@ impl HyloFault {
             Some(ControllerFault::Ik(_)) => HyloFault::Ik,
             Some(ControllerFault::Kinematics(_)) => HyloFault::Kinematics,
             Some(ControllerFault::NonFiniteOutput) => HyloFault::NonFiniteOutput,
+            Some(ControllerFault::Fall { .. }) => HyloFault::Fall,
         }
     }
 }
