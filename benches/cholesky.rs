@@ -1,6 +1,6 @@
 //! Dense Cholesky at the solver's sizes: hylo-solver's kernel against faer's `cholesky_in_place`.
 //!
-//! `cargo bench -p hylo-solver --bench cholesky`
+//! `cargo bench --bench cholesky`
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::cholesky::llt::factor::{
