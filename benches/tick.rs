@@ -1,14 +1,15 @@
 //! Controller tick latency (issue 6): the whole `Controller::tick` on Pholus with the generated
 //! kinematics, and its stages — planner, kinematics update, CoM MPC, IK build (targets + QP
 //! assembly), IK solve (QP update + warm-started solve + checks) — for driving, walking and
-//! thin-plane crossing.
+//! thin-plane crossing, and the bound's crossing a pair at a time.
 //!
 //! Every timed tick is a real, warm tick along a realistic trajectory: each mode runs open loop
 //! ([`hylo::open_loop`]: the measured state is the commanded one) and keeps running inside the
 //! benchmark, tick after tick, so that the planner's gait, the MPC's and the IK's warm starts
 //! evolve as on the robot. Drive: straight at 0.4 m/s and turning, in a 12 s cycle. Walk: 0.1 m/s.
 //! Crossing: 0.15 m/s, one 10 cm thin plane after another on the left (drive up, step the left
-//! legs over, drive on). Each run starts 3 s into its mode (1 s standing, 2 s of the mode).
+//! legs over, drive on). Bound: 0.1 m/s, one 5 cm plane across both sides after another (the
+//! front pair lifts over it, then the hind pair: a line support). Each run starts 3 s into its mode (1 s standing, 2 s of the mode).
 //!
 //! * `tick_<mode>/whole`: `Controller::tick`;
 //! * `tick_<mode>/<stage>`: the stage's share of real ticks, timed inside the tick by

@@ -55,7 +55,12 @@ fn main() {
         .map(PathBuf::from)
         .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("benches/data"));
     std::fs::create_dir_all(&out).expect("output directory");
-    for mode in OpenLoopMode::ALL {
+    // The recorded sequences of `benches/qp.rs` (bound has none).
+    for mode in [
+        OpenLoopMode::Drive,
+        OpenLoopMode::Walk,
+        OpenLoopMode::Crossing,
+    ] {
         let event = event(mode);
         let before = if mode == OpenLoopMode::Drive {
             MPC_BEFORE_DRIVE

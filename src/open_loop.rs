@@ -15,7 +15,11 @@
 //!   plane (5 cm × 40 cm, 10 cm high, paper Sec. IV-A) placed 1 m ahead and 0.3 m to the left of
 //!   the robot's centre; once the robot has passed it (the plane lies 0.6 m behind the centre),
 //!   the next plane is placed 1 m ahead, and so on: driving up to a plane, stepping the left legs
-//!   over it, driving on.
+//!   over it, driving on;
+//! * [`OpenLoopMode::Bound`]: after 1 s standing, `HybridCrossing` at 0.1 m/s towards a plane
+//!   across both sides (5 cm × 1.2 m, 5 cm high, paper Sec. IV-D) placed 1 m ahead of the centre,
+//!   and the next one once it is passed as above: the front pair lifts over it, then the hind
+//!   pair (Fig. 3 c), the robot standing on a line support (two wheels) during each pair's swing.
 
 use std::time::{Duration, Instant};
 
@@ -55,22 +59,26 @@ pub enum OpenLoopMode {
     Walk,
     /// Hybrid crossing of thin planes, one after the other.
     Crossing,
+    /// Hybrid crossing of planes across both sides, a pair of legs at a time (line support).
+    Bound,
 }
 
 impl OpenLoopMode {
     /// Every mode.
-    pub const ALL: [OpenLoopMode; 3] = [
+    pub const ALL: [OpenLoopMode; 4] = [
         OpenLoopMode::Drive,
         OpenLoopMode::Walk,
         OpenLoopMode::Crossing,
+        OpenLoopMode::Bound,
     ];
 
-    /// Lower-case name (`drive`, `walk`, `crossing`).
+    /// Lower-case name (`drive`, `walk`, `crossing`, `bound`).
     pub fn name(self) -> &'static str {
         match self {
             OpenLoopMode::Drive => "drive",
             OpenLoopMode::Walk => "walk",
             OpenLoopMode::Crossing => "crossing",
+            OpenLoopMode::Bound => "bound",
         }
     }
 
@@ -95,15 +103,38 @@ impl OpenLoopMode {
             OpenLoopMode::Crossing => {
                 ControlCommand::new(ControlMode::HybridCrossing, 0.15, 0.0, 0.0)
             }
+            OpenLoopMode::Bound => ControlCommand::new(ControlMode::HybridCrossing, 0.1, 0.0, 0.0),
+        }
+    }
+
+    /// The planes this mode places one after the other, or `None` (drive, walk).
+    fn planes(self) -> Option<PlaneLayout> {
+        match self {
+            OpenLoopMode::Crossing => Some(PlaneLayout {
+                size: [0.05, 0.4, 0.1],
+                left: 0.3,
+            }),
+            OpenLoopMode::Bound => Some(PlaneLayout {
+                size: [0.05, 1.2, 0.05],
+                left: 0.0,
+            }),
+            OpenLoopMode::Drive | OpenLoopMode::Walk => None,
         }
     }
 }
 
-/// Thin plane: 5 cm thick along the heading, 40 cm wide, 10 cm high.
-const PLANE_SIZE: [f64; 3] = [0.05, 0.4, 0.1];
-/// Where a new plane goes, relative to the robot's centre in its heading frame (m).
+/// The planes of a crossing mode: each placed [`PLANE_AHEAD`] ahead of the robot's centre and
+/// `left` to its left (heading frame), once the previous one is [`PLANE_PASSED`] behind.
+#[derive(Copy, Clone, Debug)]
+struct PlaneLayout {
+    /// Thickness along the heading, width, height (m).
+    size: [f64; 3],
+    /// Offset to the left of the centre (m).
+    left: f64,
+}
+
+/// Where a new plane goes, relative to the robot's centre along its heading (m).
 const PLANE_AHEAD: f64 = 1.0;
-const PLANE_LEFT: f64 = 0.3;
 /// A plane this far behind the centre (m, along the heading) has been passed.
 const PLANE_PASSED: f64 = -0.6;
 
@@ -256,10 +287,13 @@ impl OpenLoop {
         elapsed
     }
 
-    /// The command of the coming tick; places the next thin plane when crossing.
+    /// The command of the coming tick; places the next plane when crossing.
     fn prepare(&mut self) -> ControlCommand {
         let cmd = self.mode.command(self.time);
-        if self.mode == OpenLoopMode::Crossing && cmd.mode == ControlMode::HybridCrossing {
+        let Some(layout) = self.mode.planes() else {
+            return cmd;
+        };
+        if cmd.mode == ControlMode::HybridCrossing {
             let c = self.ctrl.planner().output().centre;
             let (s, co) = c.yaw.sin_cos();
             let passed = self.plane.is_none_or(|p| {
@@ -268,9 +302,9 @@ impl OpenLoop {
                 along < PLANE_PASSED
             });
             if passed {
-                let x = c.position.x + PLANE_AHEAD * co - PLANE_LEFT * s;
-                let y = c.position.y + PLANE_AHEAD * s + PLANE_LEFT * co;
-                let plane = Obstacle::resting(x, y, 0.0, c.yaw, Vector3::from(PLANE_SIZE));
+                let x = c.position.x + PLANE_AHEAD * co - layout.left * s;
+                let y = c.position.y + PLANE_AHEAD * s + layout.left * co;
+                let plane = Obstacle::resting(x, y, 0.0, c.yaw, Vector3::from(layout.size));
                 // Capacity 16 > 1: cannot fail.
                 let _ = self.terrain.set_obstacles(&[plane]);
                 self.plane = Some(plane);
@@ -291,6 +325,36 @@ impl OpenLoop {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The bound crosses its planes a pair at a time: the front pair (lf, rf) in the air together,
+    /// then the hind pair (lh, rh), never one side's pair or three legs, with no fault.
+    #[test]
+    fn the_bound_lifts_the_front_pair_then_the_hind_pair() {
+        let mut ol = OpenLoop::new(OpenLoopMode::Bound, 200.0).unwrap();
+        let (mut front, mut hind) = (0, 0);
+        let mut order = Vec::new();
+        while ol.ticks() < 8000 {
+            ol.step();
+            let air: Vec<bool> = ol.controller().contacts().map(|c| !c).collect();
+            match air.as_slice() {
+                [true, true, false, false] => front += 1,
+                [false, false, true, true] => hind += 1,
+                [false, false, false, false] => continue,
+                other => panic!("tick {}: legs in the air {other:?}", ol.ticks()),
+            }
+            let pair = if air[0] { "front" } else { "hind" };
+            if order.last() != Some(&pair) {
+                order.push(pair);
+            }
+        }
+        assert_eq!(ol.faults(), 0);
+        assert!(
+            front > 0 && hind > 0,
+            "front {front} hind {hind} ticks in the air"
+        );
+        assert_eq!(order[..2], ["front", "hind"], "{order:?}");
+        assert!(ol.planes() >= 2, "{} planes placed", ol.planes());
+    }
 
     #[test]
     fn the_embedded_description_resolves() {

@@ -1,9 +1,10 @@
-//! `hylo latency [--mode drive|walk|crossing] [--ticks N] [--rate HZ] [--stages] [--json]`
+//! `hylo latency [--mode drive|walk|crossing|bound] [--ticks N] [--rate HZ] [--stages] [--json]`
 //! (issue 6): the controller's tick time on this machine.
 //!
 //! Runs the controller on Pholus with the generated kinematics open loop (see
 //! [`crate::open_loop`]: the measured state is the commanded one; driving straight and turning,
-//! walking at 0.1 m/s, or crossing one thin plane after another) for `--ticks` ticks (default
+//! walking at 0.1 m/s, crossing one thin plane after another, or one plane across both sides
+//! after another, a pair of legs at a time) for `--ticks` ticks (default
 //! 100,000) per mode, every mode unless `--mode` names one, at `--rate` Hz (default 200; 1 kHz
 //! works), and prints the median, 99th percentile and maximum of the time of
 //! `Controller::tick` per mode and over all modes. Every tick counts, the first (which starts the
@@ -26,7 +27,7 @@ use crate::open_loop::{OpenLoop, OpenLoopMode, StageTimes};
 /// Arguments of `hylo latency`.
 #[derive(Debug, clap::Args)]
 pub struct LatencyArgs {
-    /// One mode only (default: drive, walk and crossing in turn).
+    /// One mode only (default: drive, walk, crossing and bound in turn).
     #[arg(long, value_enum)]
     pub mode: Option<OpenLoopMode>,
     /// Ticks per mode.

@@ -177,6 +177,8 @@ pub struct CheckOutcome {
     pub passed: bool,
 }
 
+// The checks are made by `hylo run` (the `sim` feature); the type stays for reading summaries.
+#[cfg_attr(not(feature = "sim"), allow(dead_code))]
 impl CheckOutcome {
     pub(crate) fn at_most(name: &str, value: f64, max: f64) -> Self {
         Self {

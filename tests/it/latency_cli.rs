@@ -60,9 +60,9 @@ fn every_mode_in_a_table() {
     let text = stdout(&hylo(&["latency", "--ticks", "2000"]));
     let rows = rows(&text);
     let names: Vec<&str> = rows.iter().map(|r| r.0.as_str()).collect();
-    assert_eq!(names, ["drive", "walk", "crossing", "all"]);
+    assert_eq!(names, ["drive", "walk", "crossing", "bound", "all"]);
     for (name, ticks, faults, [median, p99, max, mean]) in &rows {
-        let expected = if name == "all" { 6000 } else { 2000 };
+        let expected = if name == "all" { 8000 } else { 2000 };
         assert_eq!(*ticks, expected, "{name}");
         assert_eq!(*faults, 0, "{name}");
         assert!(0.0 < *median && median <= p99 && p99 <= max, "{name}");
