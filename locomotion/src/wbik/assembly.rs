@@ -100,14 +100,14 @@ impl IkProblem {
     /// Largest violation of the active equalities (the rolling constraint residual) by `v`.
     pub fn equality_residual(&self, v: &[f64]) -> f64 {
         let mut worst: f64 = 0.0;
-        for r in 0..self.a_eq.nrows() {
+        let (m, a) = (self.a_eq.nrows(), self.a_eq.as_slice());
+        for r in 0..m {
             if !self.eq_active[r] {
                 continue;
             }
-            let mut s = -self.b_eq[r];
-            for (c, vc) in v.iter().enumerate() {
-                s += self.a_eq[(r, c)] * vc;
-            }
+            // Row r of the column-major A_eq: every m-th entry from r.
+            let row = a[r..].iter().step_by(m);
+            let s = row.zip(v).fold(-self.b_eq[r], |s, (a, vc)| s + a * vc);
             worst = worst.max(s.abs());
         }
         worst
@@ -187,8 +187,8 @@ fn com_and_pelvis_tasks<P: Placements>(
     // --- CoM tracking (Table I, weight 1): J_c v = ċ_ref + K_c (c_ref − c)
     fk.com_jacobian(p.jac3.as_view_mut());
     let com = fk.com();
+    copy_rows::<COM_ROWS>(&p.jac3, 0, &mut p.task_a[..COM_ROWS * nv]);
     for k in 0..COM_ROWS {
-        copy_row(&p.jac3, k, &mut p.task_a[k * nv..(k + 1) * nv]);
         p.task_b[k] = targets.com_velocity[k] + s.com_gain * (targets.com_position[k] - com[k]);
         p.task_w[k] = ts * s.com_weight;
     }
@@ -199,12 +199,12 @@ fn com_and_pelvis_tasks<P: Placements>(
     let pelvis = fk.frame_pose(model.pelvis);
     let r_now = UnitQuaternion::from_rotation_matrix(&pelvis.rotation);
     let err = (targets.pelvis_orientation * r_now.inverse()).scaled_axis();
+    copy_rows::<PELVIS_ROWS>(
+        &p.jac6,
+        3,
+        &mut p.task_a[row0 * nv..(row0 + PELVIS_ROWS) * nv],
+    );
     for k in 0..PELVIS_ROWS {
-        copy_row(
-            &p.jac6,
-            3 + k,
-            &mut p.task_a[(row0 + k) * nv..(row0 + k + 1) * nv],
-        );
         p.task_b[row0 + k] = targets.pelvis_angular_velocity[k] + s.pelvis_gain * err[k];
         p.task_w[row0 + k] = ts * s.pelvis_weight;
     }
@@ -230,11 +230,6 @@ fn leg_tasks<P: Placements>(
     let p_hub = hub.translation.vector;
     // foot tracking: J_lin v = ṗ_ref + K_f (p_ref − p)
     for k in 0..3 {
-        copy_row(
-            &p.jac6,
-            k,
-            &mut p.task_a[(base + k) * nv..(base + k + 1) * nv],
-        );
         p.task_b[base + k] = t.velocity[k] + s.foot_gain * (t.position[k] - p_hub[k]);
         p.task_w[base + k] = ts * s.foot_weight;
     }
@@ -244,19 +239,20 @@ fn leg_tasks<P: Placements>(
     // steering: nᵀ J_ω v = ψ̇_ref + K_s (ψ_ref − ψ); heading measured in the plane ⟂ n
     let steer_row = base + 3;
     let upright_row = base + 4;
-    match wheel_forward(&spin, &n) {
+    let steering = match wheel_forward(&spin, &n) {
         Some(f) => {
             let psi = heading_about(&f, &n);
             let e = wrap_angle(t.heading - psi);
-            angular_combination(&p.jac6, &n, row_mut(&mut p.task_a, nv, steer_row));
             p.task_b[steer_row] = t.heading_rate + s.steering_gain * e;
             p.task_w[steer_row] = ts * s.steering_weight;
+            Some(n)
         }
         None => {
             p.task_w[steer_row] = 0.0;
             p.task_b[steer_row] = 0.0;
+            None
         }
-    }
+    };
     // Wheel upright: the steering axis a along the ground normal n. It keeps the spin axis
     // parallel to the ground (no camber) and makes steering a pure change of heading; it also
     // fixes the one redundant direction of a leg whose three pitch joints would otherwise
@@ -267,10 +263,15 @@ fn leg_tasks<P: Placements>(
     let (t1, t2) = tangent_basis(&n);
     for (k, tk) in [t1, t2].iter().enumerate() {
         let row = upright_row + k;
-        angular_combination(&p.jac6, tk, row_mut(&mut p.task_a, nv, row));
         p.task_b[row] = s.upright_gain * tk.dot(&tilt);
         p.task_w[row] = ts * s.upright_weight;
     }
+    leg_task_rows(
+        &p.jac6,
+        steering.as_ref(),
+        [&t1, &t2],
+        &mut p.task_a[base * nv..(base + ROWS_PER_LEG) * nv],
+    );
 
     if t.support {
         rolling_constraints(model, p, i, leg, &spin, &n);
@@ -406,21 +407,43 @@ fn heading_about(f: &Vector3<f64>, n: &Vector3<f64>) -> f64 {
     g.y.atan2(g.x)
 }
 
-fn copy_row(m: &DMatrix<f64>, r: usize, out: &mut [f64]) {
-    let rows = m.nrows();
-    for (o, col) in out.iter_mut().zip(m.as_slice().chunks_exact(rows)) {
-        *o = col[r];
+/// The `K` consecutive row-major rows of `out` (each `m.ncols()` long) ← rows `first..first + K`
+/// of the column-major `m`, in one pass over `m`'s columns.
+fn copy_rows<const K: usize>(m: &DMatrix<f64>, first: usize, out: &mut [f64]) {
+    let (rows, nv) = (m.nrows(), m.ncols());
+    let (mut chunks, cols) = (out.chunks_exact_mut(nv), m.as_slice().chunks_exact(rows));
+    let dst: [&mut [f64]; K] = std::array::from_fn(|_| chunks.next().unwrap_or_default());
+    for (j, col) in cols.enumerate() {
+        for k in 0..K {
+            dst[k][j] = col[first + k];
+        }
     }
 }
 
-fn row_mut(a: &mut [f64], nv: usize, r: usize) -> &mut [f64] {
-    &mut a[r * nv..(r + 1) * nv]
-}
-
-/// out = vᵀ J_ω: the angular rows (3..6) of the 6×nv Jacobian `m` combined by `v`.
-fn angular_combination(m: &DMatrix<f64>, v: &Vector3<f64>, out: &mut [f64]) {
-    for (o, col) in out.iter_mut().zip(m.as_slice().chunks_exact(6)) {
-        *o = v.x * col[3] + v.y * col[4] + v.z * col[5];
+/// A leg's six task rows in `out` (row-major, each `m.ncols()` long) from its hub's 6×nv
+/// Jacobian `m` ($J_{lin}$ over $J_\omega$), in one pass over the columns: the linear rows (foot
+/// tracking), $v^	op J_\omega$ for `steering` (left zero when `None`), and $t_k^	op J_\omega$ for
+/// the two `upright` tangents.
+fn leg_task_rows(
+    m: &DMatrix<f64>,
+    steering: Option<&Vector3<f64>>,
+    upright: [&Vector3<f64>; 2],
+    out: &mut [f64],
+) {
+    let nv = m.ncols();
+    let mut chunks = out.chunks_exact_mut(nv);
+    let dst: [&mut [f64]; ROWS_PER_LEG] =
+        std::array::from_fn(|_| chunks.next().unwrap_or_default());
+    let [u1, u2] = upright;
+    for (j, col) in m.as_slice().chunks_exact(6).enumerate() {
+        dst[0][j] = col[0];
+        dst[1][j] = col[1];
+        dst[2][j] = col[2];
+        if let Some(v) = steering {
+            dst[3][j] = v.x * col[3] + v.y * col[4] + v.z * col[5];
+        }
+        dst[4][j] = u1.x * col[3] + u1.y * col[4] + u1.z * col[5];
+        dst[5][j] = u2.x * col[3] + u2.y * col[4] + u2.z * col[5];
     }
 }
 

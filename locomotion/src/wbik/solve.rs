@@ -219,6 +219,8 @@ impl WholeBodyIk {
         report.iterations = self.qp.info().iterations;
         if status.is_usable() {
             self.v.copy_from_slice(self.qp.solution().x);
+            // The solver's objective is ½ vᵀHv + gᵀv of this very problem at v.
+            report.objective = self.qp.info().objective + p.cost_offset;
         } else {
             // Relax: rolling rows become tasks ½ w ‖A_eq v − b_eq‖² added to H and g.
             let nv = model.nv();
@@ -260,9 +262,10 @@ impl WholeBodyIk {
                 return Err(IkError::NotSolved { status });
             }
             self.v.copy_from_slice(self.qp_relaxed.solution().x);
+            // The task residual without the relaxed rolling rows' penalty.
+            report.objective = p.objective(&self.v);
         }
         report.rolling_residual = p.equality_residual(&self.v);
-        report.objective = p.objective(&self.v);
         self.report = report;
         Ok(&self.report)
     }

@@ -39,6 +39,14 @@ fn compare(mode: ControlMode, vx: f64, terrain: &Terrain, seconds: f64) -> (usiz
             assert!(ok, "clarabel failed at tick {k}");
             let theirs = polish(p, &raw, 1e-4).expect("clarabel's active set polishes");
             let ours = ctrl.commanded_velocity();
+            // The report's objective is the weighted task residual at the IK's velocity.
+            let ik = ctrl.ik();
+            let direct = p.objective(ik.velocity());
+            let reported = ik.report().objective;
+            assert!(
+                (reported - direct).abs() <= 1e-9 * direct.abs().max(1.0),
+                "tick {k}: objective {reported} reported, {direct} at the velocity"
+            );
             let d = ours
                 .iter()
                 .zip(&theirs)
