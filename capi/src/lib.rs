@@ -37,7 +37,7 @@
 //!
 //! # Allocation and system calls
 //! [`hylo_controller_new`] allocates everything. [`hylo_controller_tick`] never allocates (tested
-//! with a counting allocator, `tests/no_alloc.rs`) and makes no system call (`docs/performance.md`);
+//! with a counting allocator, `tests/it/no_alloc.rs`) and makes no system call (`docs/performance.md`);
 //! nor do the accessors. Messages of refused ticks are formatted into a fixed buffer inside the
 //! controller.
 //!

@@ -27,7 +27,7 @@ fn the_committed_header_is_cbindgens_output() {
     assert!(
         committed == generated,
         "{} is not cbindgen's output for the current API; refresh it with \
-         `UPDATE_SNAPSHOTS=1 cargo test -p hylo-capi --test header` and review the diff",
+         `UPDATE_SNAPSHOTS=1 cargo test -p hylo-capi --test it -- header::` and review the diff",
         path.display()
     );
 }

@@ -2,13 +2,13 @@
 //! lengths, unknown modes, bad obstacles, unreadable or malformed files. A fault inside the
 //! controller is a status, not an error.
 
-mod common;
+use crate::common;
 
 use std::ffi::{CStr, CString};
 use std::os::raw::c_char;
 use std::path::Path;
 
-use common::{command, resting_box, Capi};
+use crate::common::{command, resting_box, Capi};
 use hylo_capi::*;
 
 fn pholus() -> Capi {

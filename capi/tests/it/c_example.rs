@@ -7,7 +7,7 @@
 //! (space-separated, e.g. `qemu-aarch64 -L /usr/aarch64-linux-gnu` for the aarch64 build with
 //! `HYLO_CAPI_CC=aarch64-linux-gnu-gcc`).
 
-mod common;
+use crate::common;
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
