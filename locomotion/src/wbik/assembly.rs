@@ -422,7 +422,7 @@ fn copy_rows<const K: usize>(m: &DMatrix<f64>, first: usize, out: &mut [f64]) {
 
 /// A leg's six task rows in `out` (row-major, each `m.ncols()` long) from its hub's 6×nv
 /// Jacobian `m` ($J_{lin}$ over $J_\omega$), in one pass over the columns: the linear rows (foot
-/// tracking), $v^	op J_\omega$ for `steering` (left zero when `None`), and $t_k^	op J_\omega$ for
+/// tracking), $v^\top J_\omega$ for `steering` (left zero when `None`), and $t_k^\top J_\omega$ for
 /// the two `upright` tangents.
 fn leg_task_rows(
     m: &DMatrix<f64>,
