@@ -100,14 +100,14 @@ impl IkProblem {
     /// Largest violation of the active equalities (the rolling constraint residual) by `v`.
     pub fn equality_residual(&self, v: &[f64]) -> f64 {
         let mut worst: f64 = 0.0;
-        let (m, a) = (self.a_eq.nrows(), self.a_eq.as_slice());
-        for r in 0..m {
+        for r in 0..self.a_eq.nrows() {
             if !self.eq_active[r] {
                 continue;
             }
-            // Row r of the column-major A_eq: every m-th entry from r.
-            let row = a[r..].iter().step_by(m);
-            let s = row.zip(v).fold(-self.b_eq[r], |s, (a, vc)| s + a * vc);
+            let mut s = -self.b_eq[r];
+            for (c, vc) in v.iter().enumerate() {
+                s += self.a_eq[(r, c)] * vc;
+            }
             worst = worst.max(s.abs());
         }
         worst
