@@ -269,12 +269,12 @@ fn hylo_run_validates_every_file_before_running_any() {
 
 /// Seeds 1-12 that must cross or be refused safely: all that do today. A ratchet, not the
 /// issue's target (every seed): raise the list as the campaign improves, never lower it.
-const CAMPAIGN_SEEDS_THAT_PASS: [u64; 8] = [1, 4, 5, 8, 9, 10, 11, 12];
+const CAMPAIGN_SEEDS_THAT_PASS: [u64; 10] = [1, 2, 4, 5, 6, 8, 9, 10, 11, 12];
 
 /// The CI's fixed set of the campaign's seeds (1-12): those of [`CAMPAIGN_SEEDS_THAT_PASS`]
 /// cross or are refused safely (a refusal with a fall counts as a fall). The others fail today:
-/// seeds 3, 6 and 7 fall, seed 2 stops short on a turning path without a reason
-/// (docs/campaign.md).
+/// seeds 3 and 7 fall (docs/campaign.md). Seed 2 stood still on a turning path, its legs waiting
+/// for each other (now refused), and seed 6 fell (now crossed).
 #[test]
 fn campaign_seeds_cross_or_refuse_safely() {
     let model = PlannerModel::pholus();

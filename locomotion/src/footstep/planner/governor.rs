@@ -14,6 +14,11 @@ use super::HybridPlanner;
 /// of a run-up: it runs up from where it is.
 const RUN_UP_NEAR_REST: f64 = 0.2;
 
+/// Look-ahead steps of room, beyond the stop margin, that two legs' conflicts must leave between
+/// them to be crossed one after the other ([`HybridPlanner::pattern_room`]); closer, they swing
+/// together.
+const PATTERN_ROOM_STEPS: f64 = 2.0;
+
 /// The speeds and times of a rolling step, as the governor sees them before its update.
 #[derive(Copy, Clone, Debug)]
 pub(super) struct GovernorSpeeds {
@@ -227,13 +232,29 @@ pub(super) fn gate_speed_cap(
             (stop_cap, hold)
         });
     }
-    out.time_cap = if ready + waits.wait > 1e-9 {
-        (d - waits.wait_dist).max(0.0) / (ready + waits.wait)
-    } else {
-        f64::INFINITY
-    };
+    out.time_cap = time_cap(sp.a_norm, d, ready, &waits);
     out.waits_for_pattern = waits.wait > 0.0;
     Some(out)
+}
+
+/// The time cap of a lift `d` (τ) ahead that takes `ready` (s) and waits for `waits`: the pace
+/// that covers the last stretch, from the end of the conflicts it waits for to the gate, in the
+/// waits and the lift; held from before the first lift of the legs it waits for enters the
+/// contact plan (the speed does not change while the CoM moves over the other legs and a leg
+/// is in the air), and before that, no faster than the robot can brake from to that pace at
+/// the normal deceleration `a_norm`.
+fn time_cap(a_norm: f64, d: f64, ready: f64, waits: &PatternWaits) -> f64 {
+    let t = ready + waits.wait;
+    if t <= 1e-9 {
+        return f64::INFINITY;
+    }
+    let pace = (d - waits.wait_dist).max(0.0) / t;
+    let brake_dist = if waits.brake_dist.is_finite() {
+        waits.brake_dist.min(waits.wait_dist)
+    } else {
+        0.0
+    };
+    (pace * pace + 2.0 * a_norm * brake_dist).sqrt()
 }
 
 /// What leg `i`'s lift waits for in the other legs' swings ([`pattern_waits`]).
@@ -246,6 +267,10 @@ struct PatternWaits {
     wait: f64,
     /// Path distance (τ) to the end of the conflicts of the legs it waits for.
     wait_dist: f64,
+    /// Path distance (τ) within which the pace of the pattern is reached: before the first lift
+    /// of the legs it waits for enters the contact plan, at the speed now (0 when one is in the
+    /// air or landed a moment ago).
+    brake_dist: f64,
     /// Time (s) before the lift may start, with the longer gap of a lift that leaves a line
     /// support: the CoM must cross the quadrilateral from the line just landed on to the next
     /// one, so the leg stops at its gate for the rest.
@@ -274,6 +299,7 @@ fn pattern_waits(c: &GateCapInputs<'_>, i: usize, g: &Gate) -> PatternWaits {
         leaves_line,
         wait: 0.0,
         wait_dist: 0.0,
+        brake_dist: f64::INFINITY,
         hold: 0.0,
         landed_hold: 0.0,
     };
@@ -295,6 +321,7 @@ fn pattern_waits(c: &GateCapInputs<'_>, i: usize, g: &Gate) -> PatternWaits {
                     )
                 };
                 if !overlap_ok {
+                    w.brake_dist = 0.0;
                     w.wait = f64::max(w.wait, to_land.max(0.0) + gap);
                     w.hold = f64::max(w.hold, to_land.max(0.0) + line_gap);
                     if other.swing.descending {
@@ -305,6 +332,7 @@ fn pattern_waits(c: &GateCapInputs<'_>, i: usize, g: &Gate) -> PatternWaits {
             } else if !overlap_ok && other.swing.t_td > 0.0 {
                 // Landed a moment ago: the rest of the support gap.
                 let since = t - other.swing.t_td;
+                w.brake_dist = 0.0;
                 w.wait = f64::max(w.wait, gap - since);
                 w.hold = f64::max(w.hold, line_gap - since);
                 w.landed_hold = f64::max(w.landed_hold, line_gap - since);
@@ -321,6 +349,11 @@ fn pattern_waits(c: &GateCapInputs<'_>, i: usize, g: &Gate) -> PatternWaits {
             lift_time(other_gate.apex - other_gate.z_after, c.max_vertical_speed)
         } + gap;
         let d_other = (other_gate.end - tau).max(0.0);
+        let t_up = lift_time(other_gate.apex - other.support_z, c.max_vertical_speed);
+        let lift_ahead = c.speeds.lam_now * (t_up + s.lift_notice);
+        w.brake_dist = w
+            .brake_dist
+            .min((other_gate.start - tau - lift_ahead).max(0.0));
         if to_land + 0.0 > w.wait || d_other > w.wait_dist {
             w.wait = w.wait.max(to_land);
             w.wait_dist = w.wait_dist.max(d_other);
@@ -440,12 +473,14 @@ impl HybridPlanner {
                 _ => None,
             };
         }
-        // Legs whose conflicts overlap in τ must swing together.
+        // Legs whose conflicts overlap in τ, or leave too little room between them for one leg
+        // to land before the other lifts, must swing together.
         for i in 0..n {
             for j in 0..n {
                 if i != j {
                     if let (Some(a), Some(b)) = (self.gate[i], self.gate[j]) {
-                        if a.start < b.end && b.start < a.end {
+                        let room = self.pattern_room(i, j);
+                        if a.start < b.end + room && b.start < a.end + room {
                             self.groups[i] |= 1 << j;
                         }
                     }
@@ -462,6 +497,52 @@ impl HybridPlanner {
                 }
             }
         }
+        self.spread_group_refusals();
+    }
+
+    /// A group refused for too many legs at once refuses the crossing of every leg it swings
+    /// with, and theirs of every leg they swing with (a group need not be symmetric: a leg
+    /// overlapping two others that do not overlap each other groups with both): the robot then
+    /// stops before the first of their gates instead of lifting a leg it could not land.
+    /// Legs already in the air keep their swing.
+    fn spread_group_refusals(&mut self) {
+        let n = self.legs.len();
+        for _ in 1..n {
+            for i in 0..n {
+                let refused = matches!(
+                    self.gate[i],
+                    Some(Gate {
+                        crossable: Err(ObstacleIssue::TooManyLegsAtOnce),
+                        ..
+                    })
+                );
+                if !refused {
+                    continue;
+                }
+                for j in 0..n {
+                    if self.groups[i] & (1 << j) == 0 || self.legs[j].swinging {
+                        continue;
+                    }
+                    if let Some(g) = &mut self.gate[j] {
+                        if g.crossable.is_ok() {
+                            g.crossable = Err(ObstacleIssue::TooManyLegsAtOnce);
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    /// The least room (τ) between the conflicts of legs `i` and `j` for one of them to land
+    /// after its conflict and the other to lift before its own, one after the other: the stop
+    /// margin at the slower foot (the waiting leg's hold stops the robot that far short of its
+    /// gate) and [`PATTERN_ROOM_STEPS`] look-ahead steps (a conflict is known to a step).
+    fn pattern_room(&self, i: usize, j: usize) -> f64 {
+        let rate = self.look.legs[i]
+            .foot_rate
+            .min(self.look.legs[j].foot_rate)
+            .max(1e-9);
+        self.settings.stop_margin / rate + PATTERN_ROOM_STEPS * self.look.dtau
     }
 
     /// Applies leg `i`'s cap for gate `g` to `cap`, and records what it says: the stop
@@ -665,6 +746,37 @@ mod tests {
         let free = s.cap(gate(1.6, 0.1, Ok(())), 0.0).unwrap();
         assert!((free.time_cap - 0.6 / t_up).abs() < 1e-12);
         assert!(!free.waits_for_pattern);
+    }
+
+    #[test]
+    fn a_lift_waiting_for_a_leg_still_to_cross_paces_only_the_last_stretch() {
+        let mut s = State::new();
+        s.settings.allow_pace = false;
+        // Leg 1 meets its conflict first (2.4..2.9) and may not be in the air with leg 0, whose
+        // gate is at 3.0: over the 0.1 between them, leg 1 lands, the support gap passes and
+        // leg 0 lifts. That pace holds from before leg 1's lift enters the contact plan (its
+        // lift time and the notice at the speed now); before, the robot may go as fast as it
+        // can brake to the pace from.
+        s.gates[1] = Some(Gate {
+            end: 2.9,
+            ..gate(2.4, 0.1, Ok(()))
+        });
+        let cap = s.cap(gate(3.0, 0.1, Ok(())), 0.0).unwrap();
+        let t_up = lift_time(0.1, VZ);
+        let pace = 0.1 / (t_up + t_up + s.settings.support_gap);
+        let lift_ahead = 0.3 * (t_up + s.settings.lift_notice);
+        let expected = (pace * pace + 2.0 * 0.5 * (1.4 - lift_ahead)).sqrt();
+        assert!((cap.time_cap - expected).abs() < 1e-12, "{}", cap.time_cap);
+        assert!(cap.waits_for_pattern);
+        // The pace alone is much slower: it used to cap the whole approach.
+        assert!(cap.time_cap > 3.0 * pace, "{} vs {pace}", cap.time_cap);
+        // Once leg 1's lift is near, the pace binds.
+        s.gates[1] = Some(Gate {
+            end: 1.5,
+            ..gate(1.2, 0.1, Ok(()))
+        });
+        let near = s.cap(gate(1.6, 0.1, Ok(())), 0.0).unwrap();
+        assert!((near.time_cap - pace).abs() < 1e-12, "{}", near.time_cap);
     }
 
     #[test]

@@ -334,3 +334,72 @@ fn a_yawed_brick_on_one_side_never_lifts_both_legs_of_that_side() {
         "neither crossed (x = {x:.2}) nor refused"
     );
 }
+
+/// A thin plane under both front wheels, yawed so that the front pair's conflicts end where the
+/// hind pair's begin (campaign seed 57): no pattern lands one pair before the other lifts, and
+/// the legs waited for each other for good, the robot standing still far before the plane. The
+/// crossing is now refused before any leg lifts (all four would be in the air at once), and the
+/// robot stops short of the plane.
+#[test]
+fn a_plane_that_leaves_no_room_between_the_pairs_is_refused_before_any_lift() {
+    let plane = Obstacle::resting(1.718, 0.0, 0.0, -0.456, Vector3::new(0.048, 0.478, 0.113));
+    let terrain = terrain_of(&[plane]);
+    let (mut p, _, model) = planner(&terrain);
+    let mut deepest: f64 = 0.0;
+    for k in 1..=(20.0 / DT) as usize {
+        let out = p.tick(k as f64 * DT, &crossing(0.19), &terrain).unwrap();
+        assert!(out.feet.iter().all(|f| f.in_contact), "a leg lifted");
+        deepest = deepest.max(penetration(out, &model, &terrain));
+    }
+    let out = p.output();
+    assert_eq!(
+        out.status.reactions.stopped_before_obstacle,
+        Some(ObstacleIssue::TooManyLegsAtOnce)
+    );
+    assert!(deepest < 1e-9, "penetration {deepest}");
+    // it drove up to the plane, not stood at the start
+    assert!(out.centre.position.x > 0.8, "at {}", out.centre.position.x);
+    let speed = out.centre.velocity.norm();
+    assert!(speed < 1e-3, "still moving at {speed}");
+}
+
+/// A plane under the right wheels, yawed 40°, leaving 0.1 m between the front and hind legs'
+/// conflicts (campaign seed 316): the hind leg waits for the front leg's landing, and before
+/// the robot paced the whole approach for it, crawling at a tenth of the command and never
+/// getting there. Now it approaches at speed and keeps the pace only from before the front
+/// lift to the hind lift; both right legs cross one after the other.
+#[test]
+fn a_pattern_wait_paces_only_the_stretch_between_the_conflicts() {
+    let plane = Obstacle::resting(1.386, -0.222, 0.0, -0.706, Vector3::new(0.05, 0.304, 0.147));
+    let terrain = terrain_of(&[plane]);
+    let (mut p, _, model) = planner(&terrain);
+    let mut deepest: f64 = 0.0;
+    let mut swings = [0usize; 4];
+    let mut was_up = [false; 4];
+    let mut past_at = None;
+    for k in 1..=(40.0 / DT) as usize {
+        let t = k as f64 * DT;
+        let out = p.tick(t, &crossing(0.36), &terrain).unwrap();
+        let up = out.feet.iter().filter(|f| !f.in_contact).count();
+        assert!(up <= 1, "t = {t}: {up} legs up");
+        for (i, f) in out.feet.iter().enumerate() {
+            if !f.in_contact && !was_up[i] {
+                swings[i] += 1;
+            }
+            was_up[i] = !f.in_contact;
+        }
+        deepest = deepest.max(penetration(out, &model, &terrain));
+        if past_at.is_none() && out.centre.position.x > 2.0 {
+            past_at = Some(t);
+        }
+    }
+    assert!(deepest < 1e-9, "penetration {deepest}");
+    assert_eq!(swings, [0, 1, 0, 1]);
+    // The pace binds from before the front lift to the hind lift: 0.043 m/s over the front
+    // leg's conflict and the 0.1 m after it (12 s with the front leg up), then on at 0.36 m/s:
+    // past at 22 s. Pacing from the start, it would take 55 s.
+    let x_end = p.output().centre.position.x;
+    let past_at = past_at
+        .unwrap_or_else(|| panic!("never got past the plane: at {x_end}, swings {swings:?}"));
+    assert!(past_at < 26.0, "past the plane at {past_at} s");
+}
