@@ -31,7 +31,8 @@
 //! The scenario's `[checks]` are `hylo run`'s defaults plus `end_past`: the base ends beyond the
 //! last obstacle (its far side plus the robot's half length, along the path), or, on a turning
 //! path (which curves back once past), `reach_past`: the base stood there at some time; for the
-//! moonwalk, which stays in place, `max_displacement = 0.05` instead.
+//! moonwalk, which stays in place, `max_displacement = 0.05` instead (plus the path of a mode
+//! change to `drive`, which moves it).
 
 use crate::scenario::checks::{Checks, EndPast};
 use crate::scenario::Scenario;
@@ -44,6 +45,8 @@ use std::fmt::Write as _;
 const ACROSS_WIDTH: f64 = 1.2;
 /// Fewest and most gait cycles of a moonwalk (in place, it has no path to cover).
 const MOONWALK_CYCLES: (u32, u32) = (3, 8);
+/// How far a moonwalk, which stays in place, may end from its start (m).
+const MOONWALK_DISPLACEMENT: f64 = 0.05;
 /// Path integration step (s).
 const PATH_DT: f64 = 0.01;
 
@@ -234,9 +237,15 @@ pub fn generate(seed: u64, facts: &RobotFacts, model: &PlannerModel) -> Result<G
     let end = path.at(far_side);
     let last_tangent = end.tangent;
     let checks = if mode == Mode::Moonwalk {
-        // the moonwalk stays in place (paper Sec. IV-C)
+        // the moonwalk stays in place (paper Sec. IV-C); a mode change to `drive` moves it by
+        // the drive's path
+        let driven: f64 = segments
+            .iter()
+            .filter(|s| s.0 == Mode::Drive.name())
+            .map(|s| s.1[0].hypot(s.1[1]) * s.2)
+            .sum();
         Checks {
-            max_displacement: Some(0.05),
+            max_displacement: Some(MOONWALK_DISPLACEMENT + driven),
             ..Checks::default()
         }
     } else {
