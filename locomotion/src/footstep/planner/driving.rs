@@ -40,7 +40,7 @@ impl HybridPlanner {
         let dir = self.dir;
         let a_norm = self.accel_lambda(&dir, self.model.max_linear_acceleration);
         let a_brake = self.accel_lambda(&dir, self.model.max_braking_deceleration);
-        self.update_support_shape(h);
+        self.update_support_shape(h, t, terrain);
 
         // Look-ahead.
         let need_look = !terrain.is_empty() || self.legs.iter().any(|l| l.swinging);
@@ -104,15 +104,17 @@ impl HybridPlanner {
     }
 
     /// Support shape: each offset $\mathbf l_i$ toward its stance target (paper Eq. 4's
-    /// $\dot{\mathbf l}_i$), at no more than the stance speed and acceleration.
-    fn update_support_shape(&mut self, h: f64) {
+    /// $\dot{\mathbf l}_i$), at no more than the stance speed and acceleration. A foot that would
+    /// then touch an obstacle (the stance a gait left, reset before an obstacle it stood at)
+    /// stays where it is.
+    fn update_support_shape(&mut self, h: f64, t: f64, terrain: &Terrain) {
         let (vmax, amax) = (
             self.model.max_stance_speed,
             self.model.max_stance_acceleration,
         );
         for i in 0..self.legs.len() {
             let tgt = self.stance_target(i);
-            let roll = &mut self.legs[i].roll;
+            let roll = self.legs[i].roll;
             let e = tgt - roll.l;
             let dist = e.norm();
             let v_des = if dist > 1e-9 {
@@ -122,20 +124,34 @@ impl HybridPlanner {
             };
             let dv = v_des - roll.l_dot;
             let dvn = dv.norm();
-            roll.l_dot += if dvn > amax * h {
-                dv * (amax * h / dvn)
-            } else {
-                dv
-            };
-            let step = roll.l_dot * h;
-            if step.norm() >= dist {
+            let mut l_dot = roll.l_dot
+                + if dvn > amax * h {
+                    dv * (amax * h / dvn)
+                } else {
+                    dv
+                };
+            let step = l_dot * h;
+            let l = if step.norm() >= dist {
                 // Arrive; the rate handed on is that of this last step.
-                roll.l_dot = if h > 0.0 { e / h } else { Vector2::zeros() };
-                roll.l = tgt;
+                l_dot = if h > 0.0 { e / h } else { Vector2::zeros() };
+                tgt
             } else {
-                roll.l += step;
+                roll.l + step
+            };
+            let leg = &self.legs[i];
+            let (q, q0) = (self.pose.transform(&l), self.pose.transform(&roll.l));
+            if dist > 1e-9
+                && !terrain.is_empty()
+                && foot_would_touch(leg, &q, &q0, t, self.footprint, terrain)
+            {
+                self.reactions.held_to_avoid_contact = true;
+                self.legs[i].roll.l_dot = Vector2::zeros();
+            } else {
+                let roll = &mut self.legs[i].roll;
+                roll.l = l;
+                roll.l_dot = l_dot;
             }
-            self.offsets[i] = roll.l;
+            self.offsets[i] = self.legs[i].roll.l;
         }
     }
 
@@ -199,35 +215,17 @@ impl HybridPlanner {
 
     /// Whether moving the virtual centre to `pose` makes a foot touch an obstacle.
     pub(super) fn would_touch(&self, pose: &Pose2, t: f64, terrain: &Terrain) -> bool {
-        let rf = self.footprint;
-        for leg in &self.legs {
-            let q = pose.transform(&leg.roll.l);
-            let z = if leg.swinging {
-                leg.swing_z(t).0
-            } else {
-                leg.support_z
-            };
-            for pr in terrain.prisms() {
-                if pr.top <= z + FLAT_TOLERANCE {
-                    continue;
-                }
-                let d = pr.signed_distance(&q);
-                if d < rf {
-                    // Standing inside a level top at its height is fine.
-                    if pr.level && !leg.swinging && d <= -rf && (pr.top - z).abs() < FLAT_TOLERANCE
-                    {
-                        continue;
-                    }
-                    // Was it already touching before the move? Then moving away is allowed.
-                    let q0 = self.pose.transform(&leg.roll.l);
-                    if pr.signed_distance(&q0) < rf && d >= pr.signed_distance(&q0) {
-                        continue;
-                    }
-                    return true;
-                }
-            }
-        }
-        false
+        self.legs.iter().any(|leg| {
+            let q0 = self.pose.transform(&leg.roll.l);
+            foot_would_touch(
+                leg,
+                &pose.transform(&leg.roll.l),
+                &q0,
+                t,
+                self.footprint,
+                terrain,
+            )
+        })
     }
 
     /// Factor in [0, 1] on the speed while wheels are misaligned with the commanded direction.
@@ -282,4 +280,38 @@ impl HybridPlanner {
             };
         }
     }
+}
+
+/// Whether a foot of `leg` moved from `q0` to `q` (world xy) touches an obstacle: a wheel of
+/// footprint radius `rf` nearer than that to a prism above the foot's height, unless it stands
+/// inside a level top at its height or it already touched it and moves no closer.
+fn foot_would_touch(
+    leg: &Leg,
+    q: &Vector2<f64>,
+    q0: &Vector2<f64>,
+    t: f64,
+    rf: f64,
+    terrain: &Terrain,
+) -> bool {
+    let z = if leg.swinging {
+        leg.swing_z(t).0
+    } else {
+        leg.support_z
+    };
+    terrain.prisms().iter().any(|pr| {
+        if pr.top <= z + FLAT_TOLERANCE {
+            return false;
+        }
+        let d = pr.signed_distance(q);
+        if d >= rf {
+            return false;
+        }
+        // Standing inside a level top at its height is fine.
+        if pr.level && !leg.swinging && d <= -rf && (pr.top - z).abs() < FLAT_TOLERANCE {
+            return false;
+        }
+        // Already touching before the move: moving away is allowed.
+        let d0 = pr.signed_distance(q0);
+        !(d0 < rf && d >= d0)
+    })
 }

@@ -403,3 +403,28 @@ fn a_pattern_wait_paces_only_the_stretch_between_the_conflicts() {
         .unwrap_or_else(|| panic!("never got past the plane: at {x_end}, swings {swings:?}"));
     assert!(past_at < 26.0, "past the plane at {past_at} s");
 }
+
+/// Walking up to a box it does not cross, then `stop` (campaign seed 160): the stop resets the
+/// stance the gait left to the nominal one by rolling the feet, and rolled the front wheel
+/// into the box's side. A foot that would touch an obstacle now stays where it is.
+#[test]
+fn stopping_after_a_walk_rolls_no_wheel_into_the_obstacle_it_stood_at() {
+    let bx = Obstacle::resting(1.666, 0.222, 0.0, 0.239, Vector3::new(0.416, 0.597, 0.293));
+    let terrain = terrain_of(&[bx]);
+    let (mut p, _, model) = planner(&terrain);
+    let walk = LocomotionCommand::new(MotionMode::Walk, 0.028, 0.0, 0.0);
+    let stop = LocomotionCommand::new(MotionMode::Stop, 0.0, 0.0, 0.0);
+    let mut deepest: f64 = 0.0;
+    let mut held = false;
+    for k in 1..=(86.0 / DT) as usize {
+        let t = k as f64 * DT;
+        let cmd = if t < 82.0 { &walk } else { &stop };
+        let out = p.tick(t, cmd, &terrain).unwrap();
+        deepest = deepest.max(penetration(out, &model, &terrain));
+        held |= t >= 82.0 && out.status.reactions.held_to_avoid_contact;
+    }
+    assert!(deepest < 1e-9, "penetration {deepest}");
+    assert!(held, "no foot was held back");
+    let out = p.output();
+    assert!(out.feet.iter().all(|f| f.in_contact));
+}
