@@ -245,6 +245,9 @@ pub struct PlannerOverrides {
     pub stop_margin: Option<f64>,
     pub finish_speed: Option<f64>,
     pub lift_notice: Option<f64>,
+    pub line_support_speed: Option<f64>,
+    pub line_support_max_skew: Option<f64>,
+    pub line_support_max_height: Option<f64>,
 }
 
 /// A scenario (see the module docs for the format).
@@ -611,6 +614,11 @@ impl Scenario {
             stop_margin: o.stop_margin.unwrap_or(d.stop_margin),
             finish_speed: o.finish_speed.unwrap_or(d.finish_speed),
             lift_notice: o.lift_notice.unwrap_or(d.lift_notice),
+            line_support_speed: o.line_support_speed.unwrap_or(d.line_support_speed),
+            line_support_max_skew: o.line_support_max_skew.unwrap_or(d.line_support_max_skew),
+            line_support_max_height: o
+                .line_support_max_height
+                .unwrap_or(d.line_support_max_height),
             ..d
         }
     }

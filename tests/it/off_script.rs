@@ -134,6 +134,32 @@ end_x_min = 2.5
     assert_refused_safely(&r, "too many legs");
 }
 
+/// A 5 cm plane across both sides, yawed by 0.1 rad (4 cm of skew between the front legs):
+/// crossing it leaves a line support outside its envelope. Refused safely
+/// (`LineSupportEnvelope`): stopped before it on all wheels, upright. (The front pair lifted
+/// and the robot fell forward at 12.5 s.)
+#[test]
+fn a_skewed_plane_across_is_refused_safely() {
+    let r = run_text(
+        r#"
+name = "skewed-plane-across"
+duration = 30.0
+[[terrain.obstacles]]
+position = [1.5, 0.0]
+size = [0.05, 1.2, 0.05]
+yaw = 0.1
+[[timeline]]
+mode = "hybrid-crossing"
+velocity = [0.1, 0.0, 0.0]
+duration = 30.0
+[checks]
+end_x_min = 2.0
+"#,
+        |_| {},
+    );
+    assert_refused_safely(&r, "line support");
+}
+
 /// A thin plane first perceived about 0.3 m ahead of the front wheel at 0.5 m/s (sensing range
 /// 0.55 m from the base): no wheel touches its side, no fall; the robot crosses. (It fell at
 /// 5.3 s before the lift notice, `PlannerSettings::lift_notice`: the leg lifted 0.2 s after the
@@ -269,12 +295,13 @@ fn hylo_run_validates_every_file_before_running_any() {
 
 /// Seeds 1-12 that must cross or be refused safely: all that do today. A ratchet, not the
 /// issue's target (every seed): raise the list as the campaign improves, never lower it.
-const CAMPAIGN_SEEDS_THAT_PASS: [u64; 10] = [1, 2, 4, 5, 6, 8, 9, 10, 11, 12];
+const CAMPAIGN_SEEDS_THAT_PASS: [u64; 12] = [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12];
 
-/// The CI's fixed set of the campaign's seeds (1-12): those of [`CAMPAIGN_SEEDS_THAT_PASS`]
-/// cross or are refused safely (a refusal with a fall counts as a fall). The others fail today:
-/// seeds 3 and 7 fall (docs/campaign.md). Seed 2 stood still on a turning path, its legs waiting
-/// for each other (now refused), and seed 6 fell (now crossed).
+/// The CI's fixed set of the campaign's seeds (1-12): those of [`CAMPAIGN_SEEDS_THAT_PASS`], all
+/// of them today, cross or are refused safely (a refusal with a fall counts as a fall). Seed 2
+/// stood still on a turning path, its legs waiting for each other (now refused); seed 6 fell
+/// (now crossed); seeds 3 and 7 fell with a pair in the air (now refused: a line support outside
+/// its envelope) (docs/campaign.md).
 #[test]
 fn campaign_seeds_cross_or_refuse_safely() {
     let model = PlannerModel::pholus();

@@ -50,10 +50,11 @@
 //! | τ | `tau` | m | path parameter of the look-ahead, σ − σ₀ (σ₀ when it was built) |
 //! | – | stretch, conflict | – | an interval of τ over which a foot's path is level, or meets an obstacle |
 //! | – | gate | – | a leg's next conflict, as the governor sees it (`Gate`) |
-//! | – | group | – | legs whose conflicts overlap in τ and swing together (Fig. 3) |
+//! | – | group | – | legs whose conflicts overlap in τ, or leave less room between them than the stop margin and two look-ahead steps, and swing together (Fig. 3) |
+//! | – | line support | – | two legs down, a pair in the air (Fig. 3 c): crossed only within its envelope (square to the path, a low step) at no more than `line_support_speed` |
 //! | – | cap | m/s | the governor's cap on λ (`SpeedCap`) |
 //! | – | hold | s | time a supporting leg must still wait before it may lift: support gap, line-support gap, lift notice |
-//! | – | run-up | – | the stop further back before a lift that leaves a line support, so that it lifts at the commanded speed |
+//! | – | run-up | – | the stop further back before a lift that leaves a line support, so that it lifts at the commanded speed (at most `line_support_speed`) |
 //! | – | support gap, line-support gap | s | least time between a landing and the next lift; longer when the lift leaves two legs down |
 //! | – | lift notice | s | least time between a lift entering the contact plan and the lift (the MPC's time to move the CoM) |
 //! | – | roll back | – | the moonwalk's return of a landed foot to its lift-off place (Eq. 9) |

@@ -80,6 +80,10 @@ pub enum ObstacleIssue {
     TooTall,
     /// Crossing would leave fewer than `min_support_legs_forced` feet supporting (Fig. 3 d).
     TooManyLegsAtOnce,
+    /// Crossing would leave a line support (a pair in the air, Fig. 3 c) outside the envelope
+    /// it holds in: a pair's conflicts skewed by more than `line_support_max_skew` (an obstacle
+    /// not square to the path), or a step higher than `line_support_max_height`.
+    LineSupportEnvelope,
 }
 
 impl ObstacleIssue {
@@ -89,6 +93,9 @@ impl ObstacleIssue {
             ObstacleIssue::ModeDoesNotCross => "the mode does not cross obstacles",
             ObstacleIssue::TooTall => "too tall to cross",
             ObstacleIssue::TooManyLegsAtOnce => "crossing would lift too many legs at once",
+            ObstacleIssue::LineSupportEnvelope => {
+                "crossing would leave a line support outside its envelope"
+            }
         }
     }
 }

@@ -85,6 +85,20 @@ pub struct PlannerSettings {
     /// short of the front axle. A lift-off that cannot wait that long at its gate stops there
     /// until the gap is over.
     pub line_support_gap: f64,
+    /// Fastest generalised speed (m/s) of a crossing that leaves a line support (a pair of legs in
+    /// the air, Fig. 3 c): the robot slows to it before the pair's lift enters the contact plan
+    /// and keeps it while on the line. Default 0.1, the speed of paper Sec. IV-D's bound, the
+    /// only line-support crossing shown to hold in closed loop (docs/campaign.md).
+    pub line_support_speed: f64,
+    /// Largest skew (m, along the path) between the conflicts of the legs of a pair that leaves
+    /// a line support: an obstacle less square to the path than that is refused
+    /// ([`ObstacleIssue::LineSupportEnvelope`](super::ObstacleIssue::LineSupportEnvelope)).
+    /// Default 0.01: in closed loop a plane yawed by 0.05 rad (2 cm of skew) already left the
+    /// tracking limits, and 0.1 rad fell.
+    pub line_support_max_skew: f64,
+    /// Highest step (m, obstacle top over the support) that a pair leaving a line support crosses;
+    /// a higher one is refused. Default 0.10 (0.14 fell in closed loop).
+    pub line_support_max_height: f64,
     /// Allow speed-induced overlapping swings that keep `min_support_legs_forced` supports (Fig. 3 b,
     /// pace-like), for an MPC that holds the ZMP on a segment support. Default false: slow down to
     /// Fig. 3 a instead.
@@ -145,6 +159,9 @@ impl Default for PlannerSettings {
             allow_pace: false,
             support_gap: 0.3,
             line_support_gap: 3.0,
+            line_support_speed: 0.1,
+            line_support_max_skew: 0.01,
+            line_support_max_height: 0.10,
             preview_distance: 2.5,
             preview_step: 0.02,
             stop_margin: 0.03,
@@ -180,6 +197,8 @@ impl PlannerSettings {
             ("clearance", self.clearance),
             ("step_on_min_length", self.step_on_min_length),
             ("finish_speed", self.finish_speed),
+            ("line_support_speed", self.line_support_speed),
+            ("line_support_max_height", self.line_support_max_height),
             ("preview_distance", self.preview_distance),
             ("preview_step", self.preview_step),
             ("steering_wait_angle", self.steering_wait_angle),
@@ -202,6 +221,7 @@ impl PlannerSettings {
             ("stop_margin", self.stop_margin),
             ("support_gap", self.support_gap),
             ("line_support_gap", self.line_support_gap),
+            ("line_support_max_skew", self.line_support_max_skew),
             ("lift_notice", self.lift_notice),
         ];
         if let Some((name, value)) = first_not_non_negative(&nonneg) {

@@ -229,6 +229,7 @@ impl HybridPlanner {
         {
             self.run_up[i] = false;
             leg.lift_for(t, &g, t_up, view.sigma0);
+            leg.roll.on_line = self.lift_at_speed[i];
         }
     }
 

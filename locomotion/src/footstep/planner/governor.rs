@@ -430,6 +430,20 @@ impl HybridPlanner {
             return cap;
         }
         self.find_gates(sp.t, sp.tau, crossing);
+        let line = self.cap_for_line_support(sp, &mut cap);
+        // A crossing on a line support runs up to the line-support speed, not the command's, and
+        // the contact plan predicts no faster once a hold is over.
+        if line {
+            self.lambda_target = self.lambda_target.min(self.settings.line_support_speed);
+        }
+        let sp = &GovernorSpeeds {
+            lam_target: if line {
+                sp.lam_target.min(self.settings.line_support_speed)
+            } else {
+                sp.lam_target
+            },
+            ..*sp
+        };
         for i in 0..n {
             let Some(g) = self.gate[i] else { continue };
             let notice = if self.legs[i].swinging || g.crossable.is_err() {
@@ -497,40 +511,109 @@ impl HybridPlanner {
                 }
             }
         }
+        self.refuse_outside_line_envelope();
         self.spread_group_refusals();
     }
 
-    /// A group refused for too many legs at once refuses the crossing of every leg it swings
-    /// with, and theirs of every leg they swing with (a group need not be symmetric: a leg
-    /// overlapping two others that do not overlap each other groups with both): the robot then
-    /// stops before the first of their gates instead of lifting a leg it could not land.
-    /// Legs already in the air keep their swing.
+    /// Whether leg `i`'s crossing group leaves a line support (two legs down or fewer, the group
+    /// more than one leg).
+    fn leaves_line(&self, i: usize) -> bool {
+        let size = self.groups[i].count_ones() as usize;
+        size >= 2 && self.legs.len() - size <= 2
+    }
+
+    /// Refuses a crossing that leaves a line support outside the envelope it holds in
+    /// ([`ObstacleIssue::LineSupportEnvelope`]): the conflicts of the group's legs skewed by more
+    /// than `line_support_max_skew`, or a step higher than `line_support_max_height`.
+    fn refuse_outside_line_envelope(&mut self) {
+        let n = self.legs.len();
+        for i in 0..n {
+            let Some(g) = self.gate[i] else { continue };
+            if g.crossable.is_err() || self.legs[i].swinging || !self.leaves_line(i) {
+                continue;
+            }
+            let (mut first, mut last) = (f64::INFINITY, f64::NEG_INFINITY);
+            for j in (0..n).filter(|&j| self.groups[i] & (1 << j) != 0) {
+                if let Some(o) = self.gate[j] {
+                    first = first.min(o.start);
+                    last = last.max(o.start);
+                }
+            }
+            let skew = (last - first) * self.look.legs[i].foot_rate;
+            let step = g.apex - self.settings.clearance - self.legs[i].support_z;
+            if skew > self.settings.line_support_max_skew + 1e-9
+                || step > self.settings.line_support_max_height + 1e-9
+            {
+                if let Some(g) = &mut self.gate[i] {
+                    g.crossable = Err(ObstacleIssue::LineSupportEnvelope);
+                }
+            }
+        }
+    }
+
+    /// A group refused as a group (too many legs at once, a line support outside its envelope)
+    /// refuses the crossing of every leg it swings with, and theirs of every leg they swing with
+    /// (a group need not be symmetric: a leg overlapping two others that do not overlap each
+    /// other groups with both): the robot then stops before the first of their gates instead
+    /// of lifting a leg it could not land. Legs already in the air keep their swing.
     fn spread_group_refusals(&mut self) {
         let n = self.legs.len();
         for _ in 1..n {
             for i in 0..n {
-                let refused = matches!(
-                    self.gate[i],
+                let issue = match self.gate[i] {
                     Some(Gate {
-                        crossable: Err(ObstacleIssue::TooManyLegsAtOnce),
+                        crossable:
+                            Err(
+                                issue @ (ObstacleIssue::TooManyLegsAtOnce
+                                | ObstacleIssue::LineSupportEnvelope),
+                            ),
                         ..
-                    })
-                );
-                if !refused {
-                    continue;
-                }
+                    }) => issue,
+                    _ => continue,
+                };
                 for j in 0..n {
                     if self.groups[i] & (1 << j) == 0 || self.legs[j].swinging {
                         continue;
                     }
                     if let Some(g) = &mut self.gate[j] {
                         if g.crossable.is_ok() {
-                            g.crossable = Err(ObstacleIssue::TooManyLegsAtOnce);
+                            g.crossable = Err(issue);
                         }
                     }
                 }
             }
         }
+    }
+
+    /// The speed of a crossing that leaves a line support: no faster than
+    /// `line_support_speed` while a pair lifted for it is in the air, and, before a lift
+    /// that leaves one, no faster than the robot can brake from to that speed by the time the
+    /// lift enters the contact plan (its lift time and the lift notice at the speed now).
+    /// Returns whether such a crossing is in view.
+    fn cap_for_line_support(&mut self, sp: &GovernorSpeeds, cap: &mut SpeedCap) -> bool {
+        let v = self.settings.line_support_speed;
+        let mut in_view = false;
+        if self.legs.iter().any(|l| l.swinging && l.roll.on_line) {
+            cap.offer(v);
+            in_view = true;
+        }
+        for i in 0..self.legs.len() {
+            let Some(g) = self.gate[i] else { continue };
+            if g.crossable.is_err() || self.legs[i].swinging || !self.leaves_line(i) {
+                continue;
+            }
+            let t_up = lift_time(
+                g.apex - self.legs[i].support_z,
+                self.model.max_vertical_speed,
+            );
+            let room = (g.start - sp.tau) - sp.lam_now * (t_up + self.settings.lift_notice);
+            cap.offer((v * v + 2.0 * sp.a_norm * room.max(0.0)).sqrt());
+            in_view = true;
+        }
+        if in_view && cap.cap < sp.lam_target {
+            self.reactions.slowed_to_lift = true;
+        }
+        in_view
     }
 
     /// The least room (τ) between the conflicts of legs `i` and `j` for one of them to land

@@ -63,6 +63,8 @@ pub(super) struct RollingLeg {
     pub(super) cleared: bool,
     /// Odometer interval (σ) of the conflict this swing crosses.
     pub(super) task: (f64, f64),
+    /// Swing: lifted with a group that leaves a line support (a pair in the air, Fig. 3 c).
+    pub(super) on_line: bool,
 }
 
 /// A walking or moonwalking leg (paper Eqs. 5-6, 9): the step's lift-off and touch-down places

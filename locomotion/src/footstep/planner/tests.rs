@@ -352,9 +352,14 @@ fn a_plane_that_leaves_no_room_between_the_pairs_is_refused_before_any_lift() {
         deepest = deepest.max(penetration(out, &model, &terrain));
     }
     let out = p.output();
-    assert_eq!(
-        out.status.reactions.stopped_before_obstacle,
-        Some(ObstacleIssue::TooManyLegsAtOnce)
+    // (refused as a group: all four would be up at once, or a pair on a skewed line support)
+    assert!(
+        matches!(
+            out.status.reactions.stopped_before_obstacle,
+            Some(ObstacleIssue::TooManyLegsAtOnce | ObstacleIssue::LineSupportEnvelope)
+        ),
+        "{:?}",
+        out.status.reactions.stopped_before_obstacle
     );
     assert!(deepest < 1e-9, "penetration {deepest}");
     // it drove up to the plane, not stood at the start
@@ -427,4 +432,55 @@ fn stopping_after_a_walk_rolls_no_wheel_into_the_obstacle_it_stood_at() {
     assert!(held, "no foot was held back");
     let out = p.output();
     assert!(out.feet.iter().all(|f| f.in_contact));
+}
+
+/// A plane across both sides (paper Sec. IV-D), outside and inside the line-support envelope:
+/// yawed by 0.1 rad (4 cm of skew between the legs of a pair) or 14 cm high, it is refused
+/// before any lift (both fell in closed loop); square and 5 cm high with 0.3 m/s commanded, it is
+/// crossed a pair at a time at no more than `line_support_speed` while a pair is up (at 0.3 m/s
+/// it fell).
+#[test]
+fn a_line_support_crossing_stays_within_its_envelope() {
+    let settings = PlannerSettings::default();
+    let v_line = settings.line_support_speed;
+    for (yaw, height, crossed) in [(0.1, 0.05, false), (0.0, 0.14, false), (0.0, 0.05, true)] {
+        let plane = Obstacle::resting(1.5, 0.0, 0.0, yaw, Vector3::new(0.05, 1.2, height));
+        let terrain = terrain_of(&[plane]);
+        let (mut p, _, model) = planner(&terrain);
+        let mut deepest: f64 = 0.0;
+        let mut max_up = 0;
+        let mut fastest_on_line: f64 = 0.0;
+        for k in 1..=(40.0 / DT) as usize {
+            let out = p.tick(k as f64 * DT, &crossing(0.3), &terrain).unwrap();
+            let up = out.feet.iter().filter(|f| !f.in_contact).count();
+            max_up = max_up.max(up);
+            if up == 2 {
+                fastest_on_line = fastest_on_line.max(out.centre.velocity.norm());
+            }
+            deepest = deepest.max(penetration(out, &model, &terrain));
+        }
+        let out = p.output();
+        let case = format!("yaw {yaw}, {height} m");
+        assert!(deepest < 1e-9, "{case}: penetration {deepest}");
+        assert!(out.feet.iter().all(|f| f.in_contact), "{case}: a leg up");
+        if crossed {
+            assert!(
+                out.centre.position.x > 2.5,
+                "{case}: at {}",
+                out.centre.position.x
+            );
+            assert_eq!(max_up, 2, "{case}");
+            assert!(
+                fastest_on_line <= v_line + 1e-9,
+                "{case}: {fastest_on_line} m/s"
+            );
+        } else {
+            assert_eq!(max_up, 0, "{case}: a leg lifted");
+            assert_eq!(
+                out.status.reactions.stopped_before_obstacle,
+                Some(ObstacleIssue::LineSupportEnvelope),
+                "{case}"
+            );
+        }
+    }
 }
