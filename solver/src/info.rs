@@ -19,6 +19,8 @@ pub struct SolveInfo {
     pub iterations: usize,
     /// ADMM iterations (0 unless ADMM ran).
     pub admm_iterations: usize,
+    /// Interior-point iterations (0 unless it ran).
+    pub ipm_iterations: usize,
     /// Proximal rounds (1 for a strictly convex $H$).
     pub prox_rounds: usize,
     /// Iterative-refinement steps applied to the active-set solution (0 when the first
@@ -26,9 +28,9 @@ pub struct SolveInfo {
     pub refinement_steps: usize,
     /// Status of the active-set attempt when the ADMM fall-back ran (else `Unsolved`).
     pub active_set_status: SolveStatus,
-    /// The active set failed and ADMM ran as the fall-back.
+    /// The active set failed and a fall-back (interior point or ADMM) ran.
     pub fallback_used: bool,
-    /// ADMM's solution was polished by the active-set method.
+    /// The fall-back's (or the first method's) solution was polished by the active-set method.
     pub polished: bool,
     /// The solve started from the previous (or a given) active set.
     pub warm_started: bool,
@@ -47,4 +49,7 @@ pub struct SolveInfo {
     pub dual_residual: f64,
     /// Largest $|y_i|$ times the distance of its row to the bound it is attached to.
     pub complementarity: f64,
+    /// Duality gap $|x^\top H x + g^\top x + \sum_i b_i y_i|$ (see
+    /// [`Tolerances`](crate::Tolerances)).
+    pub duality_gap: f64,
 }

@@ -54,7 +54,9 @@
 
 mod active_set;
 mod admm;
+mod certificate;
 mod info;
+mod ipm;
 pub mod linalg;
 mod problem;
 mod residuals;
@@ -65,7 +67,7 @@ mod status;
 
 pub use info::SolveInfo;
 pub use problem::{QpDims, QpProblem};
-pub use settings::{AdmmSettings, QpMethod, QpSettings};
+pub use settings::{AdmmSettings, QpMethod, QpSettings, Tolerances};
 pub use solution::{ConstraintState, Solution};
 pub use solver::{QpSolver, WarmDuals};
 pub use status::{SettingsError, SetupError, SolveStatus, UpdateError};

@@ -12,6 +12,43 @@ pub(crate) struct Residuals {
     pub primal: f64,
     pub dual: f64,
     pub complementarity: f64,
+    /// $x^\top H x$, $g^\top x$ and $\sum_i b_i(y_i) y_i$ (the side each multiplier's sign
+    /// attaches to; infinite for a multiplier on an infinite side): the duality gap's terms.
+    pub xhx: f64,
+    pub gx: f64,
+    pub by: f64,
+}
+
+impl Residuals {
+    /// qpsolvers' duality gap $|x^\top H x + g^\top x + \sum_i b_i y_i|$ (NaN counts as
+    /// infinite).
+    #[inline(always)]
+    pub(crate) fn gap(&self) -> f64 {
+        let g = (self.xhx + self.gx + self.by).abs();
+        if g.is_nan() {
+            f64::INFINITY
+        } else {
+            g
+        }
+    }
+
+    /// Scale of the gap's relative tolerance: $\max(|x^\top H x|, |g^\top x|, |\sum b_i y_i|)$.
+    pub(crate) fn gap_scale(&self) -> f64 {
+        self.xhx.abs().max(self.gx.abs()).max(self.by.abs())
+    }
+}
+
+/// $b \cdot y$ for the side `b` that $y$'s sign attaches to (0 for $y = 0$, infinite for a
+/// non-zero $y$ on an infinite side).
+#[inline(always)]
+fn side_term(y: f64, b: f64) -> f64 {
+    if y == 0.0 {
+        0.0
+    } else if b.is_finite() {
+        b * y
+    } else {
+        f64::INFINITY
+    }
 }
 
 /// Largest violation of any constraint at `x`.
@@ -57,17 +94,20 @@ pub(crate) fn kkt_residuals<A: Arch>(
     // hx = H x
     d.hessian_mul(arch, x, hx);
     // objective = ½ xᵀHx + gᵀx
-    let objective = 0.5 * dot(arch, x, hx) + dot(arch, &d.g, x);
+    let (xhx, gx) = (dot(arch, x, hx), dot(arch, &d.g, x));
+    let objective = 0.5 * xhx + gx;
     // r = Hx + g + Aᵀy
     for j in 0..n {
         r[j] = hx[j] + d.g[j] + y_b[j];
     }
     let mut compl = 0.0f64;
+    let mut by = 0.0f64;
     for i in 0..d.m_eq {
         if y_eq[i] != 0.0 {
             let row = &d.a_eq[i * n..(i + 1) * n];
             axpy(arch, y_eq[i], row, r);
             compl = compl.max((y_eq[i] * (dot(arch, row, x) - d.b_eq()[i])).abs());
+            by += side_term(y_eq[i], d.b_eq()[i]);
         }
     }
     for i in 0..d.m {
@@ -76,6 +116,7 @@ pub(crate) fn kkt_residuals<A: Arch>(
             let row = &d.c[i * n..(i + 1) * n];
             axpy(arch, y, row, r);
             let b = if y > 0.0 { d.hi()[i] } else { d.lo()[i] };
+            by += side_term(y, b);
             let gap = if b.is_finite() {
                 dot(arch, row, x) - b
             } else {
@@ -89,6 +130,7 @@ pub(crate) fn kkt_residuals<A: Arch>(
         let y = y_b[j];
         if y != 0.0 {
             let b = if y > 0.0 { d.ub()[j] } else { d.lb()[j] };
+            by += side_term(y, b);
             let gap = if b.is_finite() {
                 x[j] - b
             } else {
@@ -107,6 +149,9 @@ pub(crate) fn kkt_residuals<A: Arch>(
         primal,
         dual: norm_inf_v(arch, r),
         complementarity: compl,
+        xhx,
+        gx,
+        by,
     }
 }
 
@@ -143,12 +188,14 @@ pub(crate) fn kkt_residuals_active<A: Arch>(
     let (x, hx, r, g) = (&x[..n], &mut hx[..n], &mut r[..n], &d.g[..n]);
     // hx = H x ; objective = ½ xᵀHx + gᵀx
     d.hessian_mul(arch, x, hx);
-    let objective = 0.5 * dot(arch, x, hx) + dot(arch, g, x);
+    let (xhx, gx) = (dot(arch, x, hx), dot(arch, g, x));
+    let objective = 0.5 * xhx + gx;
     // r = Hx + g + Σ_W y_i a_i
     for ((r, h), g) in r.iter_mut().zip(hx.iter()).zip(g) {
         *r = h + g;
     }
     let mut compl = 0.0f64;
+    let mut by = 0.0f64;
     let base = d.m_eq + d.m;
     for &pos in bound_pos {
         let idx = cons[pos];
@@ -160,6 +207,7 @@ pub(crate) fn kkt_residuals_active<A: Arch>(
         let b = if y > 0.0 { hi } else { lo };
         if y != 0.0 {
             compl = max_nan_keeps(compl, (y * (x[j] - b)).abs());
+            by += side_term(y, b);
         }
     }
     // Rows of A_eq and C go four at a time (one pass over r and x for four rows).
@@ -188,7 +236,9 @@ pub(crate) fn kkt_residuals_active<A: Arch>(
         let ax = dot4(arch, rows[0], rows[1], rows[2], rows[3], x);
         for q in 0..4 {
             if yq[q] != 0.0 {
-                compl = max_nan_keeps(compl, (yq[q] * (ax[q] - side(idx[q], yq[q]))).abs());
+                let b = side(idx[q], yq[q]);
+                compl = max_nan_keeps(compl, (yq[q] * (ax[q] - b)).abs());
+                by += side_term(yq[q], b);
             }
         }
     }
@@ -197,7 +247,9 @@ pub(crate) fn kkt_residuals_active<A: Arch>(
         let rw = row(idx);
         axpy(arch, y, rw, r);
         if y != 0.0 {
-            compl = max_nan_keeps(compl, (y * (dot(arch, rw, x) - side(idx, y))).abs());
+            let b = side(idx, y);
+            compl = max_nan_keeps(compl, (y * (dot(arch, rw, x) - b)).abs());
+            by += side_term(y, b);
         }
     }
     Residuals {
@@ -205,5 +257,8 @@ pub(crate) fn kkt_residuals_active<A: Arch>(
         primal,
         dual: norm_inf_v(arch, r),
         complementarity: compl,
+        xhx,
+        gx,
+        by,
     }
 }

@@ -11,6 +11,9 @@ pub enum QpMethod {
     /// Dense ADMM (OSQP's iteration), finished by an active-set polish when
     /// [`AdmmSettings::polish`] is set.
     Admm,
+    /// Dense proximal interior point (PIQP's method), finished by an active-set polish when
+    /// its own point misses the tolerances.
+    InteriorPoint,
 }
 
 /// Settings of [`QpSolver`](crate::QpSolver). None is setup-only: all may be changed with
@@ -25,6 +28,13 @@ pub struct QpSettings {
     /// When the active-set method hits its iteration cap, cycles or meets numerical trouble,
     /// run ADMM on the same problem. Default `true`.
     pub fallback_to_admm: bool,
+    /// When the active-set method fails (iteration cap, cycling, numerical trouble, an
+    /// infeasibility certificate that does not hold), run the interior-point method (and
+    /// polish its result with the active set) before any ADMM fall-back. Default `false`
+    /// ([`QpSettings::reliable`]: `true`).
+    pub fallback_to_ipm: bool,
+    /// Iteration cap of the interior-point method. Default `100`.
+    pub ipm_max_iter: usize,
     /// Iteration cap of the active-set method (one iteration adds or removes one constraint),
     /// counted over all proximal rounds. Default `1000`.
     pub max_iter: usize,
@@ -42,18 +52,28 @@ pub struct QpSettings {
     pub singular_tol: f64,
     /// Proximal weight for a semidefinite $H$, relative to $s = \max(1, \max_i H_{ii})$: the
     /// solver then iterates on $H + \varepsilon I$, $\varepsilon = $ `prox_eps` $\cdot s$, as DAQP
-    /// and OSQP do. It is also the PSD tolerance: $H$ is refused if $H + \varepsilon I$ is not
-    /// positive definite. Default `1e-6`.
+    /// and OSQP do. Default `1e-6`.
     pub prox_eps: f64,
+    /// The PSD tolerance: when $H + \varepsilon I$ is not positive definite, $\varepsilon$ is
+    /// raised tenfold up to `psd_tol` $\cdot s$, and $H$ is refused if that fails too (an
+    /// eigenvalue below about $-$`psd_tol`$\cdot s$). The proximal rounds then converge to a
+    /// KKT point, whose residuals are checked as always. Default `1e-6` (= `prox_eps`: no
+    /// raise); [`QpSettings::reliable`]: `1e-4`.
+    pub psd_tol: f64,
     /// $H$ counts as strictly convex (no proximal term) when every Cholesky pivot is above
     /// `pd_tol` $\cdot s$. Default `1e-10`.
     pub pd_tol: f64,
     /// Allowed asymmetry $|H_{ij} - H_{ji}| \le$ `symmetry_tol` $\cdot \max(1, \max|H|)$; the
     /// lower triangle is used. Default `1e-9`.
     pub symmetry_tol: f64,
-    /// Relative KKT residual below which a solution that missed the tolerances is still
-    /// reported as [`SolvedInaccurate`](crate::SolveStatus::SolvedInaccurate) rather than a
-    /// failure. Default `1e-5`.
+    /// Acceptance of a solution as [`Solved`](crate::SolveStatus::Solved), checked on the
+    /// returned $x$ and multipliers before `solve` returns (OSQP's and PIQP's convention, an
+    /// absolute plus a relative part per residual; see [`Tolerances`]).
+    pub eps: Tolerances,
+    /// A solution that misses [`Self::eps`] is still reported as
+    /// [`SolvedInaccurate`](crate::SolveStatus::SolvedInaccurate), rather than a failure, when
+    /// each residual is within `inaccurate_tol` $\cdot (1 + \text{its scale})$ (the scales of
+    /// [`Tolerances`]). Default `1e-5`.
     pub inaccurate_tol: f64,
     /// Wall-clock limit of one `solve` (checked once per iteration). Default `None`.
     pub time_limit: Option<Duration>,
@@ -67,18 +87,100 @@ impl Default for QpSettings {
             method: QpMethod::ActiveSet,
             warm_start: true,
             fallback_to_admm: true,
+            fallback_to_ipm: false,
+            ipm_max_iter: 100,
             max_iter: 1000,
             primal_tol: 1e-9,
             stationarity_tol: 1e-9,
             multiplier_tol: 1e-12,
             singular_tol: 1e-11,
             prox_eps: 1e-6,
+            psd_tol: 1e-6,
             pd_tol: 1e-10,
             symmetry_tol: 1e-9,
+            eps: Tolerances::default(),
             inaccurate_tol: 1e-5,
             time_limit: None,
             admm: AdmmSettings::default(),
         }
+    }
+}
+
+/// When a solution counts as solved: each residual at most `abs + rel · scale`
+/// (OSQP's `eps_abs + eps_rel · scale`, PIQP's `eps_abs`/`eps_rel` and
+/// `eps_duality_gap_abs`/`eps_duality_gap_rel`). All residuals are those of the returned
+/// $(x, y)$ in the original (unscaled) problem, with the sign convention of
+/// [`Solution`](crate::Solution):
+///
+/// * primal $r_p$ = the largest violation of any constraint (equality rows, two-sided rows,
+///   simple bounds); scale: the largest finite $|l_i|$, $|u_i|$, $|b_i|$ (at least 1);
+/// * dual $r_d = \|Hx + g + A_{eq}^\top y_{eq} + C^\top y + y_b\|_\infty$; scale:
+///   $\max(\|Hx\|_\infty, \|g\|_\infty, \|A^\top y\|_\infty)$;
+/// * duality gap $r_g = |x^\top H x + g^\top x + \sum_i b_i(y_i)\, y_i|$, $b_i(y_i)$ the
+///   side that $y_i$'s sign attaches to ($u_i$ for $y_i > 0$, $l_i$ for $y_i < 0$; a multiplier
+///   on an infinite side makes the gap infinite) — qpsolvers' `Solution.duality_gap`; scale:
+///   $\max(|x^\top H x|, |g^\top x|, |\sum_i b_i y_i|)$.
+///
+/// With every `*_rel` zero the test is qpbenchmark's: [`Tolerances::absolute`]`(1e-6)` is its
+/// "mid" accuracy. The defaults are the controller's (the tolerances before these settings
+/// existed, plus a gap test that its QPs meet by a wide margin).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Tolerances {
+    /// Absolute part of the primal tolerance. Default `1e-8`.
+    pub primal_abs: f64,
+    /// Relative part of the primal tolerance. Default `1e-8`.
+    pub primal_rel: f64,
+    /// Absolute part of the dual (stationarity) tolerance. Default `1e-9`.
+    pub dual_abs: f64,
+    /// Relative part of the dual tolerance. Default `1e-9`.
+    pub dual_rel: f64,
+    /// Absolute part of the duality-gap tolerance. Default `1e-7`.
+    pub gap_abs: f64,
+    /// Relative part of the duality-gap tolerance. Default `1e-7`.
+    pub gap_rel: f64,
+}
+
+impl Default for Tolerances {
+    fn default() -> Self {
+        Self {
+            primal_abs: 1e-8,
+            primal_rel: 1e-8,
+            dual_abs: 1e-9,
+            dual_rel: 1e-9,
+            gap_abs: 1e-7,
+            gap_rel: 1e-7,
+        }
+    }
+}
+
+impl Tolerances {
+    /// `eps` on all three residuals, nothing relative (qpbenchmark's success test at
+    /// accuracy `eps`: 1e-3 low, 1e-6 mid, 1e-9 high).
+    pub fn absolute(eps: f64) -> Self {
+        Self {
+            primal_abs: eps,
+            primal_rel: 0.0,
+            dual_abs: eps,
+            dual_rel: 0.0,
+            gap_abs: eps,
+            gap_rel: 0.0,
+        }
+    }
+
+    fn validate(&self) -> Result<(), SettingsError> {
+        positive("eps.primal_abs", self.primal_abs)?;
+        positive("eps.dual_abs", self.dual_abs)?;
+        positive("eps.gap_abs", self.gap_abs)?;
+        for (name, v) in [
+            ("eps.primal_rel", self.primal_rel),
+            ("eps.dual_rel", self.dual_rel),
+            ("eps.gap_rel", self.gap_rel),
+        ] {
+            if !(v >= 0.0 && v.is_finite()) {
+                return Err(SettingsError::OutOfRange { name });
+            }
+        }
+        Ok(())
     }
 }
 
@@ -141,6 +243,30 @@ fn positive(name: &'static str, v: f64) -> Result<(), SettingsError> {
 }
 
 impl QpSettings {
+    /// The "reliable" preset, for hard problems off the controller's path (the Maros–Meszaros
+    /// set: degenerate, rank-deficient, semidefinite, up to a few hundred variables): higher
+    /// iteration caps and the interior-point fall-back ([`Self::fallback_to_ipm`]). The
+    /// controller keeps [`QpSettings::default`].
+    pub fn reliable() -> Self {
+        Self {
+            fallback_to_ipm: true,
+            psd_tol: 1e-4,
+            max_iter: 10_000,
+            admm: AdmmSettings {
+                max_iter: 10_000,
+                ..AdmmSettings::default()
+            },
+            ..Self::default()
+        }
+    }
+
+    /// The dual target of the active set's proximal rounds and refinement at
+    /// $s_g = \max(1, \|g\|_\infty)$: the stricter of `stationarity_tol` $\cdot s_g$ and the
+    /// dual acceptance tolerance at that scale.
+    pub(crate) fn dual_target(&self, g_scale: f64) -> f64 {
+        (self.stationarity_tol * g_scale).min(self.eps.dual_abs + self.eps.dual_rel * g_scale)
+    }
+
     /// Checks every field against its documented range.
     ///
     /// # Errors
@@ -149,14 +275,21 @@ impl QpSettings {
         if self.max_iter == 0 {
             return Err(SettingsError::OutOfRange { name: "max_iter" });
         }
+        if self.ipm_max_iter == 0 {
+            return Err(SettingsError::OutOfRange {
+                name: "ipm_max_iter",
+            });
+        }
         positive("primal_tol", self.primal_tol)?;
         positive("stationarity_tol", self.stationarity_tol)?;
         positive("multiplier_tol", self.multiplier_tol)?;
         positive("singular_tol", self.singular_tol)?;
         positive("prox_eps", self.prox_eps)?;
+        positive("psd_tol", self.psd_tol)?;
         positive("pd_tol", self.pd_tol)?;
         positive("symmetry_tol", self.symmetry_tol)?;
         positive("inaccurate_tol", self.inaccurate_tol)?;
+        self.eps.validate()?;
         if self.singular_tol >= 1.0 {
             return Err(SettingsError::OutOfRange {
                 name: "singular_tol",

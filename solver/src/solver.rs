@@ -4,6 +4,7 @@ use crate::active_set::working_set::NONE;
 use crate::active_set::{self, ActiveSetWorkspace, Budget};
 use crate::admm::{self, AdmmWorkspace};
 use crate::info::SolveInfo;
+use crate::ipm::{self, IpmWorkspace};
 use crate::linalg::aligned::AVec;
 use crate::linalg::{dispatch, Arch, Isa};
 use crate::problem::{check_finite, check_len, Kind, ProblemData, QpDims, QpProblem};
@@ -12,6 +13,14 @@ use crate::settings::{QpMethod, QpSettings};
 use crate::solution::{ConstraintState, Solution};
 use crate::status::{SettingsError, SetupError, SolveStatus, UpdateError};
 use std::time::Instant;
+
+/// Which method's iterate a failed solve returns.
+#[derive(Clone, Copy)]
+enum Iterate {
+    ActiveSet,
+    Admm,
+    InteriorPoint,
+}
 
 /// Multipliers given to [`QpSolver::warm_start`]; an empty slice means "unknown".
 #[derive(Clone, Copy, Debug, Default)]
@@ -148,6 +157,7 @@ pub struct QpSolver {
     factor: HessianFactor,
     asw: ActiveSetWorkspace,
     admm: AdmmWorkspace,
+    ipm: IpmWorkspace,
     out: Output,
     info: SolveInfo,
     hx: AVec,
@@ -234,6 +244,7 @@ impl QpSolver {
             factor,
             asw: ActiveSetWorkspace::new(dims.n, dims.m, n_con),
             admm: AdmmWorkspace::new(dims.n, dims.m_eq, dims.m),
+            ipm: IpmWorkspace::new(dims.n, n_con),
             out: Output::new(dims),
             info: SolveInfo::default(),
             hx: AVec::filled(0.0, dims.n),
@@ -303,7 +314,10 @@ impl QpSolver {
     /// None.
     pub fn update_settings(&mut self, settings: QpSettings) -> Result<(), SettingsError> {
         settings.validate()?;
-        if settings.prox_eps != self.settings.prox_eps || settings.pd_tol != self.settings.pd_tol {
+        if settings.prox_eps != self.settings.prox_eps
+            || settings.pd_tol != self.settings.pd_tol
+            || settings.psd_tol != self.settings.psd_tol
+        {
             factorize(self.isa, &mut self.factor, &self.data.h, &settings)
                 .map_err(|_| SettingsError::OutOfRange { name: "prox_eps" })?;
             self.asw.rows_valid = false;
@@ -661,14 +675,27 @@ impl QpSolver {
                 info.warm_started = rep.warm_started;
                 info.factorization_reused = rep.reused;
                 info.method = QpMethod::ActiveSet;
-                let st = if rep.status == SolveStatus::Solved {
-                    self.finish_phase(rep.max_viol, &mut info)
-                } else {
-                    rep.status
+                let st = match rep.status {
+                    SolveStatus::Solved => self.finish_phase(rep.max_viol, &mut info),
+                    SolveStatus::PrimalInfeasible if !self.certificate_phase() => {
+                        SolveStatus::NumericalError
+                    }
+                    other => other,
                 };
-                if st.is_failure() && st != SolveStatus::TimeLimit && self.settings.fallback_to_admm
-                {
+                let fallback = st.is_failure() && st != SolveStatus::TimeLimit;
+                let as_status = st;
+                let mut st = st;
+                if fallback && self.settings.fallback_to_ipm {
                     info.active_set_status = st;
+                    info.fallback_used = true;
+                    st = self.run_ipm_dispatched(deadline, &mut info);
+                }
+                if fallback
+                    && st.is_failure()
+                    && st != SolveStatus::TimeLimit
+                    && self.settings.fallback_to_admm
+                {
+                    info.active_set_status = as_status;
                     info.fallback_used = true;
                     if !self.admm.have_warm && self.out.x.iter().all(|v| v.is_finite()) {
                         let o = &self.out;
@@ -676,17 +703,18 @@ impl QpSolver {
                     }
                     self.admm_phase(deadline, &mut info)
                 } else {
-                    if !st.is_usable() {
-                        self.unusable_phase(&mut info, false);
+                    if !st.is_usable() && !info.fallback_used {
+                        self.unusable_phase(&mut info, Iterate::ActiveSet);
                     }
                     st
                 }
             }
             QpMethod::Admm => self.admm_phase(deadline, &mut info),
+            QpMethod::InteriorPoint => self.run_ipm_dispatched(deadline, &mut info),
         };
         info.status = status;
         self.out.status = status;
-        self.out.iterations = info.iterations + info.admm_iterations;
+        self.out.iterations = info.iterations + info.admm_iterations + info.ipm_iterations;
         self.out.objective = info.objective;
         self.info = info;
         status
@@ -727,11 +755,20 @@ impl QpSolver {
     }
 
     /// [`Self::write_unusable`] with this CPU's kernels.
-    fn unusable_phase(&mut self, info: &mut SolveInfo, from_admm: bool) {
+    fn unusable_phase(&mut self, info: &mut SolveInfo, from: Iterate) {
         let isa = self.isa;
         let this = self;
-        dispatch!(isa, (this: &mut QpSolver, info: &mut SolveInfo, from_admm: bool) -> (), |arch| {
-            this.write_unusable(arch, info, from_admm)
+        dispatch!(isa, (this: &mut QpSolver, info: &mut SolveInfo, from: Iterate) -> (), |arch| {
+            this.write_unusable(arch, info, from)
+        })
+    }
+
+    /// [`Self::active_set_certificate_holds`] with this CPU's kernels.
+    fn certificate_phase(&mut self) -> bool {
+        let isa = self.isa;
+        let this = self;
+        dispatch!(isa, (this: &mut QpSolver) -> bool, |arch| {
+            this.active_set_certificate_holds(arch)
         })
     }
 
@@ -747,11 +784,12 @@ impl QpSolver {
         self.split_working_set();
         self.write_working_set(arch);
         let mut res = self.residuals_active(arch, Some(max_viol));
-        let gscale = self.data.g_scale;
+        let target = self.settings.dual_target(self.data.g_scale);
         let eps = self.factor.eps;
         for _ in 0..2 {
-            let good = res.dual <= self.settings.stationarity_tol * gscale
-                && res.primal <= self.settings.primal_tol;
+            let good = res.dual <= target
+                && res.primal <= self.settings.primal_tol
+                && self.classify(&res) == SolveStatus::Solved;
             if good || !(res.dual.is_finite() && res.primal.is_finite()) {
                 break;
             }
@@ -773,29 +811,60 @@ impl QpSolver {
         self.classify(&res)
     }
 
-    /// Solved / SolvedInaccurate / NumericalError from the residuals.
+    /// Solved / SolvedInaccurate / NumericalError from the residuals of the solution in
+    /// `out` (with `hx` $= Hx$ and `r` $= Hx + g + A^\top y$ as the residuals left them):
+    /// [`QpSettings::eps`] decides `Solved`, [`QpSettings::inaccurate_tol`] `SolvedInaccurate`.
     fn classify(&self, res: &Residuals) -> SolveStatus {
         let s = &self.settings;
-        let gscale = self.data.g_scale;
-        let pscale = if res.primal > 10.0 * s.primal_tol {
-            self.data.rhs_scale()
-        } else {
-            1.0
-        };
         let finite = res.primal.is_finite()
             && res.dual.is_finite()
             && crate::problem::all_finite(&self.out.x);
         if !finite {
-            SolveStatus::NumericalError
-        } else if res.dual <= s.stationarity_tol * gscale
-            && res.primal <= 10.0 * s.primal_tol * pscale
-        {
-            SolveStatus::Solved
-        } else if res.dual <= s.inaccurate_tol * gscale && res.primal <= s.inaccurate_tol * pscale {
+            return SolveStatus::NumericalError;
+        }
+        let e = &s.eps;
+        let t = [
+            e.primal_abs,
+            e.primal_rel,
+            e.dual_abs,
+            e.dual_rel,
+            e.gap_abs,
+            e.gap_rel,
+        ];
+        if self.within(res, t) {
+            return SolveStatus::Solved;
+        }
+        let i = s.inaccurate_tol;
+        if self.within(res, [i; 6]) {
             SolveStatus::SolvedInaccurate
         } else {
             SolveStatus::NumericalError
         }
+    }
+
+    /// Each residual at most `abs + rel · scale` (`t` = primal, dual, gap as (abs, rel)
+    /// pairs); the scales (see [`crate::Tolerances`]) are only computed for a residual above
+    /// its absolute part.
+    fn within(&self, res: &Residuals, t: [f64; 6]) -> bool {
+        let [pa, pr, da, dr, ga, gr] = t;
+        if !(res.primal <= pa) && !(pr > 0.0 && res.primal <= pa + pr * self.data.rhs_scale()) {
+            return false;
+        }
+        if !(res.dual <= da) && !(dr > 0.0 && res.dual <= da + dr * self.dual_scale()) {
+            return false;
+        }
+        let gap = res.gap();
+        gap <= ga || (gr > 0.0 && gap <= ga + gr * res.gap_scale())
+    }
+
+    /// $\max(\|Hx\|_\infty, \|g\|_\infty, \|A^\top y\|_\infty)$ from `hx` and `r` as the last
+    /// residuals left them.
+    fn dual_scale(&self) -> f64 {
+        let mut m = 0.0f64;
+        for ((h, r), g) in self.hx.iter().zip(self.r.iter()).zip(self.data.g.iter()) {
+            m = m.max(h.abs()).max(g.abs()).max((r - h - g).abs());
+        }
+        m
     }
 
     fn set_residuals(&self, info: &mut SolveInfo, res: &Residuals) {
@@ -803,6 +872,7 @@ impl QpSolver {
         info.primal_residual = res.primal;
         info.dual_residual = res.dual;
         info.complementarity = res.complementarity;
+        info.duality_gap = res.gap();
     }
 
     /// Fills `ws_bound_pos` and `ws_row_pos` from the working set (branch-free: each position
@@ -924,8 +994,12 @@ impl QpSolver {
     /// A finite point for a status that is not usable: the method's iterate if it is finite,
     /// else the origin clipped to the bounds; multipliers zero.
     #[inline(always)]
-    fn write_unusable<A: Arch>(&mut self, arch: A, info: &mut SolveInfo, from_admm: bool) {
-        let src: &[f64] = if from_admm { &self.admm.x } else { &self.asw.x };
+    fn write_unusable<A: Arch>(&mut self, arch: A, info: &mut SolveInfo, from: Iterate) {
+        let src: &[f64] = match from {
+            Iterate::ActiveSet => &self.asw.x,
+            Iterate::Admm => &self.admm.x,
+            Iterate::InteriorPoint => &self.ipm.x,
+        };
         if src.iter().all(|v| v.is_finite()) {
             self.out.x.copy_from_slice(src);
         } else {
@@ -982,7 +1056,7 @@ impl QpSolver {
         match rep.status {
             SolveStatus::Solved | SolveStatus::MaxIterations | SolveStatus::TimeLimit => {
                 if !self.admm.x.iter().all(|v| v.is_finite()) {
-                    self.write_unusable(arch, info, true);
+                    self.write_unusable(arch, info, Iterate::Admm);
                     return SolveStatus::NumericalError;
                 }
                 self.write_admm();
@@ -993,25 +1067,190 @@ impl QpSolver {
                     .filter(|s| s.is_active())
                     .count()
                     + self.data.m_eq;
+                // Solved only when the returned point meets the tolerances, whatever ADMM's
+                // own test said.
                 let accurate = self.classify(&res);
-                if rep.status == SolveStatus::Solved {
-                    // Converged to ADMM's own tolerances.
-                    if accurate == SolveStatus::NumericalError {
-                        SolveStatus::SolvedInaccurate
-                    } else {
-                        SolveStatus::Solved
-                    }
-                } else if accurate.is_usable() {
-                    SolveStatus::SolvedInaccurate
+                if accurate.is_usable() {
+                    accurate
                 } else {
-                    self.write_unusable(arch, info, true);
-                    rep.status
+                    self.write_unusable(arch, info, Iterate::Admm);
+                    if rep.status == SolveStatus::Solved {
+                        SolveStatus::NumericalError
+                    } else {
+                        rep.status
+                    }
+                }
+            }
+            st @ (SolveStatus::PrimalInfeasible | SolveStatus::DualInfeasible) => {
+                let holds = self.admm_certificate_holds(arch, st);
+                self.write_unusable(arch, info, Iterate::Admm);
+                if holds {
+                    st
+                } else {
+                    SolveStatus::NumericalError
                 }
             }
             st => {
-                self.write_unusable(arch, info, true);
+                self.write_unusable(arch, info, Iterate::Admm);
                 st
             }
+        }
+    }
+
+    /// [`Self::run_ipm`] compiled for the detected instruction set as a unit of its own (it is
+    /// off the controller's path and would otherwise be inlined into `solve`).
+    #[inline(never)]
+    fn run_ipm_dispatched(&mut self, deadline: Option<Instant>, info: &mut SolveInfo) -> SolveStatus {
+        let isa = self.isa;
+        let this = self;
+        dispatch!(isa, (this: &mut QpSolver, deadline: Option<Instant>, info: &mut SolveInfo) -> SolveStatus, |arch| {
+            this.run_ipm(arch, deadline, info)
+        })
+    }
+
+    /// The interior-point method; its point when it meets the tolerances, else the active-set
+    /// polish from the active set its multipliers imply, else its point if usable.
+    #[inline(always)]
+    fn run_ipm<A: Arch>(
+        &mut self,
+        arch: A,
+        deadline: Option<Instant>,
+        info: &mut SolveInfo,
+    ) -> SolveStatus {
+        let e = self.settings.eps;
+        let tgt = ipm::Targets {
+            primal: e.primal_abs + e.primal_rel * self.data.rhs_scale(),
+            eps: e,
+        };
+        let rep = ipm::solve(
+            arch,
+            &self.data,
+            &mut self.ipm,
+            tgt,
+            self.settings.ipm_max_iter,
+            deadline,
+        );
+        info.ipm_iterations = rep.iterations;
+        info.method = QpMethod::InteriorPoint;
+        if !crate::problem::all_finite(&self.ipm.x) {
+            self.write_unusable(arch, info, Iterate::InteriorPoint);
+            return SolveStatus::NumericalError;
+        }
+        self.write_ipm();
+        let res = self.residuals(arch, None);
+        let own = self.classify(&res);
+        if own == SolveStatus::Solved {
+            self.set_residuals(info, &res);
+            info.active_constraints = self.count_active();
+            return own;
+        }
+        if rep.status != SolveStatus::TimeLimit {
+            self.guess_from_ipm();
+            let mut budget = Budget {
+                iter: 0,
+                max: self.settings.max_iter,
+                deadline,
+            };
+            let polish = active_set::solve(
+                arch,
+                &self.data,
+                &self.factor,
+                &self.settings,
+                &mut self.asw,
+                &mut budget,
+            );
+            info.iterations += budget.iter;
+            if polish.status == SolveStatus::Solved {
+                let st = self.finish_active_set(arch, polish.max_viol, info);
+                if st == SolveStatus::Solved {
+                    info.polished = true;
+                    return st;
+                }
+            }
+        }
+        if own.is_usable() {
+            self.write_ipm();
+            let res = self.residuals(arch, None);
+            self.set_residuals(info, &res);
+            info.active_constraints = self.count_active();
+            return self.classify(&res);
+        }
+        self.write_unusable(arch, info, Iterate::InteriorPoint);
+        match rep.status {
+            SolveStatus::Solved => SolveStatus::NumericalError,
+            st => st,
+        }
+    }
+
+    fn count_active(&self) -> usize {
+        self.out.state.iter().filter(|s| s.is_active()).count()
+    }
+
+    /// The interior point's iterate as the output (multipliers in the solver's sign).
+    fn write_ipm(&mut self) {
+        let (d, w, o) = (&self.data, &self.ipm, &mut self.out);
+        o.all_dirty = true;
+        o.x.copy_from_slice(&w.x);
+        for idx in 0..d.n_con() {
+            let y = w.multiplier(d, idx);
+            o.y[idx] = y;
+            o.state[idx] = match d.kind(idx) {
+                Kind::Equality => ConstraintState::Equality,
+                Kind::Free | Kind::Zero => ConstraintState::Inactive,
+                _ => match w.active_side(d, idx) {
+                    s if s > 0.0 => ConstraintState::AtUpper,
+                    s if s < 0.0 => ConstraintState::AtLower,
+                    _ => ConstraintState::Inactive,
+                },
+            };
+        }
+    }
+
+    /// The active set the interior point's multipliers imply, as the next active-set guess.
+    fn guess_from_ipm(&mut self) {
+        let (d, w) = (&self.data, &self.ipm);
+        self.asw.warm_len = 0;
+        for idx in d.m_eq..d.n_con() {
+            let side = w.active_side(d, idx);
+            if side != 0.0 && d.kind(idx) != Kind::Equality {
+                self.asw.push_guess(idx, side, w.multiplier(d, idx).abs());
+            }
+        }
+        self.asw.guess_pending = true;
+        self.asw.x_prox.copy_from_slice(&w.x);
+        self.asw.have_x = true;
+    }
+
+    /// Whether the active set's Farkas multipliers (in `asw.cert`) prove infeasibility.
+    fn active_set_certificate_holds<A: Arch>(&mut self, arch: A) -> bool {
+        crate::certificate::is_farkas_certificate(
+            arch,
+            &self.data,
+            &self.settings,
+            &self.asw.cert,
+            &mut self.hx,
+        )
+    }
+
+    /// Whether ADMM's infeasibility report (`st`) comes with a certificate that holds:
+    /// the Farkas test on its $\delta y$, or the unbounded-ray test on its $\delta x$.
+    fn admm_certificate_holds<A: Arch>(&mut self, arch: A, st: SolveStatus) -> bool {
+        match st {
+            SolveStatus::PrimalInfeasible => {
+                self.admm.primal_certificate(&mut self.asw.cert);
+                crate::certificate::is_farkas_certificate(
+                    arch,
+                    &self.data,
+                    &self.settings,
+                    &self.asw.cert,
+                    &mut self.hx,
+                )
+            }
+            SolveStatus::DualInfeasible => {
+                self.r.copy_from_slice(self.admm.dual_certificate());
+                active_set::is_unbounded_ray(arch, &self.data, &self.r, &mut self.hx)
+            }
+            _ => true,
         }
     }
 

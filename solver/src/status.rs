@@ -11,14 +11,20 @@ pub enum SolveStatus {
     /// `solve` has not run since set-up or since the last `update_*` call.
     #[default]
     Unsolved,
-    /// Solved to the tolerances in [`QpSettings`](crate::QpSettings).
+    /// The returned $x$ and multipliers meet [`QpSettings::eps`](crate::QpSettings::eps): the
+    /// primal residual, the dual residual and the duality gap, each checked on the returned
+    /// numbers before `solve` returns, whichever method produced them.
     Solved,
-    /// A solution was found, but a KKT residual is above the requested tolerance (still below
-    /// [`QpSettings::inaccurate_tol`](crate::QpSettings::inaccurate_tol)).
+    /// A solution was found, but a residual is above [`QpSettings::eps`](crate::QpSettings::eps)
+    /// (each still within [`QpSettings::inaccurate_tol`](crate::QpSettings::inaccurate_tol)
+    /// $\cdot (1 + \text{scale})$).
     SolvedInaccurate,
-    /// The constraints cannot all hold (a Farkas certificate was found).
+    /// The constraints cannot all hold: a Farkas certificate was found and checked (no point
+    /// can meet the primal tolerance; see the `certificate` module).
     PrimalInfeasible,
-    /// The objective is unbounded below on the feasible set (only possible when $H$ is singular).
+    /// The objective is unbounded below on the feasible set (only possible when $H$ is
+    /// singular): a ray with $Hd \approx 0$, $g^\top d < 0$ that every constraint allows was
+    /// found and checked.
     DualInfeasible,
     /// The iteration cap was reached (active set, and ADMM if it ran as the fall-back).
     MaxIterations,
@@ -100,8 +106,8 @@ pub enum UpdateError {
         /// Column of the offending entry.
         col: usize,
     },
-    /// $H$ has an eigenvalue below $-\varepsilon_{\mathrm{prox}}$ (not positive semidefinite
-    /// within tolerance): the Cholesky factorisation of $H + \varepsilon I$ failed at `pivot`.
+    /// $H$ is not positive semidefinite within [`QpSettings::psd_tol`](crate::QpSettings::psd_tol):
+    /// the Cholesky factorisation of $H + \varepsilon I$ failed at `pivot`.
     #[error("`h` is not positive semidefinite (factorisation failed at pivot {pivot})")]
     NotPositiveSemidefinite {
         /// Column where the factorisation failed.

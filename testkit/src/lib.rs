@@ -8,7 +8,9 @@
 //!   $\min \tfrac12 x^\top H x + g^\top x$ s.t. $A_{eq} x = b_{eq}$, $lo \le C x \le hi$,
 //!   $lb \le x \le ub$, with row builders and its objective;
 //! - [`clarabel`]: the independent reference, any [`hylo_solver::QpProblem`] solved by clarabel
-//!   (an interior-point solver) at tolerances of 1e-10.
+//!   (an interior-point solver) at tolerances of 1e-10;
+//! - [`maros_meszaros`]: the dense Maros–Meszaros set read into the solver's form, and
+//!   qpbenchmark's scoring of a solution.
 //!
 //! Dev-only (`publish = false`): it is a dev-dependency of the crates it tests and never part of
 //! the core's build.
@@ -16,6 +18,7 @@
 
 pub mod alloc;
 pub mod clarabel;
+pub mod maros_meszaros;
 pub mod qp;
 
 pub use alloc::{allocations_during, CountingAllocator};

@@ -65,7 +65,8 @@ impl HessianFactor {
 
     /// Factorises the symmetric `h` (column-major `n×n`, lower triangle used): without a
     /// proximal term if every pivot is above `pd_tol·s`, else $H + \varepsilon I$ with
-    /// $\varepsilon$ = `prox_eps·s`, $s = \max(1, \max_i H_{ii})$. On error nothing changes.
+    /// $\varepsilon$ = `prox_eps·s` (raised tenfold up to `psd_tol·s` while that fails),
+    /// $s = \max(1, \max_i H_{ii})$. On error nothing changes.
     ///
     /// # Errors
     /// [`UpdateError::NotPositiveSemidefinite`] when $H + \varepsilon I$ is not positive
@@ -89,17 +90,27 @@ impl HessianFactor {
         ) {
             Ok(_) => 0.0,
             Err(_) => {
-                let eps = s.prox_eps * scale;
-                self.load(h, eps);
-                cholesky_in_place(
-                    arch,
-                    &mut self.l_next,
-                    n,
-                    &mut self.inv_diag_next,
-                    1e-3 * eps,
-                )
-                .map_err(|e| UpdateError::NotPositiveSemidefinite { pivot: e.index })?;
-                eps
+                // H + εI with ε = prox_eps·s, raised tenfold up to psd_tol·s while the
+                // factorisation fails (a numerically semidefinite H with a slightly negative
+                // eigenvalue).
+                let mut eps = s.prox_eps * scale;
+                let limit = s.psd_tol.max(s.prox_eps) * scale;
+                loop {
+                    self.load(h, eps);
+                    match cholesky_in_place(
+                        arch,
+                        &mut self.l_next,
+                        n,
+                        &mut self.inv_diag_next,
+                        1e-3 * eps,
+                    ) {
+                        Ok(_) => break eps,
+                        Err(e) if eps * 10.0 > limit * (1.0 + 1e-12) => {
+                            return Err(UpdateError::NotPositiveSemidefinite { pivot: e.index });
+                        }
+                        Err(_) => eps *= 10.0,
+                    }
+                }
             }
         };
         std::mem::swap(&mut self.l, &mut self.l_next);

@@ -81,6 +81,9 @@ pub(crate) struct ActiveSetWorkspace {
     /// [`ProblemData::kind_epoch`] when the working set's sides were last checked against the
     /// constraint kinds (a warm solve skips the check while it is unchanged).
     pub kind_epoch: u64,
+    /// After a `PrimalInfeasible` report: the Farkas multipliers that prove it, by constraint
+    /// index (checked by the caller, [`crate::certificate`]).
+    pub cert: AVec,
 }
 
 impl ActiveSetWorkspace {
@@ -105,6 +108,7 @@ impl ActiveSetWorkspace {
             warm_len: 0,
             have_x: false,
             kind_epoch: u64::MAX,
+            cert: AVec::filled(0.0, n_con),
         }
     }
 
@@ -138,22 +142,39 @@ enum Ldp {
     Numerical,
 }
 
-/// Zero rows whose bounds exclude zero make the problem infeasible before anything else.
-fn trivially_infeasible(d: &ProblemData, s: &QpSettings) -> bool {
+/// Zero rows whose bounds exclude zero make the problem infeasible before anything else (the
+/// certificate, in `cert`, is that row alone).
+fn trivially_infeasible(d: &ProblemData, s: &QpSettings, cert: &mut [f64]) -> bool {
     if d.n_zero_rows == 0 {
         return false;
     }
     for i in 0..d.m_eq {
         if d.eq_kind[i] == Kind::Zero && d.b_eq()[i].abs() > s.primal_tol {
+            cert.fill(0.0);
+            cert[i] = -d.b_eq()[i].signum();
             return true;
         }
     }
     for i in 0..d.m {
         if d.ineq_kind[i] == Kind::Zero && (d.lo()[i] > s.primal_tol || d.hi()[i] < -s.primal_tol) {
+            cert.fill(0.0);
+            cert[d.m_eq + i] = if d.lo()[i] > s.primal_tol { -1.0 } else { 1.0 };
             return true;
         }
     }
     false
+}
+
+/// The Farkas multipliers of a dependent constraint `idx` (side `sign`) that must enter while
+/// no working-set multiplier blocks the null direction $p$: $y_{idx} = s$, $y_{W_i} = s_i p_i$
+/// ($M̃_W^\top p = -m̃_j$ is $A^\top y = 0$).
+fn record_certificate(w: &WorkingSet, idx: usize, sign: f64, cert: &mut [f64]) {
+    cert.fill(0.0);
+    for i in 0..w.k {
+        let p = if w.fixed[i] { w.p[i] } else { w.p[i].max(0.0) };
+        cert[w.con[i]] = w.sign[i] * p;
+    }
+    cert[idx] = sign;
 }
 
 /// Adds equality `idx` if it is independent of the working set (else it is redundant).
@@ -678,6 +699,7 @@ fn ldp<A: Arch>(
                 }
             }
             if blk == NONE {
+                record_certificate(ws, idx, sign, &mut w.cert);
                 ws.give_slot(slot);
                 return Ldp::Infeasible;
             }
@@ -732,7 +754,7 @@ fn load_linear_term<A: Arch>(
 /// Does `dir` certify unboundedness: $H\,dir \approx 0$, $g^\top dir < 0$, and $dir$ a
 /// recession direction of every constraint?
 #[inline(always)]
-fn is_unbounded_ray<A: Arch>(arch: A, d: &ProblemData, dir: &[f64], hd: &mut [f64]) -> bool {
+pub(crate) fn is_unbounded_ray<A: Arch>(arch: A, d: &ProblemData, dir: &[f64], hd: &mut [f64]) -> bool {
     let n = d.n;
     let dn = norm_inf(dir);
     if !(dn > 0.0) {
@@ -782,7 +804,7 @@ pub(crate) fn solve<A: Arch>(
     budget: &mut Budget,
 ) -> Report {
     let mut rep = Report::default();
-    if trivially_infeasible(d, s) {
+    if trivially_infeasible(d, s, &mut w.cert) {
         rep.status = SolveStatus::PrimalInfeasible;
         return rep;
     }
@@ -824,7 +846,7 @@ pub(crate) fn solve<A: Arch>(
             w.dx_prev[j] = dx;
         }
         // A decade below the tolerance, so that the refined residual lands well inside it.
-        if eps * step <= 0.1 * s.stationarity_tol * gscale {
+        if eps * step <= 0.1 * s.dual_target(gscale) {
             // x_prox stays the centre of the last subproblem (the refinement needs it).
             break;
         }

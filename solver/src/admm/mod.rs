@@ -159,6 +159,20 @@ impl AdmmWorkspace {
         self.kkt_valid
     }
 
+    /// After a `PrimalInfeasible` report: the multiplier step $\delta y$ that certifies it, by
+    /// constraint index (equality rows, rows of $C$, bounds) into `out`.
+    pub(crate) fn primal_certificate(&self, out: &mut [f64]) {
+        let (me, m) = (self.y_prev_eq.len(), self.y_prev_c.len());
+        out[..me].copy_from_slice(&self.y_prev_eq);
+        out[me..me + m].copy_from_slice(&self.y_prev_c);
+        out[me + m..].copy_from_slice(&self.y_prev_b);
+    }
+
+    /// After a `DualInfeasible` report: the step $\delta x$ that certifies it.
+    pub(crate) fn dual_certificate(&self) -> &[f64] {
+        &self.x_prev
+    }
+
     /// Starts from `x` and the given multipliers (missing ones zero).
     pub(crate) fn set_warm(&mut self, x: &[f64], y_eq: &[f64], y_c: &[f64], y_b: &[f64]) {
         self.x.copy_from_slice(x);

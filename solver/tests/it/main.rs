@@ -10,6 +10,7 @@ mod against_clarabel;
 mod constraints;
 mod dims;
 mod kernels;
+mod maros_meszaros;
 mod no_alloc;
 mod update;
 mod warm_start;
