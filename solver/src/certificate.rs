@@ -6,7 +6,8 @@
 //!   $\sum_i y_i (a_i^\top x - b_i(y_i)) = (A^\top y)^\top x - \sigma$, each term at most
 //!   $|y_i|$ times the violation of row $i$: with $A^\top y = 0$ every $x$ violates some
 //!   constraint by at least $|\sigma| / \|y\|_1$. The certificate is accepted when
-//!   $\|A^\top y\|_\infty \le 10^{-9} \|y\|_\infty \max(1, \max|A_{ij}|)$ and that lower bound
+//!   $\|A^\top y\|_\infty \le \epsilon \|y\|_\infty \max(1, \max|A_{ij}|)$ ($\epsilon = 10^{-9}$
+//!   for the active set, ADMM's `eps_prim_inf` for ADMM) and that lower bound
 //!   exceeds the primal acceptance tolerance ([`Tolerances`](crate::Tolerances)): then no point
 //!   can be reported solved.
 //! * Dual infeasibility (an unbounded ray): [`crate::active_set::is_unbounded_ray`].
@@ -16,7 +17,9 @@ use crate::problem::ProblemData;
 use crate::settings::QpSettings;
 
 /// Whether `y` (length $m_{eq} + m + n$, by constraint index) certifies that no point meets
-/// the primal tolerance. `aty` is scratch of length $n$.
+/// the primal tolerance, with $\|A^\top y\|_\infty \le$ `aty_rel` $\|y\|_\infty
+/// \max(1, \max|A_{ij}|)$ (`1e-9` for the active set's exact direction, ADMM's
+/// `eps_prim_inf` for its iterate difference). `aty` is scratch of length $n$.
 #[inline(always)]
 pub(crate) fn is_farkas_certificate<A: Arch>(
     arch: A,
@@ -24,6 +27,7 @@ pub(crate) fn is_farkas_certificate<A: Arch>(
     s: &QpSettings,
     y: &[f64],
     aty: &mut [f64],
+    aty_rel: f64,
 ) -> bool {
     let n = d.n;
     let (m_eq, m) = (d.m_eq, d.m);
@@ -61,7 +65,7 @@ pub(crate) fn is_farkas_certificate<A: Arch>(
             axpy(arch, y[m_eq + i], row, aty);
         }
     }
-    if !(norm_inf(aty) <= 1e-9 * y_inf * a_max) {
+    if !(norm_inf(aty) <= aty_rel * y_inf * a_max) {
         return false;
     }
     let tol = s.eps.primal_abs + s.eps.primal_rel * d.rhs_scale();

@@ -1229,6 +1229,7 @@ impl QpSolver {
             &self.settings,
             &self.asw.cert,
             &mut self.hx,
+            1e-9,
         )
     }
 
@@ -1244,6 +1245,7 @@ impl QpSolver {
                     &self.settings,
                     &self.asw.cert,
                     &mut self.hx,
+                    self.settings.admm.eps_prim_inf,
                 )
             }
             SolveStatus::DualInfeasible => {

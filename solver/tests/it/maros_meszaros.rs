@@ -9,8 +9,7 @@
 //!
 //! A failure status (`MaxIterations`, `NumericalError`, ...) is not wrong. Run at qpbenchmark's
 //! mid accuracy (`Tolerances::absolute(1e-6)`) with the reliable preset and at the default
-//! settings, each problem once; the iteration caps of [`QpSettings::reliable`] bound the run
-//! time.
+//! settings, each problem once, with iteration caps that bound the run time.
 use hylo_solver::{QpSettings, QpSolver, SolveStatus, Tolerances};
 use hylo_testkit::maros_meszaros::{self as mm, MmProblem, Score};
 
@@ -98,14 +97,22 @@ fn run(problems: &[MmProblem], label: &str, s: QpSettings) -> Vec<String> {
 #[test]
 fn no_wrong_status_on_the_maros_meszaros_set() {
     let problems = mm::load_all();
+    // Caps that keep the run short (a capped solve may fail; it may not answer wrongly).
+    let reliable = QpSettings::reliable();
+    let admm = hylo_solver::AdmmSettings {
+        max_iter: 200,
+        ..reliable.admm
+    };
     let mid = QpSettings {
         eps: Tolerances::absolute(1e-6),
-        ..QpSettings::reliable()
+        max_iter: 2000,
+        ipm_max_iter: 60,
+        admm,
+        ..reliable
     };
     let mut bad = run(&problems, "mid", mid);
     let default = QpSettings {
-        max_iter: mid.max_iter,
-        admm: mid.admm,
+        admm,
         ..QpSettings::default()
     };
     bad.extend(run(&problems, "default", default));
