@@ -57,8 +57,9 @@ pub struct QpSettings {
     /// The PSD tolerance: when $H + \varepsilon I$ is not positive definite, $\varepsilon$ is
     /// raised tenfold up to `psd_tol` $\cdot s$, and $H$ is refused if that fails too (an
     /// eigenvalue below about $-$`psd_tol`$\cdot s$). The proximal rounds then converge to a
-    /// KKT point, whose residuals are checked as always. Default `1e-6` (= `prox_eps`: no
-    /// raise); [`QpSettings::reliable`]: `1e-4`.
+    /// KKT point, whose residuals are checked as always. Default `1e-4` (a numerically
+    /// semidefinite $H$, smallest eigenvalue $-10^{-5}$ relative, is accepted; a clearly
+    /// indefinite one refused).
     pub psd_tol: f64,
     /// $H$ counts as strictly convex (no proximal term) when every Cholesky pivot is above
     /// `pd_tol` $\cdot s$. Default `1e-10`.
@@ -95,7 +96,7 @@ impl Default for QpSettings {
             multiplier_tol: 1e-12,
             singular_tol: 1e-11,
             prox_eps: 1e-6,
-            psd_tol: 1e-6,
+            psd_tol: 1e-4,
             pd_tol: 1e-10,
             symmetry_tol: 1e-9,
             eps: Tolerances::default(),
@@ -250,7 +251,6 @@ impl QpSettings {
     pub fn reliable() -> Self {
         Self {
             fallback_to_ipm: true,
-            psd_tol: 1e-4,
             max_iter: 10_000,
             admm: AdmmSettings {
                 max_iter: 10_000,

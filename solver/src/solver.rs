@@ -9,10 +9,17 @@ use crate::linalg::aligned::AVec;
 use crate::linalg::{dispatch, Arch, Isa};
 use crate::problem::{check_finite, check_len, Kind, ProblemData, QpDims, QpProblem};
 use crate::residuals::{kkt_residuals, Residuals};
-use crate::settings::{QpMethod, QpSettings};
+use crate::settings::{QpMethod, QpSettings, Tolerances};
 use crate::solution::{ConstraintState, Solution};
 use crate::status::{SettingsError, SetupError, SolveStatus, UpdateError};
 use std::time::Instant;
+
+/// The rounding uncertainty of the duality gap, relative to its largest term (a few tens of
+/// ulps: the terms are sums over every row and column).
+const GAP_ROUNDING: f64 = 32.0 * f64::EPSILON;
+
+/// The interior point's own targets as a fraction of the tolerances.
+const IPM_TARGET_FRACTION: f64 = 0.1;
 
 /// Which method's iterate a failed solve returns.
 #[derive(Clone, Copy)]
@@ -51,6 +58,47 @@ struct Output {
     touched: Vec<usize>,
     n_touched: usize,
     all_dirty: bool,
+}
+
+/// The active set's answer kept while the interior point of the reliable preset looks for a
+/// better one (a `SolvedInaccurate` point, or an infeasibility certificate's iterate), so that
+/// the fall-back never makes the answer worse.
+#[derive(Clone, Debug)]
+struct KeptAnswer {
+    x: AVec,
+    y: AVec,
+    state: Vec<ConstraintState>,
+    info: SolveInfo,
+}
+
+impl KeptAnswer {
+    fn new(d: QpDims) -> Self {
+        let n_con = d.m_eq + d.m + d.n;
+        Self {
+            x: AVec::filled(0.0, d.n),
+            y: AVec::filled(0.0, n_con),
+            state: vec![ConstraintState::Inactive; n_con],
+            info: SolveInfo::default(),
+        }
+    }
+
+    fn keep(&mut self, o: &Output, info: &SolveInfo) {
+        self.x.copy_from_slice(&o.x);
+        self.y.copy_from_slice(&o.y);
+        self.state.copy_from_slice(&o.state);
+        self.info = *info;
+    }
+
+    /// Puts the kept answer back (the fall-back's iteration count stays in `info`).
+    fn restore(&self, o: &mut Output, info: &mut SolveInfo) {
+        o.x.copy_from_slice(&self.x);
+        o.y.copy_from_slice(&self.y);
+        o.state.copy_from_slice(&self.state);
+        o.all_dirty = true;
+        let ipm_iterations = info.ipm_iterations;
+        *info = self.info;
+        info.ipm_iterations = ipm_iterations;
+    }
 }
 
 impl Output {
@@ -159,6 +207,7 @@ pub struct QpSolver {
     admm: AdmmWorkspace,
     ipm: IpmWorkspace,
     out: Output,
+    kept: KeptAnswer,
     info: SolveInfo,
     hx: AVec,
     r: AVec,
@@ -246,6 +295,7 @@ impl QpSolver {
             admm: AdmmWorkspace::new(dims.n, dims.m_eq, dims.m),
             ipm: IpmWorkspace::new(dims.n, n_con),
             out: Output::new(dims),
+            kept: KeptAnswer::new(dims),
             info: SolveInfo::default(),
             hx: AVec::filled(0.0, dims.n),
             r: AVec::filled(0.0, dims.n),
@@ -685,10 +735,11 @@ impl QpSolver {
                 let fallback = st.is_failure() && st != SolveStatus::TimeLimit;
                 let as_status = st;
                 let mut st = st;
-                if fallback && self.settings.fallback_to_ipm {
-                    info.active_set_status = st;
-                    info.fallback_used = true;
-                    st = self.run_ipm_dispatched(deadline, &mut info);
+                if self.settings.fallback_to_ipm
+                    && st != SolveStatus::Solved
+                    && st != SolveStatus::TimeLimit
+                {
+                    st = self.ipm_after_active_set(st, deadline, &mut info);
                 }
                 if fallback
                     && st.is_failure()
@@ -853,7 +904,9 @@ impl QpSolver {
         if !(res.dual <= da) && !(dr > 0.0 && res.dual <= da + dr * self.dual_scale()) {
             return false;
         }
-        let gap = res.gap();
+        // The gap is a sum of terms up to `gap_scale` in size: rounding alone makes it
+        // uncertain by a few ulps of that, so it must meet the tolerance with that margin.
+        let gap = res.gap() + GAP_ROUNDING * res.gap_scale();
         gap <= ga || (gr > 0.0 && gap <= ga + gr * res.gap_scale())
     }
 
@@ -1097,10 +1150,47 @@ impl QpSolver {
         }
     }
 
+    /// The reliable preset's second opinion on an active-set answer that is not `Solved`
+    /// (`st`): the interior point, whose answer is taken when it is `Solved` or when the
+    /// active set had none; otherwise the active set's answer (an inaccurate point, or a
+    /// checked infeasibility certificate) stands.
+    fn ipm_after_active_set(
+        &mut self,
+        st: SolveStatus,
+        deadline: Option<Instant>,
+        info: &mut SolveInfo,
+    ) -> SolveStatus {
+        let infeasible = matches!(
+            st,
+            SolveStatus::PrimalInfeasible | SolveStatus::DualInfeasible
+        );
+        if infeasible {
+            self.unusable_phase(info, Iterate::ActiveSet);
+        }
+        let keep = infeasible || st == SolveStatus::SolvedInaccurate;
+        if keep {
+            self.kept.keep(&self.out, info);
+        }
+        info.active_set_status = st;
+        info.fallback_used = true;
+        let ipm = self.run_ipm_dispatched(deadline, info);
+        if ipm == SolveStatus::Solved || !keep {
+            return ipm;
+        }
+        self.kept.restore(&mut self.out, info);
+        info.active_set_status = st;
+        info.fallback_used = true;
+        st
+    }
+
     /// [`Self::run_ipm`] compiled for the detected instruction set as a unit of its own (it is
     /// off the controller's path and would otherwise be inlined into `solve`).
     #[inline(never)]
-    fn run_ipm_dispatched(&mut self, deadline: Option<Instant>, info: &mut SolveInfo) -> SolveStatus {
+    fn run_ipm_dispatched(
+        &mut self,
+        deadline: Option<Instant>,
+        info: &mut SolveInfo,
+    ) -> SolveStatus {
         let isa = self.isa;
         let this = self;
         dispatch!(isa, (this: &mut QpSolver, deadline: Option<Instant>, info: &mut SolveInfo) -> SolveStatus, |arch| {
@@ -1117,10 +1207,21 @@ impl QpSolver {
         deadline: Option<Instant>,
         info: &mut SolveInfo,
     ) -> SolveStatus {
+        // The interior point aims below the tolerances, so that its point still meets them
+        // when the final check recomputes the residuals (and the gap with its rounding margin).
         let e = self.settings.eps;
+        let f = IPM_TARGET_FRACTION;
+        let eps = Tolerances {
+            primal_abs: f * e.primal_abs,
+            primal_rel: f * e.primal_rel,
+            dual_abs: f * e.dual_abs,
+            dual_rel: f * e.dual_rel,
+            gap_abs: f * e.gap_abs,
+            gap_rel: f * e.gap_rel,
+        };
         let tgt = ipm::Targets {
-            primal: e.primal_abs + e.primal_rel * self.data.rhs_scale(),
-            eps: e,
+            primal: eps.primal_abs + eps.primal_rel * self.data.rhs_scale(),
+            eps,
         };
         let rep = ipm::solve(
             arch,
@@ -1146,9 +1247,11 @@ impl QpSolver {
         }
         if rep.status != SolveStatus::TimeLimit {
             self.guess_from_ipm();
+            // From the interior point's active set a polish needs few changes; one that
+            // wanders is not a polish.
             let mut budget = Budget {
                 iter: 0,
-                max: self.settings.max_iter,
+                max: self.settings.max_iter.min(self.data.n_con() + self.data.n),
                 deadline,
             };
             let polish = active_set::solve(
@@ -1230,6 +1333,7 @@ impl QpSolver {
             &self.asw.cert,
             &mut self.hx,
             1e-9,
+            true,
         )
     }
 
@@ -1246,6 +1350,7 @@ impl QpSolver {
                     &self.asw.cert,
                     &mut self.hx,
                     self.settings.admm.eps_prim_inf,
+                    false,
                 )
             }
             SolveStatus::DualInfeasible => {

@@ -199,7 +199,8 @@ impl MmProblem {
     pub fn score_parts(&self, x: &[f64], y_eq: &[f64], y: &[f64], y_b: &[f64]) -> Score {
         let n = self.n;
         let (me, m) = (self.b_eq.len(), self.lo.len());
-        let row = |a: &[f64], k: usize, i: usize| -> f64 { (0..n).map(|j| a[j * k + i] * x[j]).sum() };
+        let row =
+            |a: &[f64], k: usize, i: usize| -> f64 { (0..n).map(|j| a[j * k + i] * x[j]).sum() };
         let mut primal = 0.0f64;
         let mut side = 0.0f64; // hᵀz + bᵀy + bound terms
         let mut bad = false;
@@ -248,7 +249,10 @@ impl MmProblem {
                 aty += self.c[j * m + i] * y[i];
             }
             dual = dual.max((hxj + self.g[j] + aty).abs());
-            dual_scale = dual_scale.max(hxj.abs()).max(self.g[j].abs()).max(aty.abs());
+            dual_scale = dual_scale
+                .max(hxj.abs())
+                .max(self.g[j].abs())
+                .max(aty.abs());
         }
         let primal_scale = self
             .b_eq

@@ -754,7 +754,12 @@ fn load_linear_term<A: Arch>(
 /// Does `dir` certify unboundedness: $H\,dir \approx 0$, $g^\top dir < 0$, and $dir$ a
 /// recession direction of every constraint?
 #[inline(always)]
-pub(crate) fn is_unbounded_ray<A: Arch>(arch: A, d: &ProblemData, dir: &[f64], hd: &mut [f64]) -> bool {
+pub(crate) fn is_unbounded_ray<A: Arch>(
+    arch: A,
+    d: &ProblemData,
+    dir: &[f64],
+    hd: &mut [f64],
+) -> bool {
     let n = d.n;
     let dn = norm_inf(dir);
     if !(dn > 0.0) {

@@ -20,7 +20,11 @@ fn wrong(s: &QpSettings, st: SolveStatus, sc: &Score, finite: bool) -> Option<St
         return Some("non-finite solution".into());
     }
     let solved_limits = [
-        ("primal", sc.primal, e.primal_abs + e.primal_rel * sc.primal_scale),
+        (
+            "primal",
+            sc.primal,
+            e.primal_abs + e.primal_rel * sc.primal_scale,
+        ),
         ("dual", sc.dual, e.dual_abs + e.dual_rel * sc.dual_scale),
         ("gap", sc.gap, e.gap_abs + e.gap_rel * sc.gap_scale),
     ];

@@ -6,9 +6,10 @@
 //! with a shift of 10 s and a failure counted as 1000 s.
 //!
 //! Run from the workspace root: `cargo bench --bench maros_meszaros` (`-- --default` for the
-//! default settings instead of the reliable preset, `-- --repeat N` for the best of N runs).
-use hylo_testkit::maros_meszaros as mm;
+//! default settings instead of the reliable preset, `-- --repeat N` for the best of N runs,
+//! `-- --ipm` for the interior point first, `-- --only NAME`, `-- --accuracy low|mid|high`).
 use hylo_solver::{QpSettings, QpSolver, SolveStatus, Tolerances};
+use hylo_testkit::maros_meszaros as mm;
 use std::time::{Duration, Instant};
 
 const SHIFT_S: f64 = 10.0;
@@ -16,6 +17,8 @@ const FAILURE_S: f64 = 1000.0;
 
 struct Run {
     status: SolveStatus,
+    /// Method of the returned point, active-set status, polish (from `SolveInfo`).
+    how: String,
     score: mm::Score,
     time: Duration,
     success: bool,
@@ -30,8 +33,23 @@ fn solve(p: &mm::MmProblem, s: QpSettings, eps: f64, repeat: usize) -> Run {
                 let st = qp.solve();
                 let time = t0.elapsed();
                 let sc = p.score(&qp.solution());
+                let i = qp.info();
+                let how = format!(
+                    "{:?}{}{} it {}/{}/{}",
+                    i.method,
+                    if i.fallback_used {
+                        format!(" after {:?}", i.active_set_status)
+                    } else {
+                        String::new()
+                    },
+                    if i.polished { " polished" } else { "" },
+                    i.iterations,
+                    i.ipm_iterations,
+                    i.admm_iterations
+                );
                 let r = Run {
                     status: st,
+                    how,
                     score: sc,
                     time,
                     success: st.is_usable() && sc.meets(eps),
@@ -45,6 +63,7 @@ fn solve(p: &mm::MmProblem, s: QpSettings, eps: f64, repeat: usize) -> Run {
         };
         best = Some(Run {
             status,
+            how: String::new(),
             score,
             time: t0.elapsed(),
             success: false,
@@ -93,13 +112,33 @@ fn main() {
         .unwrap_or(1usize)
         .max(1);
     let verbose = args.iter().any(|a| a == "--verbose");
+    let ipm_first = args.iter().any(|a| a == "--ipm");
+    let value = |flag: &str| {
+        args.iter()
+            .position(|a| a == flag)
+            .and_then(|i| args.get(i + 1))
+            .cloned()
+    };
+    let only = value("--only");
+    let accuracy = value("--accuracy");
     // `cargo bench` passes `--bench`; any other filter is ignored (one benchmark here).
     let base = if default {
         QpSettings::default()
     } else {
         QpSettings::reliable()
     };
-    let problems = mm::load_all();
+    let base = if ipm_first {
+        QpSettings {
+            method: hylo_solver::QpMethod::InteriorPoint,
+            ..base
+        }
+    } else {
+        base
+    };
+    let mut problems = mm::load_all();
+    if let Some(name) = &only {
+        problems.retain(|p| &p.name == name);
+    }
     let preset = if default { "default" } else { "reliable" };
     println!(
         "hylo-solver, {preset} settings, on the {} dense Maros–Meszaros problems (best of {repeat})",
@@ -107,10 +146,19 @@ fn main() {
     );
     println!(
         "{:<6} {:>9} {:>9} {:>12} {:>14} {:>12} {:>16}",
-        "accuracy", "success", "small 33", "SGM (s)", "median (us)", "med. 33 (us)", "total time (s)"
+        "accuracy",
+        "success",
+        "small 33",
+        "SGM (s)",
+        "median (us)",
+        "med. 33 (us)",
+        "total time (s)"
     );
     let mut failures = Vec::new();
     for (label, eps) in [("low", 1e-3), ("mid", 1e-6), ("high", 1e-9)] {
+        if accuracy.as_ref().is_some_and(|a| a != label) {
+            continue;
+        }
         let s = QpSettings {
             eps: Tolerances::absolute(eps),
             ..base
@@ -123,7 +171,12 @@ fn main() {
         let ok_small = small.iter().filter(|&&i| runs[i].success).count();
         let total: f64 = runs.iter().map(|r| r.time.as_secs_f64()).sum();
         let med = median_us(runs.iter().map(|r| r.time.as_secs_f64() * 1e6).collect());
-        let med_small = median_us(small.iter().map(|&i| runs[i].time.as_secs_f64() * 1e6).collect());
+        let med_small = median_us(
+            small
+                .iter()
+                .map(|&i| runs[i].time.as_secs_f64() * 1e6)
+                .collect(),
+        );
         println!(
             "{label:<8} {:>8.1}% {:>8.1}% {:>12.3} {:>14.0} {:>12.0} {:>16.2}",
             100.0 * ok as f64 / runs.len() as f64,
@@ -136,7 +189,7 @@ fn main() {
         for (p, r) in problems.iter().zip(&runs) {
             if verbose || !r.success {
                 failures.push(format!(
-                    "{label:<5} {:<9} n {:>3} rows {:>3} {:<16} primal {:.1e} dual {:.1e} gap {:.1e} {:>10.0} us",
+                    "{label:<5} {:<9} n {:>3} rows {:>3} {:<16} primal {:.1e} dual {:.1e} gap {:.1e} {:>10.0} us  {}",
                     p.name,
                     p.n,
                     p.rows,
@@ -144,7 +197,8 @@ fn main() {
                     r.score.primal,
                     r.score.dual,
                     r.score.gap,
-                    r.time.as_secs_f64() * 1e6
+                    r.time.as_secs_f64() * 1e6,
+                    r.how
                 ));
             }
         }
