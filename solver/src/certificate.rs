@@ -11,6 +11,8 @@
 //!   exceeds the primal acceptance tolerance ([`Tolerances`](crate::Tolerances)): then no point
 //!   can be reported solved.
 //! * Dual infeasibility (an unbounded ray): [`crate::active_set::is_unbounded_ray`].
+// The rows of A and the entries of y are indexed in lockstep, as the formulas are written.
+#![allow(clippy::needless_range_loop)]
 use crate::linalg::vecops::{axpy, norm_inf};
 use crate::linalg::Arch;
 use crate::problem::ProblemData;

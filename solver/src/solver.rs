@@ -898,10 +898,13 @@ impl QpSolver {
     /// its absolute part.
     fn within(&self, res: &Residuals, t: [f64; 6]) -> bool {
         let [pa, pr, da, dr, ga, gr] = t;
-        if !(res.primal <= pa) && !(pr > 0.0 && res.primal <= pa + pr * self.data.rhs_scale()) {
+        let primal_ok =
+            res.primal <= pa || (pr > 0.0 && res.primal <= pa + pr * self.data.rhs_scale());
+        if !primal_ok {
             return false;
         }
-        if !(res.dual <= da) && !(dr > 0.0 && res.dual <= da + dr * self.dual_scale()) {
+        let dual_ok = res.dual <= da || (dr > 0.0 && res.dual <= da + dr * self.dual_scale());
+        if !dual_ok {
             return false;
         }
         // The gap is a sum of terms up to `gap_scale` in size: rounding alone makes it

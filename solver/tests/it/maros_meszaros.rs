@@ -12,6 +12,7 @@
 //! settings, each problem once, with iteration caps that bound the run time.
 use hylo_solver::{QpSettings, QpSolver, SolveStatus, Tolerances};
 use hylo_testkit::maros_meszaros::{self as mm, MmProblem, Score};
+use std::cmp::Ordering;
 
 /// Why `(status, score)` is a wrong answer under `s`, if it is.
 fn wrong(s: &QpSettings, st: SolveStatus, sc: &Score, finite: bool) -> Option<String> {
@@ -37,7 +38,9 @@ fn wrong(s: &QpSettings, st: SolveStatus, sc: &Score, finite: bool) -> Option<St
     let over = |limits: &[(&str, f64, f64); 3]| {
         limits
             .iter()
-            .filter(|(_, v, lim)| !(v <= lim))
+            .filter(|(_, v, lim)| {
+                !matches!(v.partial_cmp(lim), Some(Ordering::Less | Ordering::Equal))
+            })
             .map(|(name, v, lim)| format!("{name} {v:.2e} > {lim:.2e}"))
             .collect::<Vec<_>>()
     };
