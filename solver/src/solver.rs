@@ -837,10 +837,11 @@ impl QpSolver {
         let mut res = self.residuals_active(arch, Some(max_viol));
         let target = self.settings.dual_target(self.data.g_scale);
         let eps = self.factor.eps;
+        let mut st = self.classify(&res);
         for _ in 0..2 {
             let good = res.dual <= target
                 && res.primal <= self.settings.primal_tol
-                && self.classify(&res) == SolveStatus::Solved;
+                && st == SolveStatus::Solved;
             if good || !(res.dual.is_finite() && res.primal.is_finite()) {
                 break;
             }
@@ -855,11 +856,12 @@ impl QpSolver {
             info.refinement_steps += 1;
             self.write_working_set(arch);
             res = self.residuals_active(arch, None);
+            st = self.classify(&res);
         }
         self.asw.x_prox.copy_from_slice(&self.out.x);
         info.active_constraints = self.asw.ws.k;
         self.set_residuals(info, &res);
-        self.classify(&res)
+        st
     }
 
     /// Solved / SolvedInaccurate / NumericalError from the residuals of the solution in
@@ -903,7 +905,16 @@ impl QpSolver {
         if !primal_ok {
             return false;
         }
-        let dual_ok = res.dual <= da || (dr > 0.0 && res.dual <= da + dr * self.dual_scale());
+        // ‖g‖∞ bounds the dual scale from below (g_scale is max(1, ‖g‖∞)): the full scale only
+        // when that is not enough.
+        let g_inf = if self.data.g_scale > 1.0 {
+            self.data.g_scale
+        } else {
+            0.0
+        };
+        let dual_ok = res.dual <= da
+            || (dr > 0.0
+                && (res.dual <= da + dr * g_inf || res.dual <= da + dr * self.dual_scale()));
         if !dual_ok {
             return false;
         }
