@@ -33,9 +33,18 @@
 //!   multipliers; if $H$ and the working rows did not change, from its $L_W D_W L_W^\top$ too, so
 //!   a tick where only $g$ and the bounds move costs a few triangular solves and one scan of the
 //!   constraints.
-//! * **Dense ADMM** ([`QpMethod::Admm`], OSQP's iteration) in the same workspace: the fall-back
-//!   when the active set hits its iteration cap, cycles or meets numerical trouble, polished by
-//!   the active-set method from the active set its multipliers imply.
+//! * **Proximal interior point** ([`QpMethod::InteriorPoint`], PIQP's method, dense) on a
+//!   Ruiz-equilibrated copy: in [`QpSettings::reliable`] it gives a second opinion on every
+//!   active-set answer that is not `Solved` (dependent equalities, degenerate vertices,
+//!   semidefinite or badly scaled problems), and its answer is kept only if it is better.
+//! * **Dense ADMM** ([`QpMethod::Admm`], OSQP's iteration) in the same workspace: the last
+//!   fall-back when the active set hits its iteration cap, cycles or meets numerical trouble,
+//!   polished by the active-set method from the active set its multipliers imply.
+//!
+//! Statuses are decided on the returned point against [`QpSettings::eps`] (absolute and
+//! relative primal, dual and duality-gap tolerances, OSQP's convention), and infeasibility
+//! only with a checked certificate; `docs/solver.md` gives the details and the figures on the
+//! Maros–Meszaros set.
 //!
 //! ## Use
 //!
