@@ -191,7 +191,7 @@ fn main() {
                 failures.push(format!(
                     "{label:<5} {:<9} n {:>3} rows {:>3} {:<16} primal {:.1e} dual {:.1e} gap {:.1e} {:>10.0} us  {}",
                     p.name,
-                    p.n,
+                    p.qp.n,
                     p.rows,
                     format!("{:?}", r.status),
                     r.score.primal,

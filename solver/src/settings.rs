@@ -28,12 +28,14 @@ pub struct QpSettings {
     /// When the active-set method hits its iteration cap, cycles or meets numerical trouble,
     /// run ADMM on the same problem. Default `true`.
     pub fallback_to_admm: bool,
-    /// When the active-set method fails (iteration cap, cycling, numerical trouble, an
-    /// infeasibility certificate that does not hold), run the interior-point method (and
-    /// polish its result with the active set) before any ADMM fall-back. Default `false`
-    /// ([`QpSettings::reliable`]: `true`).
+    /// When the active-set answer is not `Solved` (iteration cap, cycling, numerical trouble,
+    /// a certificate that does not hold, an inaccurate point, a checked certificate), run the
+    /// interior-point method (and polish its result with the active set) before any ADMM
+    /// fall-back; its answer replaces the active set's only if it is `Solved` or the active
+    /// set had none. Default `false` ([`QpSettings::reliable`]: `true`).
     pub fallback_to_ipm: bool,
-    /// Iteration cap of the interior-point method. Default `100`.
+    /// Iteration cap of the interior-point method. Default `100` ([`QpSettings::reliable`]:
+    /// `300`).
     pub ipm_max_iter: usize,
     /// Iteration cap of the active-set method (one iteration adds or removes one constraint),
     /// counted over all proximal rounds. Default `1000`.
@@ -246,11 +248,12 @@ fn positive(name: &'static str, v: f64) -> Result<(), SettingsError> {
 impl QpSettings {
     /// The "reliable" preset, for hard problems off the controller's path (the Maros–Meszaros
     /// set: degenerate, rank-deficient, semidefinite, up to a few hundred variables): higher
-    /// iteration caps and the interior-point fall-back ([`Self::fallback_to_ipm`]). The
-    /// controller keeps [`QpSettings::default`].
+    /// iteration caps (active set and ADMM 10,000, interior point 300) and the interior-point
+    /// fall-back ([`Self::fallback_to_ipm`]). The controller keeps [`QpSettings::default`].
     pub fn reliable() -> Self {
         Self {
             fallback_to_ipm: true,
+            ipm_max_iter: 300,
             max_iter: 10_000,
             admm: AdmmSettings {
                 max_iter: 10_000,

@@ -6,6 +6,7 @@
 #![allow(clippy::needless_range_loop)]
 #![allow(missing_docs)]
 
+use crate::DenseQp;
 use hylo_solver::{QpProblem, Solution};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
@@ -18,18 +19,9 @@ const EQUALITY_GAP: f64 = 1e-10;
 #[derive(Clone, Debug)]
 pub struct MmProblem {
     pub name: String,
-    pub n: usize,
     /// Rows of $A$ in the file (equalities and inequalities).
     pub rows: usize,
-    pub h: Vec<f64>,
-    pub g: Vec<f64>,
-    pub a_eq: Vec<f64>,
-    pub b_eq: Vec<f64>,
-    pub c: Vec<f64>,
-    pub lo: Vec<f64>,
-    pub hi: Vec<f64>,
-    pub lb: Vec<f64>,
-    pub ub: Vec<f64>,
+    pub qp: DenseQp,
 }
 
 /// qpbenchmark's three figures of a solution.
@@ -154,38 +146,30 @@ pub fn load(dir: &Path, name: &str) -> MmProblem {
     };
     MmProblem {
         name: name.to_string(),
-        n,
         rows: m,
-        h,
-        g,
-        a_eq: column_major(&eq_rows),
-        b_eq: eq_rows.iter().map(|&i| u[i]).collect(),
-        c: column_major(&in_rows),
-        lo: in_rows.iter().map(|&i| l[i]).collect(),
-        hi: in_rows.iter().map(|&i| u[i]).collect(),
-        lb,
-        ub,
+        qp: DenseQp {
+            n,
+            h,
+            g,
+            a_eq: column_major(&eq_rows),
+            b_eq: eq_rows.iter().map(|&i| u[i]).collect(),
+            c: column_major(&in_rows),
+            lo: in_rows.iter().map(|&i| l[i]).collect(),
+            hi: in_rows.iter().map(|&i| u[i]).collect(),
+            lb,
+            ub,
+        },
     }
 }
 
 impl MmProblem {
     pub fn problem(&self) -> QpProblem<'_> {
-        QpProblem {
-            h: &self.h,
-            g: &self.g,
-            a_eq: &self.a_eq,
-            b_eq: &self.b_eq,
-            c: &self.c,
-            lo: &self.lo,
-            hi: &self.hi,
-            lb: &self.lb,
-            ub: &self.ub,
-        }
+        self.qp.problem()
     }
 
     /// The size the solver is built for: $n \le 150$ and at most 400 rows of $A$.
     pub fn is_small(&self) -> bool {
-        self.n <= 150 && self.rows <= 400
+        self.qp.n <= 150 && self.rows <= 400
     }
 
     /// qpbenchmark's primal residual, dual residual and duality gap of `(x, y)` (the solver's
@@ -197,8 +181,9 @@ impl MmProblem {
     }
 
     pub fn score_parts(&self, x: &[f64], y_eq: &[f64], y: &[f64], y_b: &[f64]) -> Score {
-        let n = self.n;
-        let (me, m) = (self.b_eq.len(), self.lo.len());
+        let q = &self.qp;
+        let n = q.n;
+        let (me, m) = (q.b_eq.len(), q.lo.len());
         let row =
             |a: &[f64], k: usize, i: usize| -> f64 { (0..n).map(|j| a[j * k + i] * x[j]).sum() };
         let mut primal = 0.0f64;
@@ -220,17 +205,17 @@ impl MmProblem {
             }
         };
         for i in 0..me {
-            primal = primal.max((row(&self.a_eq, me, i) - self.b_eq[i]).abs());
-            add_side(y_eq[i], self.b_eq[i], self.b_eq[i], &mut side);
+            primal = primal.max((row(&q.a_eq, me, i) - q.b_eq[i]).abs());
+            add_side(y_eq[i], q.b_eq[i], q.b_eq[i], &mut side);
         }
         for i in 0..m {
-            let ax = row(&self.c, m, i);
-            primal = primal.max(ax - self.hi[i]).max(self.lo[i] - ax);
-            add_side(y[i], self.lo[i], self.hi[i], &mut side);
+            let ax = row(&q.c, m, i);
+            primal = primal.max(ax - q.hi[i]).max(q.lo[i] - ax);
+            add_side(y[i], q.lo[i], q.hi[i], &mut side);
         }
         for j in 0..n {
-            primal = primal.max(x[j] - self.ub[j]).max(self.lb[j] - x[j]);
-            add_side(y_b[j], self.lb[j], self.ub[j], &mut side);
+            primal = primal.max(x[j] - q.ub[j]).max(q.lb[j] - x[j]);
+            add_side(y_b[j], q.lb[j], q.ub[j], &mut side);
         }
         // r = Hx + g + Aᵀy
         let mut xhx = 0.0;
@@ -238,29 +223,26 @@ impl MmProblem {
         let mut dual = 0.0f64;
         let mut dual_scale = 0.0f64;
         for j in 0..n {
-            let hxj: f64 = (0..n).map(|k| self.h[k * n + j] * x[k]).sum();
+            let hxj: f64 = (0..n).map(|k| q.h[k * n + j] * x[k]).sum();
             xhx += x[j] * hxj;
-            gx += self.g[j] * x[j];
+            gx += q.g[j] * x[j];
             let mut aty = y_b[j];
             for i in 0..me {
-                aty += self.a_eq[j * me + i] * y_eq[i];
+                aty += q.a_eq[j * me + i] * y_eq[i];
             }
             for i in 0..m {
-                aty += self.c[j * m + i] * y[i];
+                aty += q.c[j * m + i] * y[i];
             }
-            dual = dual.max((hxj + self.g[j] + aty).abs());
-            dual_scale = dual_scale
-                .max(hxj.abs())
-                .max(self.g[j].abs())
-                .max(aty.abs());
+            dual = dual.max((hxj + q.g[j] + aty).abs());
+            dual_scale = dual_scale.max(hxj.abs()).max(q.g[j].abs()).max(aty.abs());
         }
-        let primal_scale = self
+        let primal_scale = q
             .b_eq
             .iter()
-            .chain(&self.lo)
-            .chain(&self.hi)
-            .chain(&self.lb)
-            .chain(&self.ub)
+            .chain(&q.lo)
+            .chain(&q.hi)
+            .chain(&q.lb)
+            .chain(&q.ub)
             .filter(|b| b.is_finite())
             .fold(1.0f64, |a, b| a.max(b.abs()));
         let gap = if bad {

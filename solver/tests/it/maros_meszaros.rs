@@ -8,8 +8,9 @@
 //! * a non-finite number in the solution.
 //!
 //! A failure status (`MaxIterations`, `NumericalError`, ...) is not wrong. Run at qpbenchmark's
-//! mid accuracy (`Tolerances::absolute(1e-6)`) with the reliable preset and at the default
-//! settings, each problem once, with iteration caps that bound the run time.
+//! mid and high accuracy (`Tolerances::absolute(1e-6)`, `1e-9`) with the reliable preset and
+//! at mid with the default settings, each problem once, with iteration caps that bound the run
+//! time.
 use hylo_solver::{QpSettings, QpSolver, SolveStatus, Tolerances};
 use hylo_testkit::maros_meszaros::{self as mm, MmProblem, Score};
 use std::cmp::Ordering;
@@ -86,7 +87,7 @@ fn run(problems: &[MmProblem], label: &str, s: QpSettings) -> Vec<String> {
         println!(
             "{label:>8} {:<9} n {:>3} rows {:>3}  {:<16} primal {:.1e} dual {:.1e} gap {:.1e}",
             p.name,
-            p.n,
+            p.qp.n,
             p.rows,
             format!("{st:?}"),
             sc.primal,
@@ -118,6 +119,11 @@ fn no_wrong_status_on_the_maros_meszaros_set() {
         ..reliable
     };
     let mut bad = run(&problems, "mid", mid);
+    let high = QpSettings {
+        eps: Tolerances::absolute(1e-9),
+        ..mid
+    };
+    bad.extend(run(&problems, "high", high));
     let default = QpSettings {
         admm,
         ..QpSettings::default()
