@@ -761,7 +761,7 @@ impl QpSolver {
                 }
             }
             QpMethod::Admm => self.admm_phase(deadline, &mut info),
-            QpMethod::InteriorPoint => self.run_ipm_dispatched(deadline, &mut info),
+            QpMethod::InteriorPoint => self.run_ipm(deadline, &mut info),
         };
         info.status = status;
         self.out.status = status;
@@ -1187,7 +1187,7 @@ impl QpSolver {
         }
         info.active_set_status = st;
         info.fallback_used = true;
-        let ipm = self.run_ipm_dispatched(deadline, info);
+        let ipm = self.run_ipm(deadline, info);
         if ipm == SolveStatus::Solved || !keep {
             return ipm;
         }
@@ -1197,32 +1197,28 @@ impl QpSolver {
         st
     }
 
-    /// [`Self::run_ipm`] compiled for the detected instruction set as a unit of its own (it is
-    /// off the controller's path and would otherwise be inlined into `solve`).
-    #[inline(never)]
-    fn run_ipm_dispatched(
-        &mut self,
-        deadline: Option<Instant>,
-        info: &mut SolveInfo,
-    ) -> SolveStatus {
+    /// [`ipm::solve`] with this CPU's kernels, as a phase of its own.
+    fn ipm_phase(&mut self, tgt: ipm::Targets, deadline: Option<Instant>) -> ipm::IpmReport {
         let isa = self.isa;
         let this = self;
-        dispatch!(isa, (this: &mut QpSolver, deadline: Option<Instant>, info: &mut SolveInfo) -> SolveStatus, |arch| {
-            this.run_ipm(arch, deadline, info)
+        dispatch!(isa, (this: &mut QpSolver, tgt: ipm::Targets, deadline: Option<Instant>) -> ipm::IpmReport, |arch| {
+            ipm::solve(arch, &this.data, &mut this.ipm, tgt, this.settings.ipm_max_iter, deadline)
         })
     }
 
-    /// The interior-point method; its point when it meets the tolerances, else the active-set
-    /// polish from the active set its multipliers imply, else its point if usable.
-    #[inline(always)]
-    fn run_ipm<A: Arch>(
-        &mut self,
-        arch: A,
-        deadline: Option<Instant>,
-        info: &mut SolveInfo,
-    ) -> SolveStatus {
-        // The interior point aims below the tolerances, so that its point still meets them
-        // when the final check recomputes the residuals (and the gap with its rounding margin).
+    /// [`Self::residuals`] of the output (no primal residual known) with this CPU's kernels.
+    fn residuals_phase(&mut self) -> Residuals {
+        let isa = self.isa;
+        let this = self;
+        dispatch!(isa, (this: &mut QpSolver) -> Residuals, |arch| {
+            this.residuals(arch, None)
+        })
+    }
+
+    /// The interior point's targets: the tolerances scaled by [`IPM_TARGET_FRACTION`], so that
+    /// its point still meets them when the final check recomputes the residuals (and the gap
+    /// with its rounding margin).
+    fn ipm_targets(&self) -> ipm::Targets {
         let e = self.settings.eps;
         let f = IPM_TARGET_FRACTION;
         let eps = Tolerances {
@@ -1233,26 +1229,25 @@ impl QpSolver {
             gap_abs: f * e.gap_abs,
             gap_rel: f * e.gap_rel,
         };
-        let tgt = ipm::Targets {
+        ipm::Targets {
             primal: eps.primal_abs + eps.primal_rel * self.data.rhs_scale(),
             eps,
-        };
-        let rep = ipm::solve(
-            arch,
-            &self.data,
-            &mut self.ipm,
-            tgt,
-            self.settings.ipm_max_iter,
-            deadline,
-        );
+        }
+    }
+
+    /// The interior-point method; its point when it meets the tolerances, else the active-set
+    /// polish from the active set its multipliers imply, else its point if usable. Each step is
+    /// a phase compiled for this CPU on its own (see [`Self::solve_phases`]).
+    fn run_ipm(&mut self, deadline: Option<Instant>, info: &mut SolveInfo) -> SolveStatus {
+        let rep = self.ipm_phase(self.ipm_targets(), deadline);
         info.ipm_iterations = rep.iterations;
         info.method = QpMethod::InteriorPoint;
         if !crate::problem::all_finite(&self.ipm.x) {
-            self.write_unusable(arch, info, Iterate::InteriorPoint);
+            self.unusable_phase(info, Iterate::InteriorPoint);
             return SolveStatus::NumericalError;
         }
         self.write_ipm();
-        let res = self.residuals(arch, None);
+        let res = self.residuals_phase();
         let own = self.classify(&res);
         if own == SolveStatus::Solved {
             self.set_residuals(info, &res);
@@ -1268,17 +1263,10 @@ impl QpSolver {
                 max: self.settings.max_iter.min(self.data.n_con() + self.data.n),
                 deadline,
             };
-            let polish = active_set::solve(
-                arch,
-                &self.data,
-                &self.factor,
-                &self.settings,
-                &mut self.asw,
-                &mut budget,
-            );
+            let polish = self.active_set_phase(&mut budget);
             info.iterations += budget.iter;
             if polish.status == SolveStatus::Solved {
-                let st = self.finish_active_set(arch, polish.max_viol, info);
+                let st = self.finish_phase(polish.max_viol, info);
                 if st == SolveStatus::Solved {
                     info.polished = true;
                     return st;
@@ -1287,12 +1275,12 @@ impl QpSolver {
         }
         if own.is_usable() {
             self.write_ipm();
-            let res = self.residuals(arch, None);
+            let res = self.residuals_phase();
             self.set_residuals(info, &res);
             info.active_constraints = self.count_active();
             return self.classify(&res);
         }
-        self.write_unusable(arch, info, Iterate::InteriorPoint);
+        self.unusable_phase(info, Iterate::InteriorPoint);
         match rep.status {
             SolveStatus::Solved => SolveStatus::NumericalError,
             st => st,
