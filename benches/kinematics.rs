@@ -82,7 +82,7 @@ impl<K: Kinematics> Fixture<K> {
 }
 
 fn pholus_urdf() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("robot/urdf/pholus.urdf")
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../robot/urdf/pholus.urdf")
 }
 
 fn kinematics(c: &mut Criterion) {
@@ -100,8 +100,8 @@ fn kinematics(c: &mut Criterion) {
     });
     group.finish();
 
-    let centauro =
-        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared/robots/centauro2019_41dof.urdf");
+    let centauro = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../shared/robots/centauro2019_41dof.urdf");
     if let Ok(model) = RobotModel::from_urdf_file(&centauro) {
         let frames = [
             "pelvis", "torso_2", "wheel_1", "wheel_2", "wheel_3", "wheel_4",

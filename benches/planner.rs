@@ -5,9 +5,7 @@
 //! `cargo bench --bench planner`
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
 use hylo::dynamics::{ContactPlan, Obstacle, Terrain};
-use hylo::locomotion::footstep::{
-    HybridPlanner, LocomotionCommand, MotionMode, PlannerModel, PlannerSettings,
-};
+use hylo::locomotion::footstep::{HybridPlanner, LocomotionCommand, MotionMode, PlannerSettings};
 use nalgebra::Vector3;
 use std::hint::black_box;
 
@@ -15,7 +13,7 @@ const DT: f64 = 0.005;
 
 /// A planner run from rest for `t_end` seconds.
 fn prepared(terrain: &Terrain, cmd: &LocomotionCommand, t_end: f64) -> (HybridPlanner, f64) {
-    let model = PlannerModel::pholus();
+    let model = hylo::open_loop::pholus_planner_model(&Default::default()).unwrap();
     let mut p = HybridPlanner::new(&model, &PlannerSettings::default()).unwrap();
     p.reset_nominal(0.0, 0.0, 0.0, 0.0, terrain);
     let n = (t_end / DT).round() as usize;

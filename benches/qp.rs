@@ -15,7 +15,7 @@
 //! place) gets the same ticks through `update_P/q/A/b` + `solve`.
 //!
 //! * `recorded/<qp>_<mode>`: QPs of real controller ticks on Pholus (`benches/data/*.qp`, written
-//!   by `examples/record_qps.rs`, format in `hylo::qp_record`): the CoM MPC over 200 ticks and the
+//!   by `examples/record_qps.rs`, format in `hylo_testkit::qp_record`): the CoM MPC over 200 ticks and the
 //!   whole-body IK over 50, for driving, walking and thin-plane crossing. Replayed forward and
 //!   back (so that every step is one tick to the next, as on the robot), warm-started; one timed
 //!   tick updates what the controller updates — the matrices (`update_hessian`, `update_eq`,
@@ -26,8 +26,8 @@
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{DefaultSettings, DefaultSolver, IPSolver, SupportedConeT};
 use criterion::{criterion_group, Criterion};
-use hylo::qp_record::QpSequence;
 use hylo_solver::{QpSettings, QpSolver, SolveStatus};
+use hylo_testkit::qp_record::QpSequence;
 use hylo_testkit::DenseQp;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -446,7 +446,7 @@ const RECORDED: [&str; 6] = [
 ];
 
 fn load_recorded(name: &str) -> QpSequence {
-    let path = format!("{}/benches/data/{name}.qp", env!("CARGO_MANIFEST_DIR"));
+    let path = format!("{}/data/{name}.qp", env!("CARGO_MANIFEST_DIR"));
     let text = std::fs::read_to_string(&path)
         .unwrap_or_else(|e| panic!("{path}: {e} (cargo run --release --example record_qps)"));
     QpSequence::parse(&text).unwrap_or_else(|e| panic!("{path}: {e}"))
@@ -459,7 +459,7 @@ fn ping_pong(n: usize) -> Vec<usize> {
 
 /// The updates of one replayed tick, from tick `prev` (the solver's current data) to `cur`.
 fn apply_recorded(s: &mut QpSolver, seq: &QpSequence, prev: usize, cur: usize) {
-    let t = &seq.ticks[cur];
+    let t = &seq.ticks[cur].qp;
     // A matrix differs between neighbours iff the later one says it changed.
     let later = &seq.ticks[prev.max(cur)];
     if later.h_changed && prev != cur {
@@ -487,7 +487,7 @@ fn apply_recorded(s: &mut QpSolver, seq: &QpSequence, prev: usize, cur: usize) {
 /// A solver on the sequence, warmed up by one forward-and-back pass (every tick must solve);
 /// prints the pass's mean iterations and active constraints.
 fn recorded_solver(seq: &QpSequence, order: &[usize]) -> QpSolver {
-    let mut s = QpSolver::setup(&seq.ticks[0].problem(), QpSettings::default()).unwrap();
+    let mut s = QpSolver::setup(&seq.ticks[0].qp.problem(), QpSettings::default()).unwrap();
     let (mut iters, mut active, mut prev) = (0usize, 0usize, 0usize);
     for &i in order {
         apply_recorded(&mut s, seq, prev, i);
@@ -499,7 +499,7 @@ fn recorded_solver(seq: &QpSequence, order: &[usize]) -> QpSolver {
     }
     let k = order.len() as f64;
     let changed =
-        |f: fn(&hylo::qp_record::QpTick) -> bool| seq.ticks.iter().filter(|t| f(t)).count();
+        |f: fn(&hylo_testkit::qp_record::QpTick) -> bool| seq.ticks.iter().filter(|t| f(t)).count();
     eprintln!(
         "recorded/{}: {} ticks, n = {}, m_eq = {}, m = {}; H changed on {}, A_eq on {}, C on {} ticks; {:.2} iterations and {:.1} active constraints per warm tick",
         seq.name,

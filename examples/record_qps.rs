@@ -1,6 +1,6 @@
 //! Records the CoM MPC and whole-body IK QPs of real controller ticks for the solver benchmark
 //! (issue 6): `cargo run --release --example record_qps [OUT_DIR]` writes
-//! `{mpc,ik}_{drive,walk,crossing}.qp` (format: [`hylo::qp_record`]) into `OUT_DIR` (default
+//! `{mpc,ik}_{drive,walk,crossing}.qp` (format: [`hylo_testkit::qp_record`]) into `OUT_DIR` (default
 //! `benches/data/`), which `cargo bench --bench qp -- recorded` replays.
 //!
 //! Each file holds consecutive 200 Hz ticks of Pholus run open loop ([`hylo::open_loop`], the runs
@@ -21,8 +21,8 @@ use std::path::PathBuf;
 
 use hylo::locomotion::com_mpc::HardConstraints;
 use hylo::open_loop::{OpenLoop, OpenLoopMode};
-use hylo::qp_record::QpSequenceWriter;
 use hylo::solver::QpProblem;
+use hylo_testkit::qp_record::QpSequenceWriter;
 
 /// Ticks recorded of the MPC and of the IK.
 const MPC_TICKS: u64 = 200;

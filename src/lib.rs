@@ -16,7 +16,6 @@ pub mod cli;
 pub mod open_loop;
 #[cfg(feature = "plots")]
 pub mod plot;
-pub mod qp_record;
 #[cfg(feature = "sim")]
 pub mod run;
 pub mod scenario;

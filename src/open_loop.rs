@@ -26,9 +26,10 @@ use std::time::{Duration, Instant};
 use hylo_dynamics::terrain::Obstacle;
 use hylo_dynamics::Terrain;
 use hylo_locomotion::controller::{
-    ControlCommand, ControlMode, Controller, ControllerSettings, MeasuredState,
+    planner_model, ControlCommand, ControlMode, Controller, ControllerSettings, MeasuredState,
 };
 use hylo_locomotion::description::{ResolvedDescription, RobotDescription};
+use hylo_locomotion::footstep::PlannerModel;
 use hylo_robot::{Kinematics, PholusModel};
 use nalgebra::Vector3;
 
@@ -48,6 +49,18 @@ pub fn pholus_description() -> Result<ResolvedDescription, String> {
         toml::from_str(PHOLUS_DESCRIPTION).map_err(|e| format!("pholus.toml: {e}"))?;
     d.resolve(&PholusModel)
         .map_err(|e| format!("pholus.toml: {e}"))
+}
+
+/// The planner model the controller builds for Pholus at `settings`
+/// ([`hylo_locomotion::controller::planner_model`]): what `hylo gait` and the campaign's generator
+/// plan with, so that they plan for the robot that `hylo run` drives.
+///
+/// # Errors
+/// As [`pholus_description`], or a message if the settings and description make no consistent
+/// planner model.
+pub fn pholus_planner_model(settings: &ControllerSettings) -> Result<PlannerModel, String> {
+    let d = pholus_description()?;
+    planner_model(&d, settings).map_err(|e| format!("pholus.toml: {e}"))
 }
 
 /// What an open-loop run does (see the [module docs](self)).

@@ -789,7 +789,7 @@ mod tests {
     #[test]
     fn shipped_scenarios_produce_the_papers_patterns() {
         use hylo_locomotion::footstep::CrossingPattern as P;
-        let model = PlannerModel::pholus();
+        let model = crate::open_loop::pholus_planner_model(&Default::default()).unwrap();
         for (name, _) in SHIPPED {
             let s = Scenario::shipped(name).unwrap().unwrap();
             let mut end = nalgebra::Vector3::zeros();

@@ -377,7 +377,7 @@ mod tests {
 
     #[test]
     fn generated_scenarios_parse_and_are_deterministic() {
-        let model = PlannerModel::pholus();
+        let model = crate::open_loop::pholus_planner_model(&Default::default()).unwrap();
         let facts = RobotFacts::of(&model);
         for seed in 0..40 {
             let a = generate(seed, &facts, &model).unwrap();

@@ -6,7 +6,6 @@ use crate::campaign::{
     self, class_name, outcome_name, Campaign, CampaignOptions, Outcome, RunRecord, Shard,
 };
 use clap::{Args, Subcommand};
-use hylo_locomotion::footstep::PlannerModel;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
@@ -87,7 +86,7 @@ fn run_seeds(args: &CampaignArgs) -> Result<Campaign, String> {
     };
     let dir = args.out.join("seeds");
     std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-    let model = PlannerModel::pholus();
+    let model = crate::open_loop::pholus_planner_model(&options.run.controller)?;
     let done = Mutex::new(0usize);
     let total = seeds.len();
     let write_error = Mutex::new(None::<String>);

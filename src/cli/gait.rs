@@ -3,7 +3,8 @@
 //! graph of paper Fig. 2.
 
 use crate::scenario::Scenario;
-use hylo_locomotion::footstep::{CrossingPattern, PlannerModel};
+use hylo_locomotion::controller::ControllerSettings;
+use hylo_locomotion::footstep::CrossingPattern;
 use std::path::PathBuf;
 
 /// Arguments of `hylo gait`.
@@ -36,7 +37,7 @@ fn run_inner(args: &GaitArgs) -> Result<(), String> {
         return Err(format!("--rate {} must be within 10..10000 Hz", args.rate));
     }
     let scenario = Scenario::resolve(&args.scenario).map_err(|e| e.to_string())?;
-    let model = PlannerModel::pholus();
+    let model = crate::open_loop::pholus_planner_model(&ControllerSettings::default())?;
     let mut reactions = Vec::new();
     let mut last = None;
     let graph = scenario

@@ -10,7 +10,12 @@
 //! - [`clarabel`]: the independent reference, any [`hylo_solver::QpProblem`] solved by clarabel
 //!   (an interior-point solver) at tolerances of 1e-10;
 //! - [`maros_meszaros`]: the dense Maros–Meszaros set read into the solver's form, and
-//!   qpbenchmark's scoring of a solution.
+//!   qpbenchmark's scoring of a solution;
+//! - [`qp_record`]: recorded sequences of controller QPs (`benches/data/*.qp`), written by
+//!   `examples/record_qps.rs` and replayed by the solver benchmark;
+//! - [`pholus`] (feature `pholus`): Pholus's model, description and planner model read from the
+//!   files the project ships (`robot/urdf/pholus.urdf`, `robot/urdf/pholus.toml`), so no test
+//!   holds a copy of a robot's figures.
 //!
 //! Dev-only (`publish = false`): it is a dev-dependency of the crates it tests and never part of
 //! the core's build.
@@ -19,7 +24,10 @@
 pub mod alloc;
 pub mod clarabel;
 pub mod maros_meszaros;
+#[cfg(feature = "pholus")]
+pub mod pholus;
 pub mod qp;
+pub mod qp_record;
 
 pub use alloc::{allocations_during, CountingAllocator};
 pub use qp::DenseQp;

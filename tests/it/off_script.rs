@@ -5,7 +5,6 @@
 use hylo::campaign::{self, Outcome};
 use hylo::run::{run_scenario, RunOptions, ScenarioResult};
 use hylo::scenario::Scenario;
-use hylo_locomotion::footstep::PlannerModel;
 
 fn run_text(text: &str, tweak: impl FnOnce(&mut RunOptions)) -> ScenarioResult {
     let s = Scenario::parse(text, "test.toml").expect("parses");
@@ -304,12 +303,12 @@ const CAMPAIGN_SEEDS_THAT_PASS: [u64; 12] = [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 
 /// its envelope) (docs/campaign.md).
 #[test]
 fn campaign_seeds_cross_or_refuse_safely() {
-    let model = PlannerModel::pholus();
     let seeds: Vec<u64> = (1..=12).collect();
     let options = campaign::CampaignOptions {
         run: RunOptions::default(),
         threads: 0,
     };
+    let model = hylo::open_loop::pholus_planner_model(&options.run.controller).unwrap();
     let c = campaign::run_campaign(&seeds, &options, &model, |_, _| {}).expect("runs");
     for r in &c.runs {
         println!(

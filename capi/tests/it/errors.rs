@@ -46,6 +46,27 @@ fn set_up_reports_each_bad_file_by_code_and_message() {
     assert_eq!(code, HyloError::Description);
     assert!(message.contains("bad.toml"), "{message}");
 
+    // A description without one of its `[limits]` (no robot's figures stand in for it): the
+    // file, the line of the table and the field.
+    let text = std::fs::read_to_string(&desc).unwrap();
+    let no_lift = text
+        .lines()
+        .filter(|l| !l.starts_with("max_lift_height"))
+        .collect::<Vec<_>>()
+        .join("\n");
+    let limits_line = 1 + text.lines().position(|l| l == "[limits]").unwrap();
+    let no_lift = tmp_file("no-lift.toml", &no_lift);
+    let (code, message) = Capi::new(Some(&common::pholus_urdf()), &no_lift, None)
+        .err()
+        .unwrap();
+    assert_eq!(code, HyloError::Description);
+    assert!(
+        message.contains("no-lift.toml")
+            && message.contains(&format!("line {limits_line}"))
+            && message.contains("max_lift_height"),
+        "{message}"
+    );
+
     let bad_settings = tmp_file("settings.toml", "rate = -5.0\n");
     let (code, message) = Capi::new(Some(&common::pholus_urdf()), &desc, Some(&bad_settings))
         .err()

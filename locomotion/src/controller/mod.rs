@@ -611,9 +611,16 @@ fn nominal_com_height<K: Kinematics>(
     })
 }
 
-/// The planner's model of the robot: legs, lift sequence and wheels of `description`, its limits
-/// and the settings' accelerations.
-fn planner_model(
+/// The planner's model of a robot (paper Eqs. 1-9): the legs, nominal feet, lift sequence and
+/// wheels of `description`, the hardware limits of its `[limits]`, and the acceleration and
+/// braking limits of `settings`. The controller plans with this model; the open-loop tools
+/// (`hylo gait`, the campaign's generator) and the tests build theirs with it too, so that every
+/// figure of a robot comes from its URDF and description file.
+///
+/// # Errors
+/// [`PlannerError`] if the description and settings do not make a consistent model (Eq. 2
+/// distances the nominal stance breaks, say).
+pub fn planner_model(
     description: &ResolvedDescription,
     settings: &ControllerSettings,
 ) -> Result<PlannerModel, PlannerError> {

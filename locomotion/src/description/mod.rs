@@ -42,44 +42,31 @@ pub struct RobotDescription {
     /// Sec. II-A); empty: the leg order.
     #[cfg_attr(feature = "serde", serde(default))]
     pub lift_sequence: Vec<String>,
-    /// Hardware limits the planner must respect.
-    #[cfg_attr(feature = "serde", serde(default))]
+    /// Hardware limits the planner must respect (required: a robot's limits are facts of that
+    /// robot, and no other robot's figures stand in for a missing one).
     pub limits: LocomotionLimits,
 }
 
-/// Hardware facts of a robot that bound what the foot placement planner may ask for.
+/// Hardware facts of a robot that bound what the foot placement planner may ask for: the
+/// description's `[limits]`, every field required.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Deserialize, serde::Serialize))]
-#[cfg_attr(feature = "serde", serde(default, deny_unknown_fields))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct LocomotionLimits {
-    /// $\underline L_{ij}$ of paper Eq. 2: the closest two feet may come (m, default 0.25).
+    /// $\underline L_{ij}$ of paper Eq. 2: the closest two feet may come (m).
     pub min_foot_distance: f64,
-    /// $\bar L_{ij}$ of paper Eq. 2: the farthest two feet may be apart (m, default 1.0).
+    /// $\bar L_{ij}$ of paper Eq. 2: the farthest two feet may be apart (m).
     pub max_foot_distance: f64,
-    /// $\dot r^z_{max}$ of paper Eq. 7: largest vertical foot speed (m/s, default 0.3).
+    /// $\dot r^z_{max}$ of paper Eq. 7: largest vertical foot speed (m/s).
     pub max_vertical_foot_speed: f64,
-    /// Highest a foot can be lifted above its supporting surface (m, default 0.25).
+    /// Highest a foot can be lifted above its supporting surface (m).
     pub max_lift_height: f64,
-    /// Fastest the base may drive (m/s, default 1.0).
+    /// Fastest the base may drive (m/s).
     pub max_linear_speed: f64,
-    /// Fastest the base may turn (rad/s, default 1.0).
+    /// Fastest the base may turn (rad/s).
     pub max_angular_speed: f64,
-    /// Fastest a wheel may be steered (rad/s, default 3).
+    /// Fastest a wheel may be steered (rad/s).
     pub max_steering_rate: f64,
-}
-
-impl Default for LocomotionLimits {
-    fn default() -> Self {
-        Self {
-            min_foot_distance: 0.25,
-            max_foot_distance: 1.0,
-            max_vertical_foot_speed: 0.3,
-            max_lift_height: 0.25,
-            max_linear_speed: 1.0,
-            max_angular_speed: 1.0,
-            max_steering_rate: 3.0,
-        }
-    }
 }
 
 /// Wheel geometry.

@@ -124,24 +124,6 @@ impl PlannerModel {
         Ok(m)
     }
 
-    /// Pholus (paper Fig. 1): legs LF, RF, LH, RH, nominal feet at (±0.25, ±0.222) m around the
-    /// virtual centre (the wheel centres of `robot/urdf/pholus.urdf`), wheels of radius 0.078 m and
-    /// width 0.07 m, lift sequence LF → RH → RF → LH, leg lift capability 0.25 m.
-    pub fn pholus() -> Self {
-        let feet = [
-            Vector2::new(0.25, 0.222),
-            Vector2::new(0.25, -0.222),
-            Vector2::new(-0.25, 0.222),
-            Vector2::new(-0.25, -0.222),
-        ];
-        let mut m = Self::new(&["LF", "RF", "LH", "RH"], &feet, &[0, 3, 1, 2], 0.078, 0.07)
-            .expect("the Pholus model is consistent");
-        // Wheels must stay apart (two footprint radii plus a gap) and within the legs' reach.
-        m.min_foot_distance.fill(0.2);
-        m.max_foot_distance.fill(1.0);
-        m
-    }
-
     /// Number of legs n (paper Eq. 1).
     pub fn n_legs(&self) -> usize {
         self.nominal_feet.len()
@@ -245,11 +227,16 @@ mod tests {
     use super::*;
 
     #[test]
-    fn pholus_is_valid() {
-        let m = PlannerModel::pholus();
+    fn a_rectangle_of_four_legs_is_valid() {
+        let feet =
+            [(0.3, 0.2), (0.3, -0.2), (-0.3, 0.2), (-0.3, -0.2)].map(|(x, y)| Vector2::new(x, y));
+        let m =
+            PlannerModel::new(&["LF", "RF", "LH", "RH"], &feet, &[0, 3, 1, 2], 0.1, 0.05).unwrap();
         assert_eq!(m.n_legs(), 4);
         assert_eq!(m.leg_index("RH"), Some(3));
         assert!(m.validate().is_ok());
+        assert!((m.min_distance(0, 1) - 0.6 * 0.4).abs() < 1e-12);
+        assert!((m.max_distance(0, 3) - 1.6 * (0.6f64.hypot(0.4))).abs() < 1e-12);
     }
 
     #[test]

@@ -24,6 +24,7 @@ mod planner_drive;
 mod planner_gaits;
 mod planner_move_world;
 mod planner_no_alloc;
+mod planner_off_script;
 mod planner_property;
 
 mod wbik_assembly;

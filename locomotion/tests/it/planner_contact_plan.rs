@@ -3,16 +3,14 @@
 use crate::planner_support;
 
 use hylo_dynamics::{ContactPlan, Terrain};
-use hylo_locomotion::footstep::{
-    HybridPlanner, LocomotionCommand, MotionMode, PlannerModel, PlannerSettings,
-};
+use hylo_locomotion::footstep::{HybridPlanner, LocomotionCommand, MotionMode, PlannerSettings};
 use planner_support::*;
 
 /// Runs `command` and at every `every`-th tick compares the plan's knots with the actual outputs
 /// at those times; returns (knots compared, contact mismatches, worst position error of knots
 /// whose contact status agrees).
 fn compare(terrain: &Terrain, mode: MotionMode, v: f64, duration: f64) -> (usize, usize, f64) {
-    let model = PlannerModel::pholus();
+    let model = hylo_testkit::pholus::planner_model();
     let mut planner = HybridPlanner::new(&model, &PlannerSettings::default()).unwrap();
     planner.reset_nominal(0.0, 0.0, 0.0, 0.0, terrain);
     let cmd = LocomotionCommand::new(mode, v, 0.0, 0.0);
@@ -85,7 +83,7 @@ fn walking_prediction_matches_the_gait_clock() {
 
 #[test]
 fn plan_of_the_wrong_size_is_refused() {
-    let model = PlannerModel::pholus();
+    let model = hylo_testkit::pholus::planner_model();
     let mut planner = HybridPlanner::new(&model, &PlannerSettings::default()).unwrap();
     planner.reset_nominal(0.0, 0.0, 0.0, 0.0, &Terrain::default());
     let mut plan = ContactPlan::new(3, 17, 0.1);

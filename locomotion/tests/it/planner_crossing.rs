@@ -4,8 +4,7 @@ use crate::planner_support;
 use hylo_dynamics::terrain::wheel_footprint_radius;
 use hylo_dynamics::Terrain;
 use hylo_locomotion::footstep::{
-    lift_time, CrossingPattern, LocomotionCommand, MotionMode, ObstacleIssue, PlannerModel,
-    PlannerSettings,
+    lift_time, CrossingPattern, LocomotionCommand, MotionMode, ObstacleIssue, PlannerSettings,
 };
 use planner_support::*;
 
@@ -34,7 +33,7 @@ fn thin_plane() -> Terrain {
 /// later. The footprint conflict length is the obstacle's depth plus twice the footprint radius
 /// and margin, plus the planner's sample spacing on each side.
 fn overlap_speed(depth: f64, height: f64) -> f64 {
-    let m = PlannerModel::pholus();
+    let m = hylo_testkit::pholus::planner_model();
     let s = PlannerSettings::default();
     let rf = wheel_footprint_radius(m.wheel_radius, m.wheel_width);
     let conflict = depth + 2.0 * (rf + s.horizontal_margin) + 3.0 * s.preview_step;
@@ -46,7 +45,7 @@ fn overlap_speed(depth: f64, height: f64) -> f64 {
 /// Speed below which LH lifts at least `support_gap` after LF lands, so the planner need not slow
 /// down at all (the overlap speed with the support gap added to LF's time in the air).
 fn gap_free_speed(depth: f64, height: f64) -> f64 {
-    let m = PlannerModel::pholus();
+    let m = hylo_testkit::pholus::planner_model();
     let s = PlannerSettings::default();
     let rf = wheel_footprint_radius(m.wheel_radius, m.wheel_width);
     let conflict = depth + 2.0 * (rf + s.horizontal_margin) + 3.0 * s.preview_step;
@@ -99,7 +98,7 @@ fn thin_plane_at_slow_speed_gives_pattern_a_without_stopping() {
         .fold(0.0, f64::max);
     assert!((apex - 0.15).abs() < 1e-6);
     // Eq. 7: the lift starts T_lf before the foot reaches the obstacle's conflict zone.
-    let vz = PlannerModel::pholus().max_vertical_speed;
+    let vz = hylo_testkit::pholus::planner_model().max_vertical_speed;
     for o in &r.outputs {
         assert!(o.feet.iter().all(|f| f.velocity.z.abs() <= vz + 1e-9));
     }
@@ -183,7 +182,7 @@ fn the_contact_plan_shows_the_held_lift_off_when_the_gap_ends() {
     let terrain = terrain_with(block(1.5, 0.0, 0.05, 1.2, 0.05));
     let r = run(&terrain, 40.0, cross(0.1));
     let lift = swings(&r, LH)[0].0;
-    let model = PlannerModel::pholus();
+    let model = hylo_testkit::pholus::planner_model();
     let mut planner =
         hylo_locomotion::footstep::HybridPlanner::new(&model, &PlannerSettings::default()).unwrap();
     planner.reset_nominal(0.0, 0.0, 0.0, 0.0, &terrain);
@@ -385,7 +384,7 @@ fn driving_mode_stops_before_an_obstacle() {
 #[test]
 fn obstacle_appearing_too_close_is_handled_without_contact() {
     // Perceived only when the left front wheel is 12 cm from it, at 0.4 m/s: Eq. 7 cannot hold.
-    let model = PlannerModel::pholus();
+    let model = hylo_testkit::pholus::planner_model();
     let mut planner =
         hylo_locomotion::footstep::HybridPlanner::new(&model, &PlannerSettings::default()).unwrap();
     let mut terrain = Terrain::default();
@@ -426,7 +425,7 @@ fn obstacle_appearing_too_close_is_handled_without_contact() {
 
 #[test]
 fn started_swings_are_committed_and_land_when_the_obstacle_vanishes() {
-    let model = PlannerModel::pholus();
+    let model = hylo_testkit::pholus::planner_model();
     let mut planner =
         hylo_locomotion::footstep::HybridPlanner::new(&model, &PlannerSettings::default()).unwrap();
     let mut terrain = thin_plane();
@@ -465,7 +464,7 @@ fn started_swings_are_committed_and_land_when_the_obstacle_vanishes() {
 /// air, and the foot still clears the final top.
 #[test]
 fn creeping_obstacle_height_keeps_the_swing_continuous() {
-    let model = PlannerModel::pholus();
+    let model = hylo_testkit::pholus::planner_model();
     let mut planner =
         hylo_locomotion::footstep::HybridPlanner::new(&model, &PlannerSettings::default()).unwrap();
     let mut terrain = thin_plane();

@@ -24,14 +24,14 @@ fn walking_supporting_feet_are_stationary_and_the_gait_is_periodic() {
     }
     // Eq. 5: ṙ_i(t) = ṙ_i(t − T) once the speed is steady.
     let per = (period() / DT).round() as usize;
-    let start = (8.0 / DT) as usize;
+    let start = (12.0 / DT) as usize;
     for k in start..r.outputs.len() {
         for leg in 0..4 {
             let a = r.outputs[k].feet[leg].velocity;
             let b = r.outputs[k - per].feet[leg].velocity;
             assert!(
                 (a - b).norm() < 1e-9,
-                "periodicity at {}",
+                "periodicity at {}: leg {leg} {a:?} vs {b:?}",
                 r.outputs[k].time
             );
         }

@@ -5,9 +5,7 @@
 use crate::planner_support;
 
 use hylo_dynamics::{ContactPlan, Terrain};
-use hylo_locomotion::footstep::{
-    HybridPlanner, LocomotionCommand, MotionMode, PlannerModel, PlannerSettings,
-};
+use hylo_locomotion::footstep::{HybridPlanner, LocomotionCommand, MotionMode, PlannerSettings};
 use nalgebra::{Vector2, Vector3};
 use planner_support::DT;
 
@@ -39,7 +37,7 @@ fn wrap(a: f64) -> f64 {
 }
 
 fn equivariant(mode: MotionMode, twist: (f64, f64, f64)) {
-    let model = PlannerModel::pholus();
+    let model = hylo_testkit::pholus::planner_model();
     let settings = PlannerSettings::default();
     let terrain = Terrain::default();
     let mut a = HybridPlanner::new(&model, &settings).unwrap();
@@ -119,7 +117,7 @@ fn a_moved_plan_is_the_plan_of_the_moved_pose() {
 
 #[test]
 fn non_finite_moves_are_ignored() {
-    let model = PlannerModel::pholus();
+    let model = hylo_testkit::pholus::planner_model();
     let terrain = Terrain::default();
     let mut p = HybridPlanner::new(&model, &PlannerSettings::default()).unwrap();
     p.reset_nominal(0.0, 0.0, 0.0, 0.0, &terrain);

@@ -4,14 +4,14 @@
 
 use hylo_dynamics::{ContactPlan, Obstacle, Terrain};
 use hylo_locomotion::footstep::{
-    HybridPlanner, LocomotionCommand, MotionMode, PlannerModel, PlannerSettings, Stance,
+    HybridPlanner, LocomotionCommand, MotionMode, PlannerSettings, Stance,
 };
 use hylo_testkit::alloc::{assert_counting, thread_allocations};
 use nalgebra::Vector3;
 
 #[test]
 fn planner_ticks_allocate_nothing_in_any_mode() {
-    let model = PlannerModel::pholus();
+    let model = hylo_testkit::pholus::planner_model();
     let mut planner = HybridPlanner::new(&model, &PlannerSettings::default()).unwrap();
     let mut terrain = Terrain::default();
     let mut plan = ContactPlan::new(4, 17, 0.1);

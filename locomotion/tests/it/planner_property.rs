@@ -181,7 +181,7 @@ proptest! {
         omega in -0.15f64..0.15,
         drive in proptest::bool::weighted(0.15),
     ) {
-        let model = PlannerModel::pholus();
+        let model = hylo_testkit::pholus::planner_model();
         let settings = PlannerSettings::default();
         let (blocks, terrain) = clear_of_the_start(&blocks);
         let mut planner = HybridPlanner::new(&model, &settings).unwrap();
@@ -207,7 +207,7 @@ proptest! {
 /// of violation once the output is broken that way.
 #[test]
 fn the_oracle_catches_what_it_checks() {
-    let model = PlannerModel::pholus();
+    let model = hylo_testkit::pholus::planner_model();
     let settings = PlannerSettings::default();
     let brick = Block {
         centre: Vector2::new(1.5, 0.222),

@@ -4,7 +4,7 @@
 use hylo_dynamics::terrain::WheelCylinder;
 use hylo_dynamics::{Obstacle, Terrain};
 use hylo_locomotion::footstep::{
-    GaitGraph, HybridPlanner, LocomotionCommand, PlannerModel, PlannerOutput, PlannerSettings,
+    GaitGraph, HybridPlanner, LocomotionCommand, PlannerOutput, PlannerSettings,
 };
 use nalgebra::Vector3;
 
@@ -32,7 +32,7 @@ pub fn run_with(
     duration: f64,
     command: impl Fn(f64) -> LocomotionCommand,
 ) -> Run {
-    let model = PlannerModel::pholus();
+    let model = hylo_testkit::pholus::planner_model();
     let mut planner = HybridPlanner::new(&model, settings).unwrap();
     planner.reset_nominal(0.0, 0.0, 0.0, 0.0, terrain);
     let mut graph = GaitGraph::for_model(&model);

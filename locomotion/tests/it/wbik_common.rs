@@ -1,11 +1,8 @@
-//! Fixtures of the whole-body IK tests: the Pholus model and description, and clarabel as the
+//! Fixtures of the whole-body IK tests: the Pholus model and description (from the shipped files), and clarabel as the
 //! independent reference solver.
 #![allow(dead_code)]
 
-use hylo_locomotion::description::{
-    LegDescription, LocomotionLimits, PostureJoint, ResolvedDescription, RobotDescription,
-    WheelDescription,
-};
+use hylo_locomotion::description::{ResolvedDescription, RobotDescription};
 use hylo_locomotion::wbik::IkProblem;
 use hylo_robot::RobotModel;
 use hylo_testkit::clarabel::Reference;
@@ -13,81 +10,22 @@ use hylo_testkit::DenseQp;
 
 /// The Pholus URDF shipped with the project.
 pub fn pholus_urdf() -> String {
-    format!("{}/../robot/urdf/pholus.urdf", env!("CARGO_MANIFEST_DIR"))
+    hylo_testkit::pholus::urdf_path()
 }
 
 /// The runtime Pholus model.
 pub fn pholus() -> RobotModel {
-    RobotModel::from_urdf_file(pholus_urdf()).expect("pholus.urdf loads")
+    hylo_testkit::pholus::robot_model()
 }
 
-/// Pholus's description, as `robot/urdf/pholus.toml` states it (kept in sync by the front-end test
-/// that parses that file).
+/// Pholus's description, read from `robot/urdf/pholus.toml`.
 pub fn pholus_description() -> RobotDescription {
-    let leg = |name: &str, x: f64, y: f64| LegDescription {
-        name: name.into(),
-        hub_frame: format!("wheel_hub_{name}"),
-        steering_joint: format!("ankle_yaw_{name}"),
-        wheel_joint: format!("wheel_{name}"),
-        nominal_foot: [x, y],
-    };
-    let upper = [
-        ("torso_yaw", 0.0),
-        ("neck_yaw", 0.0),
-        ("neck_pitch", 0.0),
-        ("arm_l_1", 0.0),
-        ("arm_l_2", 0.15),
-        ("arm_l_3", 0.0),
-        ("arm_l_4", -0.4),
-        ("arm_l_5", 0.0),
-        ("arm_l_6", 0.0),
-        ("arm_l_7", 0.0),
-        ("arm_r_1", 0.0),
-        ("arm_r_2", -0.15),
-        ("arm_r_3", 0.0),
-        ("arm_r_4", -0.4),
-        ("arm_r_5", 0.0),
-        ("arm_r_6", 0.0),
-        ("arm_r_7", 0.0),
-    ];
-    RobotDescription {
-        name: "pholus".into(),
-        urdf: "pholus.urdf".into(),
-        pelvis_frame: "pelvis".into(),
-        imu_frame: "imu".into(),
-        wheel: WheelDescription {
-            radius: 0.078,
-            width: 0.07,
-        },
-        legs: vec![
-            leg("lf", 0.25, 0.222),
-            leg("rf", 0.25, -0.222),
-            leg("lh", -0.25, 0.222),
-            leg("rh", -0.25, -0.222),
-        ],
-        upper_body: upper
-            .iter()
-            .map(|&(j, p)| PostureJoint {
-                joint: j.into(),
-                position: p,
-            })
-            .collect(),
-        home: vec![],
-        lift_sequence: ["lf", "rh", "rf", "lh"]
-            .iter()
-            .map(|s| s.to_string())
-            .collect(),
-        limits: LocomotionLimits::default(),
-    }
+    hylo_testkit::pholus::description()
 }
 
 /// Model and resolved description.
 pub fn pholus_resolved() -> (RobotModel, ResolvedDescription) {
-    let model = pholus();
-    let resolved = pholus_description()
-        .resolve(&model)
-        .expect("description fits");
-    (model, resolved)
+    hylo_testkit::pholus::resolved()
 }
 
 /// The IK QP as an owned dense QP: the equality rows in use this tick, the velocity bounds.

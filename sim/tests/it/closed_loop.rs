@@ -5,18 +5,11 @@ use crate::common;
 
 use hylo_dynamics::Terrain;
 use hylo_locomotion::controller::{ControlCommand, ControlMode, ControllerSettings};
-use hylo_locomotion::description::RobotDescription;
 use hylo_robot::{Kinematics, Placements, RobotModel};
 use hylo_sim::{ClosedLoop, ClosedLoopError, ClosedLoopSettings, StateSource};
 
 fn description(model: &RobotModel) -> hylo_locomotion::description::ResolvedDescription {
-    let text = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../robot/urdf/pholus.toml"
-    ))
-    .unwrap();
-    let d: RobotDescription = toml::from_str(&text).unwrap();
-    d.resolve(model).unwrap()
+    hylo_testkit::pholus::description().resolve(model).unwrap()
 }
 
 fn closed_loop(source: StateSource) -> ClosedLoop<RobotModel> {

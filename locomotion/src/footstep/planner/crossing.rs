@@ -459,3 +459,33 @@ pub(super) fn classify(model: &PlannerModel, swinging: u64) -> CrossingPattern {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Lifting both legs of one side leaves a line along the other side, which the CoM cannot
+    /// reach: such a group is not crossable. Pairs across (front, hind) and single legs are.
+    #[test]
+    fn a_support_on_one_side_only_is_refused() {
+        let feet =
+            &[(0.3, 0.2), (0.3, -0.2), (-0.3, 0.2), (-0.3, -0.2)].map(|(x, y)| Vector2::new(x, y));
+        let left: u64 = (0..4)
+            .filter(|&j| feet[j].y > 0.0)
+            .fold(0, |m, j| m | 1 << j);
+        let front: u64 = (0..4)
+            .filter(|&j| feet[j].x > 0.0)
+            .fold(0, |m, j| m | 1 << j);
+        assert_eq!(left.count_ones(), 2);
+        assert!(!supports_straddle(feet, left), "both left legs up");
+        assert!(
+            !supports_straddle(feet, 0b1111 & !left),
+            "both right legs up"
+        );
+        assert!(supports_straddle(feet, front), "the front pair up");
+        assert!(supports_straddle(feet, 0b1111 & !front), "the hind pair up");
+        for j in 0..4 {
+            assert!(supports_straddle(feet, 1 << j), "leg {j} up");
+        }
+    }
+}

@@ -55,7 +55,11 @@ pub struct PlannerInit<'a> {
 /// use hylo_dynamics::Terrain;
 /// use hylo_locomotion::footstep::{HybridPlanner, LocomotionCommand, MotionMode, PlannerModel,
 ///     PlannerSettings};
-/// let model = PlannerModel::pholus();
+/// use nalgebra::Vector2;
+/// // Four wheels of radius 0.1 m on a 0.6 m × 0.4 m rectangle (a robot's own come from its
+/// // description: `hylo_locomotion::controller::planner_model`).
+/// let feet = [(0.3, 0.2), (0.3, -0.2), (-0.3, 0.2), (-0.3, -0.2)].map(|(x, y)| Vector2::new(x, y));
+/// let model = PlannerModel::new(&["LF", "RF", "LH", "RH"], &feet, &[0, 3, 1, 2], 0.1, 0.05).unwrap();
 /// let mut planner = HybridPlanner::new(&model, &PlannerSettings::default()).unwrap();
 /// let terrain = Terrain::default();
 /// planner.reset_nominal(0.0, 0.0, 0.0, 0.0, &terrain);
@@ -671,6 +675,3 @@ pub(super) fn rate_limit(cur: &Twist, goal: &Twist, dv: f64, dw: f64) -> Twist {
     }
     Twist::new(cur.vx + k * ex, cur.vy + k * ey, cur.omega + k * ew)
 }
-
-#[cfg(test)]
-mod tests;

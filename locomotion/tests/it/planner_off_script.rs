@@ -1,12 +1,14 @@
-//! Unit tests of the planner's safe behaviour off the script: refused obstacles predicted as
-//! stops, obstacles across both sides stepped on, late obstacles, mode changes mid-swing.
+//! The planner's safe behaviour off the script: refused obstacles predicted as stops, obstacles
+//! across both sides stepped on, late obstacles, mode changes mid-swing (Pholus's planner model,
+//! from its description file).
 
-use super::crossing::supports_straddle;
-use super::*;
-use crate::footstep::{LocomotionCommand, MotionMode, ObstacleIssue};
-use hylo_dynamics::terrain::WheelCylinder;
-use hylo_dynamics::ContactPlan;
-use hylo_dynamics::Obstacle;
+use hylo_dynamics::terrain::{wheel_footprint_radius, WheelCylinder};
+use hylo_dynamics::{ContactPlan, Obstacle, Terrain};
+use hylo_locomotion::footstep::{
+    HybridPlanner, LocomotionCommand, MotionMode, ObstacleIssue, PlannerModel, PlannerOutput,
+    PlannerSettings,
+};
+use nalgebra::Vector3;
 
 const DT: f64 = 0.005;
 const LF: usize = 0;
@@ -29,7 +31,7 @@ fn crossing(v: f64) -> LocomotionCommand {
 
 /// A planner at the origin, its contact plan template (20 knots of 0.1 s) and the model.
 fn planner(terrain: &Terrain) -> (HybridPlanner, ContactPlan, PlannerModel) {
-    let model = PlannerModel::pholus();
+    let model = hylo_testkit::pholus::planner_model();
     let mut p = HybridPlanner::new(&model, &PlannerSettings::default()).unwrap();
     p.reset_nominal(0.0, 0.0, 0.0, 0.0, terrain);
     let plan = ContactPlan::new(4, 20, 0.1);
@@ -230,7 +232,7 @@ fn stop_mid_swing_lands_the_leg_then_stops() {
 fn lift_after_perception(settings: &PlannerSettings, v: f64, ahead: f64) -> (f64, f64, f64) {
     let plane = terrain_of(&[block(2.5, 0.222, 0.03, 0.3, 0.10)]);
     let empty = Terrain::default();
-    let model = PlannerModel::pholus();
+    let model = hylo_testkit::pholus::planner_model();
     let mut p = HybridPlanner::new(&model, settings).unwrap();
     p.reset_nominal(0.0, 0.0, 0.0, 0.0, &empty);
     let (mut seen, mut lift) = (None, None);
@@ -280,31 +282,6 @@ fn a_lift_comes_with_the_notice_when_the_robot_can_stop() {
         "without the notice LF lifted {:.3} s after perception",
         lift0 - seen0
     );
-}
-
-/// Lifting both legs of one side leaves a line along the other side, which the CoM cannot
-/// reach: such a group is not crossable. Pairs across (front, hind) and single legs are.
-#[test]
-fn a_support_on_one_side_only_is_refused() {
-    let model = PlannerModel::pholus();
-    let feet = &model.nominal_feet;
-    let left: u64 = (0..4)
-        .filter(|&j| feet[j].y > 0.0)
-        .fold(0, |m, j| m | 1 << j);
-    let front: u64 = (0..4)
-        .filter(|&j| feet[j].x > 0.0)
-        .fold(0, |m, j| m | 1 << j);
-    assert_eq!(left.count_ones(), 2);
-    assert!(!supports_straddle(feet, left), "both left legs up");
-    assert!(
-        !supports_straddle(feet, 0b1111 & !left),
-        "both right legs up"
-    );
-    assert!(supports_straddle(feet, front), "the front pair up");
-    assert!(supports_straddle(feet, 0b1111 & !front), "the hind pair up");
-    for j in 0..4 {
-        assert!(supports_straddle(feet, 1 << j), "leg {j} up");
-    }
 }
 
 /// A brick under the left wheels, yawed 27° from the path, whose crossing by LF and by LH

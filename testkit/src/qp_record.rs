@@ -1,6 +1,6 @@
 //! Recorded QP sequences: the QPs of consecutive controller ticks, written to small text files
 //! (`benches/data/*.qp`, by `examples/record_qps.rs`) and replayed by the solver benchmark
-//! (`cargo bench --bench qp -- recorded`).
+//! (`cargo bench --bench qp -- recorded`); each tick is a [`DenseQp`].
 //!
 //! # Format (version 1)
 //! Plain text, one item per line, tokens separated by single spaces:
@@ -40,53 +40,23 @@ use std::fmt::Write as _;
 
 use hylo_solver::QpProblem;
 
+use crate::DenseQp;
+
 /// The first line of a file.
 pub const MAGIC: &str = "hylo-qp-sequence 1";
 
-/// One tick's QP, expanded (column-major, full H).
+/// One tick's QP, expanded (column-major, full H), and which matrices changed since the
+/// previous tick.
 #[derive(Clone, Debug, PartialEq)]
 pub struct QpTick {
-    /// H, n×n.
-    pub h: Vec<f64>,
-    /// g, n.
-    pub g: Vec<f64>,
-    /// A_eq, m_eq×n.
-    pub a_eq: Vec<f64>,
-    /// b_eq, m_eq.
-    pub b_eq: Vec<f64>,
-    /// C, m×n.
-    pub c: Vec<f64>,
-    /// lo, m.
-    pub lo: Vec<f64>,
-    /// hi, m.
-    pub hi: Vec<f64>,
-    /// lb, n or empty.
-    pub lb: Vec<f64>,
-    /// ub, n or empty.
-    pub ub: Vec<f64>,
+    /// The problem (`lb`, `ub` empty when the recording has no simple bounds).
+    pub qp: DenseQp,
     /// Whether H differs from the previous tick's (true on the first tick).
     pub h_changed: bool,
     /// Whether A_eq differs from the previous tick's.
     pub a_eq_changed: bool,
     /// Whether C differs from the previous tick's.
     pub c_changed: bool,
-}
-
-impl QpTick {
-    /// The tick as hylo-solver's problem.
-    pub fn problem(&self) -> QpProblem<'_> {
-        QpProblem {
-            h: &self.h,
-            g: &self.g,
-            a_eq: &self.a_eq,
-            b_eq: &self.b_eq,
-            c: &self.c,
-            lo: &self.lo,
-            hi: &self.hi,
-            lb: &self.lb,
-            ub: &self.ub,
-        }
-    }
 }
 
 /// A recorded sequence of QPs of one shape.
@@ -409,13 +379,13 @@ impl QpSequence {
                     }
                     (h, true)
                 }
-                None => (prev.ok_or_else(|| same(&lines, "H"))?.h.clone(), false),
+                None => (prev.ok_or_else(|| same(&lines, "H"))?.qp.h.clone(), false),
             };
             let g = lines.vector("g", n, false)?;
             let (a_eq, a_eq_changed) = match lines.matrix("A_eq", m_eq * n)? {
                 Some(a) => (a, true),
                 None => (
-                    prev.ok_or_else(|| same(&lines, "A_eq"))?.a_eq.clone(),
+                    prev.ok_or_else(|| same(&lines, "A_eq"))?.qp.a_eq.clone(),
                     false,
                 ),
             };
@@ -423,7 +393,7 @@ impl QpSequence {
             let b_eq = lines.vector("b_eq", m_eq, false)?;
             let (c, c_changed) = match lines.matrix("C", m * n)? {
                 Some(c) => (c, true),
-                None => (prev.ok_or_else(|| same(&lines, "C"))?.c.clone(), false),
+                None => (prev.ok_or_else(|| same(&lines, "C"))?.qp.c.clone(), false),
             };
             let lo = lines.vector("lo", m, false)?;
             let hi = lines.vector("hi", m, false)?;
@@ -433,15 +403,18 @@ impl QpSequence {
                 return Err(lines.err("lb and ub differ in length"));
             }
             ticks.push(QpTick {
-                h,
-                g,
-                a_eq,
-                b_eq,
-                c,
-                lo,
-                hi,
-                lb,
-                ub,
+                qp: DenseQp {
+                    n,
+                    h,
+                    g,
+                    a_eq,
+                    b_eq,
+                    c,
+                    lo,
+                    hi,
+                    lb,
+                    ub,
+                },
                 h_changed,
                 a_eq_changed,
                 c_changed,
@@ -454,76 +427,5 @@ impl QpSequence {
             m,
             ticks,
         })
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn a_written_sequence_reads_back() {
-        let (n, m_eq, m) = (3, 1, 2);
-        let h1 = [4.0, 1.0, 0.0, 1.0, 3.0, 0.0, 0.0, 0.0, 2.0];
-        let h2 = [4.0, 1.5, 0.0, 1.5, 3.0, 0.0, 0.0, 0.0, 2.0];
-        let a = [1.0, 0.0, -1.0];
-        let c = [1.0, 0.0, 0.0, 1.0, 0.5, 0.0];
-        let g1 = [0.1, -0.123456789123, 1e-300];
-        let mut w = QpSequenceWriter::new("test", n, m_eq, m, "two ticks\nfor a test");
-        for h in [&h1, &h2] {
-            w.push(&QpProblem {
-                h,
-                g: &g1,
-                a_eq: &a,
-                b_eq: &[0.5],
-                c: &c,
-                lo: &[f64::NEG_INFINITY, -1.0],
-                hi: &[1.0, f64::INFINITY],
-                lb: &[],
-                ub: &[],
-            });
-        }
-        let text = w.finish();
-        assert!(
-            text.contains("\nA_eq =\n") && text.contains("\nC =\n"),
-            "{text}"
-        );
-        let s = QpSequence::parse(&text).unwrap();
-        assert_eq!((s.name.as_str(), s.n, s.m_eq, s.m), ("test", n, m_eq, m));
-        assert_eq!(s.ticks.len(), 2);
-        assert_eq!(s.ticks[0].h, h1);
-        assert_eq!(s.ticks[1].h, h2);
-        assert!(s.ticks[1].h_changed && !s.ticks[1].a_eq_changed && !s.ticks[1].c_changed);
-        assert!(s.ticks[0].h_changed && s.ticks[0].a_eq_changed && s.ticks[0].c_changed);
-        assert_eq!(s.ticks[1].a_eq, a);
-        assert_eq!(s.ticks[1].c, c);
-        assert_eq!(s.ticks[0].lo, [f64::NEG_INFINITY, -1.0]);
-        assert!((s.ticks[0].g[1] + 0.1234568).abs() < 1e-15);
-        assert_eq!(s.ticks[0].g[2], 1e-300);
-        assert!(s.ticks[0].lb.is_empty());
-    }
-
-    #[test]
-    fn empty_matrices_are_unchanged_after_the_first_tick() {
-        let mut w = QpSequenceWriter::new("empty", 1, 0, 0, "");
-        for _ in 0..2 {
-            w.push(&QpProblem {
-                h: &[1.0],
-                g: &[0.0],
-                ..Default::default()
-            });
-        }
-        let s = QpSequence::parse(&w.finish()).unwrap();
-        assert!(s.ticks[0].a_eq_changed && s.ticks[0].c_changed);
-        assert!(!s.ticks[1].h_changed && !s.ticks[1].a_eq_changed && !s.ticks[1].c_changed);
-    }
-
-    #[test]
-    fn errors_name_the_line() {
-        let e =
-            QpSequence::parse("hylo-qp-sequence 1\nname x\nn 1 m_eq 0 m 0\nticks 1\ntick 0\nH =\n")
-                .unwrap_err();
-        assert_eq!(e.line, 6);
-        assert!(QpSequence::parse("something else").is_err());
     }
 }
