@@ -51,9 +51,10 @@ use hylo_robot::{Kinematics, Placements};
 use nalgebra::{DMatrix, UnitQuaternion, Vector2, Vector3};
 
 use crate::com_mpc::{ComMpc, ComMpcRobot, ComMpcSetupError};
-use crate::description::ResolvedDescription;
+use crate::description::{ResolvedDescription, WheelDescription};
 use crate::footstep::{
-    HybridPlanner, MotionMode, PlannerError, PlannerInit, PlannerModel, Stance, Twist,
+    CentreAccelerations, HybridPlanner, MotionMode, PlannerError, PlannerInit, PlannerModel,
+    Stance, Twist,
 };
 use crate::wbik::{wheel_forward, IkTargets, WholeBodyIk, WholeBodyIkModel};
 
@@ -624,30 +625,26 @@ pub fn planner_model(
     description: &ResolvedDescription,
     settings: &ControllerSettings,
 ) -> Result<PlannerModel, PlannerError> {
-    let r = description.wheel_radius;
     let names: Vec<&str> = description.legs.iter().map(|l| l.name.as_str()).collect();
     let feet: Vec<Vector2<f64>> = description.legs.iter().map(|l| l.nominal_foot).collect();
-    let mut pm = PlannerModel::new(
+    let wheel = WheelDescription {
+        radius: description.wheel_radius,
+        width: description.wheel_width,
+    };
+    let accelerations = CentreAccelerations {
+        linear: settings.max_linear_acceleration,
+        angular: settings.max_angular_acceleration,
+        braking: settings.max_braking_deceleration,
+    };
+    PlannerModel::new(
         &names,
         &feet,
         &description.lift_sequence,
-        r,
-        description.wheel_width,
+        wheel,
+        &description.limits,
+        accelerations,
     )
-    .map_err(PlannerError::from)?;
-    let lim = description.limits;
-    pm.min_foot_distance.fill(lim.min_foot_distance);
-    pm.max_foot_distance.fill(lim.max_foot_distance);
-    pm.max_vertical_speed = lim.max_vertical_foot_speed;
-    pm.max_lift_height = lim.max_lift_height;
-    pm.max_linear_speed = lim.max_linear_speed;
-    pm.max_angular_speed = lim.max_angular_speed;
-    pm.max_steering_rate = lim.max_steering_rate;
-    pm.max_linear_acceleration = settings.max_linear_acceleration;
-    pm.max_angular_acceleration = settings.max_angular_acceleration;
-    pm.max_braking_deceleration = settings.max_braking_deceleration;
-    pm.validate().map_err(PlannerError::from)?;
-    Ok(pm)
+    .map_err(PlannerError::from)
 }
 
 fn quat(q: &[f64]) -> UnitQuaternion<f64> {

@@ -73,7 +73,7 @@ pub use command::{LocomotionCommand, MotionMode, Stance, Twist};
 pub use error::PlannerError;
 pub use gait_graph::{GaitGraph, GaitInterval, GaitSample};
 pub use geometry::{lift_time, Pose2};
-pub use model::{ModelError, PlannerModel};
+pub use model::{CentreAccelerations, ModelError, PlannerModel};
 pub use output::{
     CrossingPattern, FootReference, KinematicCheck, LegPhase, ObstacleIssue, PlannerOutput,
     PlannerStatus, Reactions, VirtualCentre,

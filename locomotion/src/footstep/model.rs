@@ -2,7 +2,13 @@
 //! distances and the hardware limits. Built once; never changes.
 
 use crate::checks::first_not_positive;
+use crate::description::{LocomotionLimits, WheelDescription};
 use nalgebra::Vector2;
+
+/// [`PlannerModel::max_stance_speed`] of [`PlannerModel::new`] (m/s).
+pub const DEFAULT_STANCE_SPEED: f64 = 0.1;
+/// [`PlannerModel::max_stance_acceleration`] of [`PlannerModel::new`] (m/s²).
+pub const DEFAULT_STANCE_ACCELERATION: f64 = 0.2;
 
 /// Bad model data.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -41,40 +47,56 @@ pub struct PlannerModel {
     /// Lift sequence of the periodic gaits (walk, moonwalk), as leg indices (Pholus: LF → RH → RF →
     /// LH, paper Sec. II-A-2).
     pub lift_sequence: Vec<usize>,
-    /// Wheel radius r (m). Pholus: 0.078.
+    /// Wheel radius r (m).
     pub wheel_radius: f64,
-    /// Wheel width (m). Pholus: 0.07.
+    /// Wheel width (m).
     pub wheel_width: f64,
     /// $\underline L_{ij}$ of paper Eq. 2, row-major n×n (m; diagonal unused).
     pub min_foot_distance: Vec<f64>,
     /// $\bar L_{ij}$ of paper Eq. 2, row-major n×n (m; diagonal unused).
     pub max_foot_distance: Vec<f64>,
-    /// $\dot r^z_{max}$ of paper Eq. 7: maximum vertical foot speed (m/s). Default 0.3.
+    /// $\dot r^z_{max}$ of paper Eq. 7: maximum vertical foot speed (m/s).
     pub max_vertical_speed: f64,
-    /// Highest a foot can be lifted above the surface it leaves or lands on (m). Pholus: 0.25.
+    /// Highest a foot can be lifted above the surface it leaves or lands on (m).
     pub max_lift_height: f64,
-    /// Limit of the commanded linear speed $|\dot{\mathbf r}_0|$ (m/s). Default 1.0.
+    /// Limit of the commanded linear speed $|\dot{\mathbf r}_0|$ (m/s).
     pub max_linear_speed: f64,
-    /// Limit of the commanded yaw rate $|\omega|$ (rad/s). Default 1.0.
+    /// Limit of the commanded yaw rate $|\omega|$ (rad/s).
     pub max_angular_speed: f64,
-    /// Linear acceleration limit of the virtual centre (m/s²). Default 0.5.
+    /// Linear acceleration limit of the virtual centre (m/s²).
     pub max_linear_acceleration: f64,
-    /// Angular acceleration limit of the virtual centre (rad/s²). Default 1.0.
+    /// Angular acceleration limit of the virtual centre (rad/s²).
     pub max_angular_acceleration: f64,
-    /// Deceleration used to brake (stop command, emergency before an obstacle) (m/s²). Default 1.5.
+    /// Deceleration used to brake (stop command, emergency before an obstacle) (m/s²).
     pub max_braking_deceleration: f64,
-    /// Steering rate limit of each wheel (rad/s). Default 3.0.
+    /// Steering rate limit of each wheel (rad/s).
     pub max_steering_rate: f64,
     /// Speed limit of a foot's movement $\dot{\mathbf l}_i$ relative to the virtual centre when the
-    /// support shape changes while driving (m/s). Default 0.1.
+    /// support shape changes while driving (m/s; [`DEFAULT_STANCE_SPEED`] from [`Self::new`]).
     pub max_stance_speed: f64,
-    /// Acceleration limit of that movement (m/s²). Default 0.2.
+    /// Acceleration limit of that movement (m/s²; [`DEFAULT_STANCE_ACCELERATION`] from
+    /// [`Self::new`]).
     pub max_stance_acceleration: f64,
 }
 
+/// The virtual centre's acceleration limits: the controller's to set
+/// (`ControllerSettings::max_linear_acceleration`, `max_angular_acceleration`,
+/// `max_braking_deceleration`, which hold their defaults).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CentreAccelerations {
+    /// Linear acceleration limit (m/s²).
+    pub linear: f64,
+    /// Angular acceleration limit (rad/s²).
+    pub angular: f64,
+    /// Deceleration used to brake: the stop command, an emergency before an obstacle (m/s²).
+    pub braking: f64,
+}
+
 impl PlannerModel {
-    /// A model with the given legs and nominal feet, the default limits and Eq. 2 distances of
-    /// `0.6 ×` the smallest and `1.6 ×` the largest nominal distance between two feet.
+    /// A model with the given legs, nominal feet $\mathbf L_i$ and wheel, the robot's hardware
+    /// `limits` (its description's `[limits]`; the Eq. 2 distances apply to every pair of feet)
+    /// and the controller's `accelerations`. The robot's own model is
+    /// [`crate::controller::planner_model`] of its description.
     ///
     /// # Errors
     /// [`ModelError`] for inconsistent data.
@@ -82,43 +104,29 @@ impl PlannerModel {
         leg_names: &[&str],
         nominal_feet: &[Vector2<f64>],
         lift_sequence: &[usize],
-        wheel_radius: f64,
-        wheel_width: f64,
+        wheel: WheelDescription,
+        limits: &LocomotionLimits,
+        accelerations: CentreAccelerations,
     ) -> Result<Self, ModelError> {
         let n = nominal_feet.len();
-        let mut dmin = f64::INFINITY;
-        let mut dmax: f64 = 0.0;
-        for i in 0..n {
-            for j in 0..n {
-                if i != j {
-                    let d = (nominal_feet[i] - nominal_feet[j]).norm();
-                    dmin = dmin.min(d);
-                    dmax = dmax.max(d);
-                }
-            }
-        }
-        if n == 1 {
-            dmin = 1.0;
-            dmax = 1.0;
-        }
         let m = Self {
             leg_names: leg_names.iter().map(|s| s.to_string()).collect(),
             nominal_feet: nominal_feet.to_vec(),
             lift_sequence: lift_sequence.to_vec(),
-            wheel_radius,
-            wheel_width,
-            min_foot_distance: vec![0.6 * dmin; n * n],
-            max_foot_distance: vec![1.6 * dmax; n * n],
-            max_vertical_speed: 0.3,
-            max_lift_height: 0.25,
-            max_linear_speed: 1.0,
-            max_angular_speed: 1.0,
-            max_linear_acceleration: 0.5,
-            max_angular_acceleration: 1.0,
-            max_braking_deceleration: 1.5,
-            max_steering_rate: 3.0,
-            max_stance_speed: 0.1,
-            max_stance_acceleration: 0.2,
+            wheel_radius: wheel.radius,
+            wheel_width: wheel.width,
+            min_foot_distance: vec![limits.min_foot_distance; n * n],
+            max_foot_distance: vec![limits.max_foot_distance; n * n],
+            max_vertical_speed: limits.max_vertical_foot_speed,
+            max_lift_height: limits.max_lift_height,
+            max_linear_speed: limits.max_linear_speed,
+            max_angular_speed: limits.max_angular_speed,
+            max_linear_acceleration: accelerations.linear,
+            max_angular_acceleration: accelerations.angular,
+            max_braking_deceleration: accelerations.braking,
+            max_steering_rate: limits.max_steering_rate,
+            max_stance_speed: DEFAULT_STANCE_SPEED,
+            max_stance_acceleration: DEFAULT_STANCE_ACCELERATION,
         };
         m.validate()?;
         Ok(m)
@@ -226,26 +234,64 @@ impl PlannerModel {
 mod tests {
     use super::*;
 
+    const WHEEL: WheelDescription = WheelDescription {
+        radius: 0.1,
+        width: 0.05,
+    };
+    const LIMITS: LocomotionLimits = LocomotionLimits {
+        min_foot_distance: 0.2,
+        max_foot_distance: 1.0,
+        max_vertical_foot_speed: 0.3,
+        max_lift_height: 0.2,
+        max_linear_speed: 1.0,
+        max_angular_speed: 1.0,
+        max_steering_rate: 3.0,
+    };
+    const ACCELERATIONS: CentreAccelerations = CentreAccelerations {
+        linear: 0.5,
+        angular: 1.0,
+        braking: 1.0,
+    };
+
+    fn model(
+        names: &[&str],
+        feet: &[Vector2<f64>],
+        lift: &[usize],
+        wheel: WheelDescription,
+    ) -> Result<PlannerModel, ModelError> {
+        PlannerModel::new(names, feet, lift, wheel, &LIMITS, ACCELERATIONS)
+    }
+
     #[test]
     fn a_rectangle_of_four_legs_is_valid() {
         let feet =
             [(0.3, 0.2), (0.3, -0.2), (-0.3, 0.2), (-0.3, -0.2)].map(|(x, y)| Vector2::new(x, y));
-        let m =
-            PlannerModel::new(&["LF", "RF", "LH", "RH"], &feet, &[0, 3, 1, 2], 0.1, 0.05).unwrap();
+        let m = model(&["LF", "RF", "LH", "RH"], &feet, &[0, 3, 1, 2], WHEEL).unwrap();
         assert_eq!(m.n_legs(), 4);
         assert_eq!(m.leg_index("RH"), Some(3));
         assert!(m.validate().is_ok());
-        assert!((m.min_distance(0, 1) - 0.6 * 0.4).abs() < 1e-12);
-        assert!((m.max_distance(0, 3) - 1.6 * (0.6f64.hypot(0.4))).abs() < 1e-12);
+        assert_eq!(m.min_distance(0, 1), LIMITS.min_foot_distance);
+        assert_eq!(m.max_distance(0, 3), LIMITS.max_foot_distance);
+        assert_eq!(m.max_braking_deceleration, ACCELERATIONS.braking);
     }
 
     #[test]
     fn bad_models_are_refused() {
         let f = [Vector2::new(0.3, 0.0), Vector2::new(-0.3, 0.0)];
-        assert!(PlannerModel::new(&["A", "B"], &f, &[0, 0], 0.1, 0.05).is_err());
-        assert!(PlannerModel::new(&["A"], &f, &[0, 1], 0.1, 0.05).is_err());
-        assert!(PlannerModel::new(&["A", "B"], &f, &[1, 0], -0.1, 0.05).is_err());
-        // A biped and a hexapod are fine.
-        assert!(PlannerModel::new(&["A", "B"], &f, &[1, 0], 0.1, 0.05).is_ok());
+        assert!(model(&["A", "B"], &f, &[0, 0], WHEEL).is_err());
+        assert!(model(&["A"], &f, &[0, 1], WHEEL).is_err());
+        let bad_wheel = WheelDescription {
+            radius: -0.1,
+            ..WHEEL
+        };
+        assert!(model(&["A", "B"], &f, &[1, 0], bad_wheel).is_err());
+        // Feet closer than the Eq. 2 minimum.
+        let close = [Vector2::new(0.05, 0.0), Vector2::new(-0.05, 0.0)];
+        assert_eq!(
+            model(&["A", "B"], &close, &[1, 0], WHEEL),
+            Err(ModelError::NominalBreaksEq2(0, 1))
+        );
+        // A biped is fine.
+        assert!(model(&["A", "B"], &f, &[1, 0], WHEEL).is_ok());
     }
 }

@@ -47,6 +47,15 @@ impl Block {
         l.x.abs() <= 0.5 * self.size.x && l.y.abs() <= 0.5 * self.size.y
     }
 
+    /// Distance from `p` to the box (m; zero inside).
+    fn distance(&self, p: &Vector3<f64>) -> f64 {
+        let l = self.local(p);
+        let dx = (l.x.abs() - 0.5 * self.size.x).max(0.0);
+        let dy = (l.y.abs() - 0.5 * self.size.y).max(0.0);
+        let dz = (-l.z).max(l.z - self.size.z).max(0.0);
+        (dx * dx + dy * dy + dz * dz).sqrt()
+    }
+
     /// How deep `p` lies inside the box (m; zero or negative outside).
     fn depth(&self, p: &Vector3<f64>) -> f64 {
         let l = self.local(p);
@@ -123,15 +132,22 @@ fn oracle(
                 found.push(Violation::Eq3 { leg, gap });
             }
         }
-        let points = wheel_points(
-            &f.position,
-            f.steering_yaw,
-            model.wheel_radius,
-            model.wheel_width,
-        );
+        // Only boxes within the wheel's bounding sphere can hold one of its points (the sphere
+        // around the hub through the rims' edges): the others are skipped, which finds the same.
+        let (r, w) = (model.wheel_radius, model.wheel_width);
+        let hub = f.position + r * Vector3::z();
+        let reach = r.hypot(0.5 * w) + 1e-9;
+        let near: Vec<&Block> = blocks
+            .iter()
+            .filter(|b| b.distance(&hub) <= reach)
+            .collect();
+        if near.is_empty() {
+            continue;
+        }
+        let points = wheel_points(&f.position, f.steering_yaw, r, w);
         let depth = points
             .iter()
-            .flat_map(|p| blocks.iter().map(move |b| b.depth(p)))
+            .flat_map(|p| near.iter().map(move |b| b.depth(p)))
             .fold(f64::NEG_INFINITY, f64::max);
         // A point on a face lies at depth 0: allow rounding, not a reach into the box.
         if depth > 1e-6 {

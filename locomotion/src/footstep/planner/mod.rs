@@ -53,13 +53,21 @@ pub struct PlannerInit<'a> {
 /// # Examples
 /// ```
 /// use hylo_dynamics::Terrain;
-/// use hylo_locomotion::footstep::{HybridPlanner, LocomotionCommand, MotionMode, PlannerModel,
-///     PlannerSettings};
+/// use hylo_locomotion::description::{LocomotionLimits, WheelDescription};
+/// use hylo_locomotion::footstep::{CentreAccelerations, HybridPlanner, LocomotionCommand,
+///     MotionMode, PlannerModel, PlannerSettings};
 /// use nalgebra::Vector2;
-/// // Four wheels of radius 0.1 m on a 0.6 m × 0.4 m rectangle (a robot's own come from its
-/// // description: `hylo_locomotion::controller::planner_model`).
+/// // Four wheels of radius 0.1 m on a 0.6 m × 0.4 m rectangle (a robot's own model comes from
+/// // its description: `hylo_locomotion::controller::planner_model`).
 /// let feet = [(0.3, 0.2), (0.3, -0.2), (-0.3, 0.2), (-0.3, -0.2)].map(|(x, y)| Vector2::new(x, y));
-/// let model = PlannerModel::new(&["LF", "RF", "LH", "RH"], &feet, &[0, 3, 1, 2], 0.1, 0.05).unwrap();
+/// let wheel = WheelDescription { radius: 0.1, width: 0.05 };
+/// let limits = LocomotionLimits {
+///     min_foot_distance: 0.2, max_foot_distance: 1.0, max_vertical_foot_speed: 0.3,
+///     max_lift_height: 0.2, max_linear_speed: 1.0, max_angular_speed: 1.0, max_steering_rate: 3.0,
+/// };
+/// let accelerations = CentreAccelerations { linear: 0.5, angular: 1.0, braking: 1.0 };
+/// let model = PlannerModel::new(&["LF", "RF", "LH", "RH"], &feet, &[0, 3, 1, 2], wheel, &limits,
+///     accelerations).unwrap();
 /// let mut planner = HybridPlanner::new(&model, &PlannerSettings::default()).unwrap();
 /// let terrain = Terrain::default();
 /// planner.reset_nominal(0.0, 0.0, 0.0, 0.0, &terrain);
