@@ -102,32 +102,52 @@ fn run(problems: &[MmProblem], label: &str, s: QpSettings) -> Vec<String> {
     bad
 }
 
-#[test]
-fn no_wrong_status_on_the_maros_meszaros_set() {
-    let problems = mm::load_all();
-    // Caps that keep the run short (a capped solve may fail; it may not answer wrongly).
+/// The reliable preset at mid accuracy, with caps that keep the run short (a capped solve may
+/// fail; it may not answer wrongly).
+fn capped_mid() -> QpSettings {
     let reliable = QpSettings::reliable();
-    let admm = hylo_solver::AdmmSettings {
-        max_iter: 200,
-        ..reliable.admm
-    };
-    let mid = QpSettings {
+    QpSettings {
         eps: Tolerances::absolute(1e-6),
         max_iter: 2000,
         ipm_max_iter: 60,
-        admm,
+        admm: capped_admm(),
         ..reliable
-    };
-    let mut bad = run(&problems, "mid", mid);
+    }
+}
+
+fn capped_admm() -> hylo_solver::AdmmSettings {
+    hylo_solver::AdmmSettings {
+        max_iter: 200,
+        ..QpSettings::reliable().admm
+    }
+}
+
+/// Runs the whole set under `s` and fails on any wrong status. (One test per setting, so that
+/// the test threads share the three runs.)
+fn no_wrong_status(label: &str, s: QpSettings) {
+    let bad = run(&mm::load_all(), label, s);
+    assert!(bad.is_empty(), "wrong statuses:\n{}", bad.join("\n"));
+}
+
+#[test]
+fn no_wrong_status_at_mid_accuracy_with_the_reliable_preset() {
+    no_wrong_status("mid", capped_mid());
+}
+
+#[test]
+fn no_wrong_status_at_high_accuracy_with_the_reliable_preset() {
     let high = QpSettings {
         eps: Tolerances::absolute(1e-9),
-        ..mid
+        ..capped_mid()
     };
-    bad.extend(run(&problems, "high", high));
+    no_wrong_status("high", high);
+}
+
+#[test]
+fn no_wrong_status_with_the_default_settings() {
     let default = QpSettings {
-        admm,
+        admm: capped_admm(),
         ..QpSettings::default()
     };
-    bad.extend(run(&problems, "default", default));
-    assert!(bad.is_empty(), "wrong statuses:\n{}", bad.join("\n"));
+    no_wrong_status("default", default);
 }
