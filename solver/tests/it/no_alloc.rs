@@ -42,6 +42,7 @@ fn run(name: &str, seq: &[DenseQp], settings: QpSettings, warm: bool) -> usize {
     let mut s = QpSolver::setup(&seq[0].problem(), settings).expect("setup");
     let mut total = 0;
     let mut usable = 0;
+    let mut admm_iterations = 0;
     for qp in seq {
         let (res, a) = count(|| {
             s.update_hessian(&qp.h).unwrap();
@@ -63,6 +64,7 @@ fn run(name: &str, seq: &[DenseQp], settings: QpSettings, warm: bool) -> usize {
         total += a;
         // The path under test really ran.
         let info = s.info();
+        admm_iterations += info.admm_iterations;
         if settings.method == QpMethod::Admm || settings.max_iter == 1 {
             assert!(info.admm_iterations > 0, "{name}: ADMM did not run");
         }
@@ -79,7 +81,10 @@ fn run(name: &str, seq: &[DenseQp], settings: QpSettings, warm: bool) -> usize {
         let _ = s.update_hessian(&bad);
     });
     total += a;
-    println!("{name}: {usable}/{} usable, {total} allocations", seq.len());
+    println!(
+        "{name}: {usable}/{} usable, {admm_iterations} ADMM iterations, {total} allocations",
+        seq.len()
+    );
     total
 }
 
@@ -103,17 +108,28 @@ fn admm() -> QpSettings {
 #[test]
 fn updates_and_solves_allocate_nothing_warm_cold_admm_and_fallback() {
     let active = QpSettings::default();
+    // ADMM capped at 200 iterations: some ticks converge, the others stop at the cap, and both
+    // are polished (the cap keeps the test short under qemu; uncapped it ran 440,000 iterations).
+    let capped = hylo_solver::AdmmSettings {
+        max_iter: 200,
+        ..Default::default()
+    };
+    let admm = QpSettings {
+        admm: capped,
+        ..admm()
+    };
     let admm_raw = QpSettings {
         method: QpMethod::Admm,
         admm: hylo_solver::AdmmSettings {
             polish: false,
-            ..Default::default()
+            ..capped
         },
         ..Default::default()
     };
     // max_iter = 1: the active set gives up at once and ADMM runs as the fall-back.
     let fallback = QpSettings {
         max_iter: 1,
+        admm: capped,
         ..Default::default()
     };
     let mut failures = vec![];
@@ -121,7 +137,7 @@ fn updates_and_solves_allocate_nothing_warm_cold_admm_and_fallback() {
         for (what, settings, warm) in [
             ("warm", active, true),
             ("cold", active, false),
-            ("admm", admm(), true),
+            ("admm", admm, true),
             ("admm raw", admm_raw, false),
             ("fallback", fallback, false),
         ] {
