@@ -55,18 +55,10 @@ fn bench_estimator(c: &mut Criterion) {
     use hylo_locomotion::estimator as est;
     let urdf = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../robot/urdf/pholus.urdf");
     let model = RobotModel::from_urdf_file(&urdf).expect("Pholus loads");
-    let legs: Vec<est::OdometryLeg> = ["lf", "rf", "lh", "rh"]
-        .iter()
-        .map(|l| est::OdometryLeg {
-            hub_frame: model.frame_id(&format!("wheel_hub_{l}")).unwrap(),
-            wheel_joint: model.joint_id(&format!("wheel_{l}")).unwrap(),
-            wheel_radius: 0.078,
-        })
-        .collect();
-    let em = est::StateEstimatorModel::new(
+    let description = hylo_testkit::pholus::description().resolve(&model).unwrap();
+    let em = est::StateEstimatorModel::for_robot(
         &model,
-        &legs,
-        model.frame_id("imu").unwrap(),
+        &description,
         est::EstimatorSettings::default(),
     )
     .expect("valid estimator model");

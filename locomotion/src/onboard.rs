@@ -12,7 +12,7 @@ use crate::controller::{
 use crate::description::ResolvedDescription;
 use crate::estimator::{
     EstimatedState, EstimatorError, EstimatorInput, EstimatorSettings, EstimatorSetupError,
-    ImuMeasurement, OdometryLeg, StateEstimator, StateEstimatorModel,
+    ImuMeasurement, StateEstimator, StateEstimatorModel,
 };
 use hylo_dynamics::Terrain;
 use hylo_robot::Kinematics;
@@ -64,17 +64,7 @@ impl<K: Kinematics + Clone> OnboardController<K> {
         settings: ControllerSettings,
         estimator: EstimatorSettings,
     ) -> Result<Self, OnboardSetupError> {
-        let imu = description.imu;
-        let legs: Vec<OdometryLeg> = description
-            .legs
-            .iter()
-            .map(|l| OdometryLeg {
-                hub_frame: l.hub,
-                wheel_joint: l.wheel,
-                wheel_radius: description.wheel_radius,
-            })
-            .collect();
-        let model = StateEstimatorModel::new(&kin, &legs, imu, estimator)?;
+        let model = StateEstimatorModel::for_robot(&kin, &description, estimator)?;
         let estimator = StateEstimator::new(&kin, model);
         let n_legs = description.n_legs();
         let controller = Controller::new(kin.clone(), description, settings)?;

@@ -56,6 +56,7 @@ pub use error::{EstimatorError, EstimatorSetupError};
 pub use settings::EstimatorSettings;
 
 use crate::checks::is_positive;
+use crate::description::ResolvedDescription;
 use filter::BaseFilter;
 use hylo_robot::{BaseKind, FrameId, JointId, Kinematics, Placements};
 use nalgebra::{DMatrix, DVector, Quaternion, Rotation3, UnitQuaternion, Vector3};
@@ -85,6 +86,28 @@ pub struct StateEstimatorModel {
 }
 
 impl StateEstimatorModel {
+    /// The model of a described robot: one odometry leg per leg of `description` (its hub frame,
+    /// wheel joint and the wheel radius), the IMU at its IMU frame.
+    ///
+    /// # Errors
+    /// As [`Self::new`].
+    pub fn for_robot<K: Kinematics + ?Sized>(
+        kinematics: &K,
+        description: &ResolvedDescription,
+        settings: EstimatorSettings,
+    ) -> Result<Self, EstimatorSetupError> {
+        let legs: Vec<OdometryLeg> = description
+            .legs
+            .iter()
+            .map(|l| OdometryLeg {
+                hub_frame: l.hub,
+                wheel_joint: l.wheel,
+                wheel_radius: description.wheel_radius,
+            })
+            .collect();
+        Self::new(kinematics, &legs, description.imu, settings)
+    }
+
     /// Checks the legs and the IMU frame against `kinematics` and the settings.
     ///
     /// # Errors

@@ -15,18 +15,10 @@ const LEGS: [&str; 4] = ["lf", "rf", "lh", "rh"];
 const SUBSTEPS: usize = 5;
 
 fn estimator(model: &RobotModel) -> est::StateEstimator<RobotModel> {
-    let legs: Vec<est::OdometryLeg> = LEGS
-        .iter()
-        .map(|l| est::OdometryLeg {
-            hub_frame: model.frame_id(&format!("wheel_hub_{l}")).unwrap(),
-            wheel_joint: model.joint_id(&format!("wheel_{l}")).unwrap(),
-            wheel_radius: 0.078,
-        })
-        .collect();
-    let em = est::StateEstimatorModel::new(
+    let description = hylo_testkit::pholus::description().resolve(model).unwrap();
+    let em = est::StateEstimatorModel::for_robot(
         model,
-        &legs,
-        model.frame_id("imu").unwrap(),
+        &description,
         est::EstimatorSettings::default(),
     )
     .unwrap();

@@ -51,18 +51,10 @@ fn a_control_loop_over_the_simulator_allocates_nothing() {
 fn the_state_estimator_update_allocates_nothing() {
     use hylo_locomotion::estimator as est;
     let model = common::pholus_model();
-    let legs: Vec<est::OdometryLeg> = ["lf", "rf", "lh", "rh"]
-        .iter()
-        .map(|l| est::OdometryLeg {
-            hub_frame: model.frame_id(&format!("wheel_hub_{l}")).unwrap(),
-            wheel_joint: model.joint_id(&format!("wheel_{l}")).unwrap(),
-            wheel_radius: 0.078,
-        })
-        .collect();
-    let em = est::StateEstimatorModel::new(
+    let description = hylo_testkit::pholus::description().resolve(&model).unwrap();
+    let em = est::StateEstimatorModel::for_robot(
         &model,
-        &legs,
-        model.frame_id("imu").unwrap(),
+        &description,
         est::EstimatorSettings::default(),
     )
     .unwrap();
