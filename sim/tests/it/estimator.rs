@@ -16,12 +16,9 @@ const SUBSTEPS: usize = 5;
 
 fn estimator(model: &RobotModel) -> est::StateEstimator<RobotModel> {
     let description = hylo_testkit::pholus::description().resolve(model).unwrap();
-    let em = est::StateEstimatorModel::for_robot(
-        model,
-        &description,
-        est::EstimatorSettings::default(),
-    )
-    .unwrap();
+    let em =
+        est::StateEstimatorModel::for_robot(model, &description, est::EstimatorSettings::default())
+            .unwrap();
     est::StateEstimator::new(model, em)
 }
 
