@@ -1105,19 +1105,8 @@ impl QpSolver {
         let polishable = matches!(rep.status, SolveStatus::Solved | SolveStatus::MaxIterations);
         if polishable && self.settings.admm.polish {
             self.guess_from_admm();
-            let mut budget = Budget {
-                iter: 0,
-                max: self.settings.max_iter,
-                deadline,
-            };
-            let polish = self.active_set_phase(&mut budget);
-            info.iterations += budget.iter;
-            if polish.status == SolveStatus::Solved {
-                let st = self.finish_phase(polish.max_viol, info);
-                if st == SolveStatus::Solved {
-                    info.polished = true;
-                    return st;
-                }
+            if self.polished(self.settings.max_iter, deadline, info) {
+                return SolveStatus::Solved;
             }
         }
         match rep.status {
@@ -1258,19 +1247,9 @@ impl QpSolver {
             self.guess_from_ipm();
             // From the interior point's active set a polish needs few changes; one that
             // wanders is not a polish.
-            let mut budget = Budget {
-                iter: 0,
-                max: self.settings.max_iter.min(self.data.n_con() + self.data.n),
-                deadline,
-            };
-            let polish = self.active_set_phase(&mut budget);
-            info.iterations += budget.iter;
-            if polish.status == SolveStatus::Solved {
-                let st = self.finish_phase(polish.max_viol, info);
-                if st == SolveStatus::Solved {
-                    info.polished = true;
-                    return st;
-                }
+            let max = self.settings.max_iter.min(self.data.n_con() + self.data.n);
+            if self.polished(max, deadline, info) {
+                return SolveStatus::Solved;
             }
         }
         if own.is_usable() {
@@ -1285,6 +1264,30 @@ impl QpSolver {
             SolveStatus::Solved => SolveStatus::NumericalError,
             st => st,
         }
+    }
+
+    /// The polish of ADMM's and the interior point's answers: the active-set method from the
+    /// guess already in its workspace, within `max_iter` iterations. Whether its finish is
+    /// `Solved` (the output then holds it, and `info` says it was polished).
+    fn polished(
+        &mut self,
+        max_iter: usize,
+        deadline: Option<Instant>,
+        info: &mut SolveInfo,
+    ) -> bool {
+        let mut budget = Budget {
+            iter: 0,
+            max: max_iter,
+            deadline,
+        };
+        let polish = self.active_set_phase(&mut budget);
+        info.iterations += budget.iter;
+        if polish.status != SolveStatus::Solved {
+            return false;
+        }
+        let solved = self.finish_phase(polish.max_viol, info) == SolveStatus::Solved;
+        info.polished |= solved;
+        solved
     }
 
     fn count_active(&self) -> usize {
@@ -1328,14 +1331,20 @@ impl QpSolver {
 
     /// Whether the active set's Farkas multipliers (in `asw.cert`) prove infeasibility.
     fn active_set_certificate_holds<A: Arch>(&mut self, arch: A) -> bool {
+        self.farkas_holds(arch, 1e-9, true)
+    }
+
+    /// [`crate::certificate::is_farkas_certificate`] of the direction in `asw.cert`.
+    #[inline(always)]
+    fn farkas_holds<A: Arch>(&mut self, arch: A, tol: f64, exact: bool) -> bool {
         crate::certificate::is_farkas_certificate(
             arch,
             &self.data,
             &self.settings,
             &self.asw.cert,
             &mut self.hx,
-            1e-9,
-            true,
+            tol,
+            exact,
         )
     }
 
@@ -1345,15 +1354,7 @@ impl QpSolver {
         match st {
             SolveStatus::PrimalInfeasible => {
                 self.admm.primal_certificate(&mut self.asw.cert);
-                crate::certificate::is_farkas_certificate(
-                    arch,
-                    &self.data,
-                    &self.settings,
-                    &self.asw.cert,
-                    &mut self.hx,
-                    self.settings.admm.eps_prim_inf,
-                    false,
-                )
+                self.farkas_holds(arch, self.settings.admm.eps_prim_inf, false)
             }
             SolveStatus::DualInfeasible => {
                 self.r.copy_from_slice(self.admm.dual_certificate());
