@@ -17,6 +17,8 @@ mod closed_loop;
 #[cfg(feature = "mujoco")]
 mod error;
 #[cfg(feature = "mujoco")]
+mod geometry;
+#[cfg(feature = "mujoco")]
 mod mismatch;
 #[cfg(feature = "mujoco")]
 mod model;
@@ -41,6 +43,8 @@ pub use closed_loop::{
 };
 #[cfg(feature = "mujoco")]
 pub use error::{InputError, SettingsError, SimError};
+#[cfg(feature = "mujoco")]
+pub use geometry::{GeomShape, RobotGeom, RobotPoser};
 #[cfg(feature = "mujoco")]
 pub use observation::{
     Contact, ContactPartner, GroundTruth, ImuReading, ObstacleFace, SensorReading, WheelContact,

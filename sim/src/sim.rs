@@ -380,12 +380,7 @@ impl Sim {
     }
 
     fn check_q(&self, q: &[f64]) -> Result<(), InputError> {
-        check_finite("q", q, 7 + self.dof())?;
-        let n = (q[3] * q[3] + q[4] * q[4] + q[5] * q[5] + q[6] * q[6]).sqrt();
-        if (n - 1.0).abs() > 1e-6 {
-            return Err(InputError::NotUnitQuaternion);
-        }
-        Ok(())
+        check_q(q, self.dof())
     }
 
     fn write_q(&mut self, q: &[f64]) {
@@ -869,6 +864,27 @@ impl Sim {
         (sum_f > 0.0).then(|| sum_fp / sum_f)
     }
 
+    /// Number of robot links (MuJoCo bodies, index 0 the world).
+    pub fn link_count(&self) -> usize {
+        self.layout.link_names.len()
+    }
+
+    /// The root link (the floating base, the pelvis), as a link index.
+    pub fn root_link(&self) -> usize {
+        self.layout.root_body
+    }
+
+    /// The robot's collision primitives, as simulated (the description's wheel size, the
+    /// skeleton of a mesh-free URDF included).
+    pub fn robot_geoms(&self) -> Vec<crate::RobotGeom> {
+        crate::geometry::robot_geoms(self.data.model(), &self.layout)
+    }
+
+    /// The robot's links at configurations other than the simulated one (a copy of the model).
+    pub fn poser(&self) -> crate::RobotPoser {
+        crate::RobotPoser::new(self.data.model(), &self.layout)
+    }
+
     /// Index of a robot link (a MuJoCo body) by URDF link name.
     pub fn link_id(&self, name: &str) -> Option<usize> {
         self.layout.link_names.iter().position(|n| n == name)
@@ -930,7 +946,18 @@ impl Sim {
 }
 
 /// Writes a hylo configuration into MuJoCo's qpos.
-fn write_q(l: &Layout, qpos: &mut [f64], q: &[f64]) {
+/// Checks a configuration (hylo convention) of a robot of `dof` joints.
+pub(crate) fn check_q(q: &[f64], dof: usize) -> Result<(), InputError> {
+    check_finite("q", q, 7 + dof)?;
+    let n = (q[3] * q[3] + q[4] * q[4] + q[5] * q[5] + q[6] * q[6]).sqrt();
+    if (n - 1.0).abs() > 1e-6 {
+        return Err(InputError::NotUnitQuaternion);
+    }
+    Ok(())
+}
+
+/// Writes a configuration (hylo convention) into MuJoCo's `qpos`.
+pub(crate) fn write_q(l: &Layout, qpos: &mut [f64], q: &[f64]) {
     qpos[l.root_qpos..l.root_qpos + 3].copy_from_slice(&q[0..3]);
     // hylo (x, y, z, w) -> MuJoCo (w, x, y, z).
     qpos[l.root_qpos + 3] = q[6];

@@ -8,6 +8,7 @@ mod closed_loop;
 mod disturbances;
 mod drive;
 mod estimator;
+mod geometry;
 mod ground_truth;
 mod no_alloc;
 mod obstacle_contact;
