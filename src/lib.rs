@@ -18,6 +18,8 @@ pub mod disturbance_set;
 pub mod open_loop;
 #[cfg(feature = "plots")]
 pub mod plot;
+#[cfg(feature = "rerun")]
+pub mod replay;
 pub mod robots;
 #[cfg(feature = "sim")]
 pub mod run;

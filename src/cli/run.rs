@@ -39,6 +39,16 @@ pub struct RunArgs {
     /// No plots (CSV and summary only).
     #[arg(long)]
     pub no_plots: bool,
+    /// Also write `replay.rrd` per scenario: a 3D replay of the run (the robot's bodies measured
+    /// and commanded, obstacles, CoM, hub and ZMP paths, support polygons, contact states and the
+    /// gait graph) for the Rerun viewer (`pip install rerun-sdk==0.36.0`, then `rerun FILE`;
+    /// docs/replay.md). Needs the `rerun` cargo feature.
+    #[arg(long)]
+    pub rerun: bool,
+    /// Frames per second of simulated time of the replay's 3D entities (the time series have every
+    /// control tick).
+    #[arg(long, default_value_t = 25.0, requires = "rerun")]
+    pub rerun_rate: f64,
 }
 
 /// Runs `hylo run`; returns the exit status (1 when a check fails, 2 on an error).
@@ -100,6 +110,20 @@ fn run_inner(args: &RunArgs) -> Result<bool, String> {
     }
     options.robot = args.robot.choice()?;
     options.progress = Some(progress);
+    if args.rerun {
+        if !cfg!(feature = "rerun") {
+            return Err("--rerun needs the `rerun` feature: cargo run --release --features rerun -- run --rerun".into());
+        }
+        if !(args.rerun_rate.is_finite() && args.rerun_rate > 0.0) {
+            return Err(format!(
+                "--rerun-rate {}: must be a positive rate (Hz)",
+                args.rerun_rate
+            ));
+        }
+        options.replay = Some(crate::run::ReplaySettings {
+            rate: args.rerun_rate,
+        });
+    }
     let mut rows = Vec::new();
     let mut all_passed = true;
     for s in &scenarios {

@@ -8,8 +8,10 @@
 //! configuration) and *measured* (the simulator's ground truth). [`ScenarioResult`] then holds
 //! every figure and check; [`output`] writes CSV, plots and `summary.json`.
 
+mod capture;
 pub mod output;
 pub use crate::scenario::checks;
+pub use capture::{ReplayCapture, ReplayFrame, ReplayScene, ReplaySettings};
 
 use crate::robots::{load_robot, RobotChoice, RobotFileError};
 use crate::scenario::disturbances::{PushPhase, PushSpec, PushStart, INTO_SWING, ROLLING_SPEED};
@@ -68,6 +70,9 @@ pub struct RunOptions {
     /// The perception's sensing range (m), over the scenario's `sensing_range`; `None`: the
     /// scenario's, else `closed_loop.perception.range`.
     pub sensing_range: Option<f64>,
+    /// Capture a 3D replay ([`ScenarioResult::replay`]; written by `hylo::replay` with the
+    /// `rerun` feature); `None`: no capture.
+    pub replay: Option<ReplaySettings>,
 }
 
 /// Reads a controller settings TOML file (fields of [`ControllerSettings`], documented defaults
@@ -118,6 +123,8 @@ pub struct Sample {
     /// The line-support balance's extra rolling speed across its segment (m/s), on ticks it
     /// acted (two wheels carrying the robot); NaN otherwise.
     pub balance_speed: f64,
+    /// Pelvis (floating base) position (m), measured.
+    pub base: Vector3<f64>,
 }
 
 /// RMS tracking errors (m) between the three curves of paper Fig. 6.
@@ -302,8 +309,9 @@ const AFTER_FALL: f64 = 0.5;
 /// is on its side.
 const ON_ITS_SIDE: f64 = 1.047;
 
-/// Least normal force (N) for a wheel to count as carrying load at the end of a run.
-const LOADED_WHEEL: f64 = 5.0;
+/// Least normal force (N) for a wheel to count as carrying load (its slip measured, loaded at the
+/// end of a run, in contact in a replay).
+pub const LOADED_WHEEL: f64 = 5.0;
 
 /// The refusal a planner status reports, described.
 fn refusal_text(status: &hylo_locomotion::footstep::PlannerStatus) -> Option<String> {
@@ -329,6 +337,8 @@ pub struct ScenarioResult {
     pub figures: Figures,
     /// The checks.
     pub checks: Vec<CheckOutcome>,
+    /// The 3D replay's capture, when [`RunOptions::replay`] asked for one.
+    pub replay: Option<ReplayCapture>,
 }
 
 impl ScenarioResult {
@@ -434,6 +444,9 @@ fn run_on<K: Kinematics + Clone>(
     let wall = std::time::Instant::now();
     let mut tick_time = 0.0;
     let mut fall_at: Option<f64> = None;
+    let mut replay = options
+        .replay
+        .map(|r| ReplayCapture::new(&mut cl, &r, ground, ticks));
     for k in 0..ticks {
         let t = k as f64 * dt;
         let command = scenario.control_command_at(t);
@@ -509,7 +522,7 @@ fn run_on<K: Kinematics + Clone>(
             .collect();
         let slip = (0..n_legs)
             .map(|i| match wheel_of_leg[i].map(|w| wheels[w]) {
-                Some(w) if w.in_contact && w.normal_force > 5.0 => {
+                Some(w) if w.in_contact && w.normal_force > LOADED_WHEEL => {
                     [w.slip_longitudinal, w.slip_lateral]
                 }
                 _ => [f64::NAN; 2],
@@ -548,7 +561,11 @@ fn run_on<K: Kinematics + Clone>(
                 .collect(),
             fault: report.fault.is_some(),
             balance_speed: report.balance.map_or(f64::NAN, |b| b.speed),
+            base: Vector3::new(gt.q[0], gt.q[1], gt.q[2]),
         });
+        if let Some(r) = replay.as_mut() {
+            r.observe(k, &mut cl);
+        }
         if let Some(p) = options.progress {
             if k % 200 == 0 || k + 1 == ticks {
                 p(&scenario.name, (k + 1) as f64 / ticks as f64);
@@ -595,6 +612,7 @@ fn run_on<K: Kinematics + Clone>(
         gait_graph,
         figures,
         checks,
+        replay,
     })
 }
 

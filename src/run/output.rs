@@ -26,6 +26,20 @@ pub struct Summary<'a> {
     pub legs: &'a [String],
     /// Files written, relative to the scenario's folder.
     pub files: Vec<String>,
+    /// The 3D replay's capture, when the run took one.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub replay: Option<ReplaySummary>,
+}
+
+/// What `summary.json` says of a run's replay capture.
+#[derive(Debug, Serialize)]
+pub struct ReplaySummary {
+    /// 3D frames captured.
+    pub frames: usize,
+    /// Control ticks between two frames.
+    pub every: usize,
+    /// The root link (the pelvis), whose pose in the replay is the trace's base position.
+    pub root_link: String,
 }
 
 /// Writes everything of `result` into `dir` (created), the plots only with `plots`. Returns the
@@ -45,6 +59,12 @@ pub fn write_all(result: &ScenarioResult, dir: &Path, plots: bool) -> Result<Vec
     }
     #[cfg(not(feature = "plots"))]
     let _ = plots;
+    #[cfg(feature = "rerun")]
+    if result.replay.is_some() {
+        let rrd = dir.join("replay.rrd");
+        crate::replay::write(result, &rrd).map_err(|e| e.to_string())?;
+        files.push(rrd);
+    }
     let summary_path = dir.join("summary.json");
     let mut names: Vec<String> = files
         .iter()
@@ -60,6 +80,11 @@ pub fn write_all(result: &ScenarioResult, dir: &Path, plots: bool) -> Result<Vec
         figures: &result.figures,
         legs: &result.legs,
         files: names,
+        replay: result.replay.as_ref().map(|r| ReplaySummary {
+            frames: r.frames.len(),
+            every: r.every(),
+            root_link: r.scene.root_name.clone(),
+        }),
     };
     let json = serde_json::to_string_pretty(&summary).map_err(|e| e.to_string())?;
     std::fs::write(&summary_path, json).map_err(|e| format!("{}: {e}", summary_path.display()))?;
@@ -86,7 +111,8 @@ pub fn trace_csv(result: &ScenarioResult) -> String {
             ",support_{leg},slip_long_{leg},slip_lat_{leg},force_{leg}"
         );
     }
-    s.push_str(",roll,pitch,base_height,est_err_x,est_err_y,est_err_z,fault,balance_speed\n");
+    s.push_str(",roll,pitch,base_height,est_err_x,est_err_y,est_err_z,fault,balance_speed");
+    s.push_str(",base_x,base_y,base_z\n");
     for r in &result.samples {
         let _ = write!(s, "{:.4}", r.time);
         for v in &r.com {
@@ -105,7 +131,7 @@ pub fn trace_csv(result: &ScenarioResult) -> String {
             );
         }
         let e = r.estimator_error;
-        let _ = writeln!(
+        let _ = write!(
             s,
             ",{:.5},{:.5},{:.5},{:.5},{:.5},{:.5},{},{:.4}",
             r.roll_pitch[0],
@@ -117,6 +143,8 @@ pub fn trace_csv(result: &ScenarioResult) -> String {
             u8::from(r.fault),
             r.balance_speed
         );
+        let b = r.base;
+        let _ = writeln!(s, ",{:.5},{:.5},{:.5}", b.x, b.y, b.z);
     }
     s
 }

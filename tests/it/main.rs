@@ -9,6 +9,8 @@ mod latency_cli;
 #[cfg(feature = "sim")]
 mod off_script;
 mod qp_recordings;
+#[cfg(feature = "rerun")]
+mod replay;
 mod robots;
 #[cfg(feature = "sim")]
 mod scenarios;
