@@ -10,9 +10,10 @@
 //! | `world/commanded/<link>` | the same link at the configuration the whole-body IK commanded, a translucent ghost | every frame |
 //! | `world/com/{planned,ik,measured}` | the CoM of the MPC's plan, of the IK's configuration, measured (paper Fig. 6) | every frame |
 //! | `world/hubs/<leg>/{planned,measured}` | each wheel hub, planned and measured | every frame |
-//! | `world/zmp/planned`, `world/zmp/horizon` | the plan's ZMP at the tick and over the MPC's horizon (Eq. 11) | every frame with an MPC solution |
-//! | `world/zmp/measured` | the measured centre of pressure of the wheels | every frame with a wheel down |
-//! | `world/support_polygon` | the support polygon of the tick (Eq. 13) | every frame with a support |
+//! | `world/zmp/planned` | the plan's ZMP at the tick (Eq. 11) | every tick with an MPC solution |
+//! | `world/zmp/horizon` | the plan's ZMP over the MPC's horizon | every frame with an MPC solution |
+//! | `world/zmp/measured` | the measured centre of pressure of the wheels | every tick with a wheel down |
+//! | `world/support_polygon` | the support polygon of the tick (Eq. 13) | every tick with a support |
 //! | `world/paths/<curve>` | the whole run's CoM, hub and pelvis paths | static |
 //! | `plots/contact/<leg>/{planned,measured}` | contact state: the plan's $c_i$, a loaded wheel | every tick |
 //! | `plots/gait/<leg>/forward_velocity` | the extended gait graph's foot velocity (Fig. 2) | every tick |
@@ -289,47 +290,31 @@ fn send_points(
     Ok(())
 }
 
-/// The plan's ZMP (at the tick and over the horizon), the measured centre of pressure and the
-/// support polygon at every frame.
+/// The plan's ZMP, the measured centre of pressure and the support polygon at every tick, the
+/// plan's ZMP over the horizon at every frame.
 fn log_support(rec: &RecordingStream, capture: &ReplayCapture) -> Logged {
-    let frames = &capture.frames;
-    send_points(
-        rec,
-        "world/zmp/planned".into(),
-        frames.iter().map(|f| (f.time, f.zmp.first().copied())),
-        0.015,
-        PLANNED,
-    )?;
-    send_points(
-        rec,
-        "world/zmp/measured".into(),
-        frames.iter().map(|f| (f.time, f.centre_of_pressure)),
-        0.015,
-        MEASURED,
-    )?;
-    rec.log_static(
-        "world/zmp/horizon",
-        &LineStrips3D::update_fields()
-            .with_radii([0.003])
-            .with_colors([PLANNED]),
-    )?;
-    rec.log_static(
-        "world/support_polygon",
-        &LineStrips3D::update_fields()
-            .with_radii([0.004])
-            .with_colors([SUPPORT]),
-    )?;
-    for f in frames {
+    let ticks = &capture.support;
+    let zmp = ticks.iter().map(|s| (s.time, s.zmp));
+    send_points(rec, "world/zmp/planned".into(), zmp, 0.015, PLANNED)?;
+    let cop = ticks.iter().map(|s| (s.time, s.centre_of_pressure));
+    send_points(rec, "world/zmp/measured".into(), cop, 0.015, MEASURED)?;
+    let look = |radius: f32, colour: Rgba| {
+        LineStrips3D::update_fields()
+            .with_radii([radius])
+            .with_colors([colour])
+    };
+    rec.log_static("world/zmp/horizon", &look(0.003, PLANNED))?;
+    rec.log_static("world/support_polygon", &look(0.004, SUPPORT))?;
+    for s in ticks.iter().filter(|s| !s.polygon.is_empty()) {
+        rec.set_duration_secs(TIMELINE, s.time);
+        let mut ring: Vec<[f32; 3]> = s.polygon.iter().map(vec3).collect();
+        ring.push(ring[0]);
+        rec.log("world/support_polygon", &LineStrips3D::new([ring]))?;
+    }
+    for f in capture.frames.iter().filter(|f| !f.zmp_horizon.is_empty()) {
         rec.set_duration_secs(TIMELINE, f.time);
-        if !f.zmp.is_empty() {
-            let horizon: Vec<[f32; 3]> = f.zmp.iter().map(vec3).collect();
-            rec.log("world/zmp/horizon", &LineStrips3D::new([horizon]))?;
-        }
-        if !f.support_polygon.is_empty() {
-            let mut ring: Vec<[f32; 3]> = f.support_polygon.iter().map(vec3).collect();
-            ring.push(ring[0]);
-            rec.log("world/support_polygon", &LineStrips3D::new([ring]))?;
-        }
+        let horizon: Vec<[f32; 3]> = f.zmp_horizon.iter().map(vec3).collect();
+        rec.log("world/zmp/horizon", &LineStrips3D::new([horizon]))?;
     }
     Ok(())
 }

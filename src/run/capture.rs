@@ -1,6 +1,7 @@
 //! What a 3D replay of a run needs beyond the trace (issue 20): the robot's collision primitives
-//! and the scene once, and at a fixed rate the measured and the commanded link poses, the plan's
-//! ZMP over the horizon, the support polygon of the tick and the measured centre of pressure.
+//! and the scene once; at a fixed rate the measured and the commanded link poses and the plan's
+//! ZMP over the horizon; at every tick the plan's ZMP, the support polygon and the measured
+//! centre of pressure.
 //! Captured during the run when [`RunOptions::replay`](super::RunOptions::replay) asks for it;
 //! written to a recording by `hylo::replay` (feature `rerun`).
 
@@ -9,7 +10,8 @@ use hylo_robot::Kinematics;
 use hylo_sim::{ClosedLoop, RobotGeom, RobotPoser};
 use nalgebra::{Isometry3, Vector2, Vector3};
 
-/// How often to capture (the time series of the trace are written at every tick regardless).
+/// How often to capture the link poses (the support and the trace's time series are captured
+/// at every tick).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ReplaySettings {
     /// Frames per second of simulated time of the 3D entities (bodies, ZMP, support polygon).
@@ -39,7 +41,7 @@ pub struct ReplayScene {
     pub ground: f64,
 }
 
-/// One captured instant.
+/// One captured frame of the 3D entities.
 #[derive(Clone, Debug)]
 pub struct ReplayFrame {
     /// Simulated time (s).
@@ -50,11 +52,21 @@ pub struct ReplayFrame {
     pub commanded: Vec<Isometry3<f64>>,
     /// The plan's ZMP over the MPC's horizon, knot 0 the tick's (paper Eq. 11), at the knots'
     /// support heights; empty on ticks without an MPC solution.
-    pub zmp: Vec<Vector3<f64>>,
+    pub zmp_horizon: Vec<Vector3<f64>>,
+}
+
+/// The support of one control tick.
+#[derive(Clone, Debug)]
+pub struct SupportSample {
+    /// Simulated time (s).
+    pub time: f64,
+    /// The plan's ZMP at the tick (knot 0, paper Eq. 11), at its support height; `None` on
+    /// ticks without an MPC solution.
+    pub zmp: Option<Vector3<f64>>,
     /// The support polygon of the tick's knot (paper Eq. 13) at its support height; empty when
-    /// no leg supports.
-    pub support_polygon: Vec<Vector3<f64>>,
-    /// The measured centre of pressure on the ground, when a wheel is down.
+    /// no leg supports or the MPC did not run.
+    pub polygon: Vec<Vector3<f64>>,
+    /// The measured centre of pressure of the wheels, when a wheel carries load.
     pub centre_of_pressure: Option<Vector3<f64>>,
 }
 
@@ -64,6 +76,8 @@ pub struct ReplayCapture {
     pub scene: ReplayScene,
     /// The frames, in time order.
     pub frames: Vec<ReplayFrame>,
+    /// The support of every tick, in time order.
+    pub support: Vec<SupportSample>,
     poser: RobotPoser,
     every: usize,
 }
@@ -114,6 +128,7 @@ impl ReplayCapture {
             poser: sim.poser(),
             scene,
             frames: Vec::with_capacity(ticks / every + 1),
+            support: Vec::with_capacity(ticks),
             every,
         }
     }
@@ -123,44 +138,47 @@ impl ReplayCapture {
         self.every
     }
 
-    /// Captures tick `k` (every [`Self::every`]-th tick, and the first).
+    /// Captures tick `k`: its support, and on every [`Self::every`]-th tick (the first
+    /// included) a frame.
     pub fn observe<K: Kinematics>(&mut self, k: usize, cl: &mut ClosedLoop<K>) {
+        let time = cl.time();
+        let mpc = cl
+            .controller()
+            .report()
+            .mpc
+            .is_some()
+            .then(|| cl.controller().mpc());
+        let (zmp_horizon, polygon) = mpc.map(plan_zmp_and_support).unwrap_or_default();
+        let zmp = zmp_horizon.first().copied();
+        let centre_of_pressure = cl.sim().center_of_pressure();
+        self.support.push(SupportSample {
+            time,
+            zmp,
+            polygon,
+            centre_of_pressure,
+        });
         if k % self.every != 0 {
             return;
         }
-        let controller = cl.controller();
-        let q_ik = controller.commanded_configuration();
-        let commanded = match self.poser.set_configuration(q_ik) {
-            Ok(()) => self
-                .scene
-                .links
-                .iter()
-                .map(|(l, _)| self.poser.link_pose(*l))
-                .collect(),
+        let commanded = match self
+            .poser
+            .set_configuration(cl.controller().commanded_configuration())
+        {
+            Ok(()) => self.link_poses(|l| self.poser.link_pose(l)),
             Err(_) => Vec::new(),
         };
-        let (zmp, support_polygon) = if controller.report().mpc.is_some() {
-            plan_zmp_and_support(controller.mpc())
-        } else {
-            (Vec::new(), Vec::new())
-        };
         let sim = cl.sim();
-        let measured = self
-            .scene
-            .links
-            .iter()
-            .map(|(l, _)| sim.link_pose(*l))
-            .collect();
-        let centre_of_pressure = sim.center_of_pressure();
-        let time = sim.time();
+        let measured = self.link_poses(|l| sim.link_pose(l));
         self.frames.push(ReplayFrame {
             time,
             measured,
             commanded,
-            zmp,
-            support_polygon,
-            centre_of_pressure,
+            zmp_horizon,
         });
+    }
+
+    fn link_poses(&self, pose: impl Fn(usize) -> Isometry3<f64>) -> Vec<Isometry3<f64>> {
+        self.scene.links.iter().map(|(l, _)| pose(*l)).collect()
     }
 }
 

@@ -11,7 +11,7 @@
 mod capture;
 pub mod output;
 pub use crate::scenario::checks;
-pub use capture::{ReplayCapture, ReplayFrame, ReplayScene, ReplaySettings};
+pub use capture::{ReplayCapture, ReplayFrame, ReplayScene, ReplaySettings, SupportSample};
 
 use crate::robots::{load_robot, RobotChoice, RobotFileError};
 use crate::scenario::disturbances::{PushPhase, PushSpec, PushStart, INTO_SWING, ROLLING_SPEED};

@@ -11,6 +11,8 @@ mod off_script;
 mod qp_recordings;
 #[cfg(feature = "rerun")]
 mod replay;
+#[cfg(feature = "sim")]
+mod replay_flag;
 mod robots;
 #[cfg(feature = "sim")]
 mod scenarios;

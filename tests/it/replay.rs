@@ -144,19 +144,24 @@ fn a_replay_holds_every_entity_with_its_frames_and_the_trace_s_pelvis_path() {
     for e in &per_tick {
         assert_eq!(rows(e), ticks, "{e}: one point per tick");
     }
-    // On its wheels all along: an MPC solution, a support and a centre of pressure every frame.
+    // On its wheels all along: an MPC solution, a support and a centre of pressure at (nearly)
+    // every tick, the ZMP's horizon at every frame.
+    let most = |e: &str, n: usize| {
+        assert!(
+            (n * 9 / 10..=n).contains(&rows(e)),
+            "{e}: {} of {n}",
+            rows(e)
+        );
+    };
+    most("/world/zmp/horizon", frames);
     for e in [
         "/world/zmp/planned",
-        "/world/zmp/horizon",
         "/world/zmp/measured",
         "/world/support_polygon",
     ] {
-        assert!(
-            (frames * 9 / 10..=frames).contains(&rows(e)),
-            "{e}: {} of {frames} frames",
-            rows(e)
-        );
+        most(e, ticks);
     }
+    assert_eq!(capture.support.len(), ticks);
     // Every drawable link, measured and commanded, with its primitives below it.
     for (_, link) in &capture.scene.links {
         for body in ["robot", "commanded"] {
