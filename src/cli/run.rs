@@ -41,7 +41,7 @@ pub struct RunArgs {
     pub no_plots: bool,
     /// Also write `replay.rrd` per scenario: a 3D replay of the run (the robot's bodies measured
     /// and commanded, obstacles, CoM, hub and ZMP paths, support polygons, contact states and the
-    /// gait graph) for the Rerun viewer (`pip install rerun-sdk==0.36.0`, then `rerun FILE`;
+    /// gait graph) for the Rerun viewer (`pip install rerun-sdk==0.36.3`, then `rerun FILE`;
     /// docs/replay.md). Needs the `rerun` cargo feature.
     #[arg(long)]
     pub rerun: bool,
