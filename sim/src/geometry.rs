@@ -7,7 +7,7 @@ use crate::InputError;
 use mujoco_rs::prelude::*;
 use mujoco_rs::wrappers::mj_data::MjData;
 use mujoco_rs::wrappers::mj_model::MjModel;
-use nalgebra::{Isometry3, Matrix3, Quaternion, Rotation3, Translation3, UnitQuaternion, Vector3};
+use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion, Vector3};
 
 /// The shape of a collision primitive, in its own frame (MuJoCo's conventions: centred at the
 /// frame's origin; a capsule's and a cylinder's axis along z).
@@ -103,8 +103,11 @@ fn shape(model: &MjModel, g: usize) -> GeomShape {
 }
 
 fn local_pose(model: &MjModel, g: usize) -> Isometry3<f64> {
-    let p = model.geom_pos()[g];
-    let q = model.geom_quat()[g];
+    pose(model.geom_pos()[g], model.geom_quat()[g])
+}
+
+/// A pose from MuJoCo's position and (w, x, y, z) quaternion.
+fn pose(p: [f64; 3], q: [f64; 4]) -> Isometry3<f64> {
     Isometry3::from_parts(
         Translation3::new(p[0], p[1], p[2]),
         UnitQuaternion::from_quaternion(Quaternion::new(q[0], q[1], q[2], q[3])),
@@ -113,13 +116,7 @@ fn local_pose(model: &MjModel, g: usize) -> Isometry3<f64> {
 
 /// World pose of body `body` in `data` (after MuJoCo's kinematics).
 pub(crate) fn body_pose(data: &MjData<Box<MjModel>>, body: usize) -> Isometry3<f64> {
-    let p = data.xpos()[body];
-    let m = data.xmat()[body];
-    let r = Matrix3::new(m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8]);
-    Isometry3::from_parts(
-        Translation3::new(p[0], p[1], p[2]),
-        UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(r)),
-    )
+    pose(data.xpos()[body], data.xquat()[body])
 }
 
 /// The robot's link poses at configurations it is not simulated in (a commanded configuration,

@@ -895,12 +895,7 @@ impl Sim {
     /// # Panics
     /// If `link` is not a link index.
     pub fn link_pose(&self, link: usize) -> Isometry3<f64> {
-        let p = self.data.xpos()[link];
-        let q = self.data.xquat()[link];
-        Isometry3::from_parts(
-            Translation3::new(p[0], p[1], p[2]),
-            UnitQuaternion::from_quaternion(Quaternion::new(q[0], q[1], q[2], q[3])),
-        )
+        crate::geometry::body_pose(&self.data, link)
     }
 
     /// World-frame velocity of link `link` at its origin: (linear, angular), at the observation
